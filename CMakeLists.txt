@@ -1,0 +1,62 @@
+cmake_minimum_required(VERSION 3.18)
+project(loadhq VERSION 0.1.0 LANGUAGES C)
+
+set(CMAKE_C_STANDARD 17)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(LOADHQ_WERROR "Treat warnings as errors" ON)
+option(LOADHQ_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(LOADHQ_TESTS "Build the cmocka test suite" ON)
+
+add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
+if(LOADHQ_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(LOADHQ_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_definitions(_POSIX_C_SOURCE=200809L)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
+pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
+pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+
+add_library(loadhq
+  src/error.c
+  src/units.c
+  src/table.c
+  src/compat.c
+  src/aircraft.c
+  src/trim.c
+  src/linmodel.c
+  src/modes.c
+  src/pipeline.c
+)
+target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(loadhq PUBLIC PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+
+add_executable(loadhq_cli
+  cli/main.c
+  cli/args.c
+  cli/jsonout.c
+  cli/cmd_trim.c
+  cli/cmd_linearize.c
+  cli/cmd_modes.c
+)
+set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
+target_link_libraries(loadhq_cli PRIVATE loadhq)
+
+add_executable(bench_pipeline bench/pipeline.c)
+target_link_libraries(bench_pipeline PRIVATE loadhq)
+
+if(LOADHQ_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

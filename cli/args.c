@@ -1,0 +1,181 @@
+/* loadhq CLI — argument parsing shared by the verbs. */
+#include "cli.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+
+void cli_error(const char *verb, const char *fmt, ...)
+{
+    va_list ap;
+    fprintf(stderr, "loadhq %s: ", verb);
+    va_start(ap, fmt);
+    vfprintf(stderr, fmt, ap);
+    va_end(ap);
+    fputc('\n', stderr);
+}
+
+static int parse_double(const char *s, double *out)
+{
+    char *end;
+    errno = 0;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || errno == ERANGE || !isfinite(v))
+        return -1;
+    *out = v;
+    return 0;
+}
+
+/* "1,1.5,2" or "1:3:0.5" (start:stop:step, inclusive) */
+static int parse_list(const char *verb, const char *opt, const char *arg, lhq_turn_kind kind,
+                      double scale, cli_opts *o)
+{
+    char buf[1024];
+    if (strlen(arg) >= sizeof buf) {
+        cli_error(verb, "%s: list too long", opt);
+        return -1;
+    }
+    strcpy(buf, arg);
+    if (strchr(buf, ':')) {
+        char *a = strtok(buf, ":"), *b = strtok(NULL, ":"), *c = strtok(NULL, ":");
+        double x0, x1, dx;
+        if (!a || !b || !c || strtok(NULL, ":") || parse_double(a, &x0) || parse_double(b, &x1) ||
+            parse_double(c, &dx) || !(dx > 0) || x1 < x0) {
+            cli_error(verb, "%s: expected start:stop:step with step > 0 (got '%s')", opt, arg);
+            return -1;
+        }
+        for (int i = 0;; i++) {
+            double x = x0 + i * dx;
+            if (x > x1 + 1e-9 * fabs(dx))
+                break;
+            if (o->ncases >= CLI_MAX_CASES) {
+                cli_error(verb, "%s: more than %d cases", opt, CLI_MAX_CASES);
+                return -1;
+            }
+            o->cases[o->ncases].kind = kind;
+            o->cases[o->ncases].value = x * scale;
+            o->ncases++;
+        }
+        return 0;
+    }
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        double v;
+        if (parse_double(tok, &v)) {
+            cli_error(verb, "%s: '%s' is not a number", opt, tok);
+            return -1;
+        }
+        if (o->ncases >= CLI_MAX_CASES) {
+            cli_error(verb, "%s: more than %d cases", opt, CLI_MAX_CASES);
+            return -1;
+        }
+        o->cases[o->ncases].kind = kind;
+        o->cases[o->ncases].value = v * scale;
+        o->ncases++;
+    }
+    if (o->ncases == 0) {
+        cli_error(verb, "%s: empty list", opt);
+        return -1;
+    }
+    return 0;
+}
+
+static int allowed_opt(const char *const *allowed, const char *name)
+{
+    for (const char *const *a = allowed; *a; a++)
+        if (strcmp(*a, name) == 0)
+            return 1;
+    return 0;
+}
+
+int cli_parse(int argc, char **argv, int first, const char *verb, const char *const *allowed,
+              cli_opts *o)
+{
+    memset(o, 0, sizeof *o);
+    o->format = "text";
+    o->fcs = "basic";
+    for (int i = first; i < argc; i++) {
+        const char *a = argv[i];
+        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
+            o->help = 1;
+            return 0;
+        }
+        if (a[0] != '-' || a[1] == '\0') {
+            if (o->file) {
+                cli_error(verb, "unexpected argument '%s' (one aircraft file only)", a);
+                return -1;
+            }
+            o->file = a;
+            continue;
+        }
+        if (!allowed_opt(allowed, a)) {
+            cli_error(verb, "unknown option '%s' (see loadhq %s --help)", a, verb);
+            return -1;
+        }
+        if (strcmp(a, "--json") == 0) {
+            o->format = "json";
+            continue;
+        }
+        if (strcmp(a, "--csv") == 0) {
+            o->format = "csv";
+            continue;
+        }
+        if (i + 1 >= argc) {
+            cli_error(verb, "%s needs a value", a);
+            return -1;
+        }
+        const char *v = argv[++i];
+        if (strcmp(a, "--n") == 0 || strcmp(a, "--bank") == 0 || strcmp(a, "--turn-rate") == 0) {
+            if (o->have_cases) {
+                cli_error(verb, "give one of --n, --bank, --turn-rate, once");
+                return -1;
+            }
+            o->have_cases = 1;
+            lhq_turn_kind k = a[2] == 'n' ? LHQ_TURN_LOAD_FACTOR
+                              : a[2] == 'b' ? LHQ_TURN_BANK : LHQ_TURN_RATE;
+            if (parse_list(verb, a, v, k, k == LHQ_TURN_LOAD_FACTOR ? 1.0 : LHQ_DEG, o))
+                return -1;
+        } else if (strcmp(a, "--compat") == 0) {
+            lhq_error e;
+            if (lhq_compat_parse(v, &o->compat, &e)) {
+                cli_error(verb, "--compat: unknown profile '%s' (known: none, riemer1984)", v);
+                return -1;
+            }
+            o->compat_given = 1;
+        } else if (strcmp(a, "--format") == 0) {
+            if (strcmp(v, "text") && strcmp(v, "json") && strcmp(v, "csv") && strcmp(v, "m")) {
+                cli_error(verb, "--format: expected text, json, csv or m (got '%s')", v);
+                return -1;
+            }
+            o->format = v;
+        } else if (strcmp(a, "--fcs") == 0) {
+            o->fcs = v;
+        } else {
+            cli_error(verb, "option '%s' is not handled", a);
+            return -1;
+        }
+    }
+    if (!o->file) {
+        cli_error(verb, "missing aircraft file (e.g. loadhq %s data/a7d.yaml)", verb);
+        return -1;
+    }
+    if (!o->have_cases) {
+        o->cases[0].kind = LHQ_TURN_LOAD_FACTOR;
+        o->cases[0].value = 1.0;
+        o->ncases = 1;
+    }
+    return 0;
+}
+
+int cli_load(cli_opts *o, lhq_aircraft *ac)
+{
+    lhq_error e;
+    if (lhq_aircraft_load(o->file, ac, &e) != LHQ_OK) {
+        fprintf(stderr, "loadhq: %s\n", e.msg);
+        return -1;
+    }
+    if (!o->compat_given)
+        o->compat = ac->compat;
+    return 0;
+}

@@ -1,0 +1,55 @@
+/* loadhq CLI — shared helpers.  The CLI is a thin layer over libloadhq:
+ * argument parsing, and human/JSON/CSV presentation. */
+#ifndef LOADHQ_CLI_H
+#define LOADHQ_CLI_H
+
+#include <stdio.h>
+#include <libfyaml.h>
+#include "loadhq/loadhq.h"
+
+#define CLI_MAX_CASES 256
+
+/* Exit codes: 0 ok, 1 analysis/data error, 2 usage error. */
+enum { CLI_OK = 0, CLI_EDATA = 1, CLI_EUSAGE = 2 };
+
+typedef struct {
+    const char *file;
+    lhq_turn_spec cases[CLI_MAX_CASES];
+    int ncases;
+    int have_cases;
+    lhq_compat compat;
+    int compat_given;
+    const char *format;   /* text | json | csv | m */
+    const char *fcs;      /* comma list */
+    int help;
+} cli_opts;
+
+/* Parse common options from argv[first..argc); unknown options are usage
+ * errors.  `allowed` lists the long options this verb takes. */
+int cli_parse(int argc, char **argv, int first, const char *verb, const char *const *allowed,
+              cli_opts *o);
+
+/* Load the aircraft named in o->file and resolve the profile (command line
+ * wins over the file).  Prints the error and returns non-zero on failure. */
+int cli_load(cli_opts *o, lhq_aircraft *ac);
+
+void cli_error(const char *verb, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
+
+/* JSON building over libfyaml; numbers that are not finite become null. */
+typedef struct fy_document jdoc;
+jdoc *j_new(void);
+struct fy_node *j_map(jdoc *d);
+struct fy_node *j_seq(jdoc *d);
+struct fy_node *j_num(jdoc *d, double v);
+struct fy_node *j_int(jdoc *d, long v);
+struct fy_node *j_str(jdoc *d, const char *s);
+void j_put(jdoc *d, struct fy_node *map, const char *key, struct fy_node *v);
+void j_push(struct fy_node *seq, struct fy_node *v);
+struct fy_node *j_pair(jdoc *d, double a, double b);
+int j_emit(jdoc *d, struct fy_node *root, FILE *fp);
+
+int cmd_trim(int argc, char **argv);
+int cmd_linearize(int argc, char **argv);
+int cmd_modes(int argc, char **argv);
+
+#endif

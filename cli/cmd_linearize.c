@@ -1,0 +1,159 @@
+/* loadhq linearize — the 8x8 A and 8x3 B of the seed's Tables 2-6..2-8. */
+#include "cli.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const lin_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--format",
+                                       "--json", "--csv", NULL};
+
+static void lin_help(void)
+{
+    puts("usage: loadhq linearize FILE [--n N | --bank DEG | --turn-rate DEG_S]\n"
+         "                        [--compat none|riemer1984] [--format text|json|csv|m]\n"
+         "\n"
+         "Coupled body-axis linear model xdot = A x + B u at a steady level turn\n"
+         "(eqs 2.22-2.29).  States V (ft/s), alpha (rad), q (rad/s), theta (rad),\n"
+         "beta (rad), p (rad/s), r (rad/s), phi (rad); inputs delta_e, delta_r,\n"
+         "delta_a (rad).  Under riemer1984 the matrices are rounded to 5 decimals\n"
+         "as printed in the seed.  --format m writes an Octave/MATLAB script.");
+}
+
+static void print_matrix_text(const char *title, const double *M, int rows, int cols,
+                              const lhq_signal *rn, const lhq_signal *cn)
+{
+    printf("%s\n%-16s", title, "");
+    for (int j = 0; j < cols; j++) {
+        char h[48];
+        snprintf(h, sizeof h, "%s (%s)", cn[j].name, cn[j].unit);
+        printf(" %14s", h);
+    }
+    putchar('\n');
+    for (int i = 0; i < rows; i++) {
+        char h[48];
+        snprintf(h, sizeof h, "d%s/dt", rn[i].name);
+        printf("%-16s", h);
+        for (int j = 0; j < cols; j++)
+            printf(" %14.6g", M[i * cols + j] + 0.0);
+        putchar('\n');
+    }
+}
+
+int cmd_linearize(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "linearize", lin_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        lin_help();
+        return CLI_OK;
+    }
+    if (o.ncases != 1) {
+        cli_error("linearize", "give a single operating point (got %d)", o.ncases);
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *pt = malloc(sizeof *pt);
+    int rc = CLI_EDATA;
+    if (!ac || !pt || cli_load(&o, ac))
+        goto out;
+    lhq_error e;
+    if (lhq_point_model(ac, &o.cases[0], o.compat, pt, &e) != LHQ_OK) {
+        fprintf(stderr, "loadhq: %s\n", e.msg);
+        goto out;
+    }
+    const lhq_ss *ss = &pt->model;
+    if (strcmp(o.format, "json") == 0) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "file", j_str(jd, o.file));
+        j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
+        j_put(jd, root, "n", j_num(jd, pt->trim.n));
+        j_put(jd, root, "alpha_deg", j_num(jd, pt->trim.alpha / LHQ_DEG));
+        struct fy_node *xs = j_seq(jd), *us = j_seq(jd), *A = j_seq(jd), *B = j_seq(jd);
+        for (int i = 0; i < ss->nx; i++) {
+            struct fy_node *s = j_map(jd);
+            j_put(jd, s, "name", j_str(jd, ss->x[i].name));
+            j_put(jd, s, "unit", j_str(jd, ss->x[i].unit));
+            j_push(xs, s);
+            struct fy_node *ra = j_seq(jd), *rb = j_seq(jd);
+            for (int j = 0; j < ss->nx; j++)
+                j_push(ra, j_num(jd, LHQ_A(ss, i, j)));
+            for (int j = 0; j < ss->nu; j++)
+                j_push(rb, j_num(jd, LHQ_B(ss, i, j)));
+            j_push(A, ra);
+            j_push(B, rb);
+        }
+        for (int j = 0; j < ss->nu; j++) {
+            struct fy_node *s = j_map(jd);
+            j_put(jd, s, "name", j_str(jd, ss->u[j].name));
+            j_put(jd, s, "unit", j_str(jd, ss->u[j].unit));
+            j_push(us, s);
+        }
+        j_put(jd, root, "states", xs);
+        j_put(jd, root, "inputs", us);
+        j_put(jd, root, "A", A);
+        j_put(jd, root, "B", B);
+        j_emit(jd, root, stdout);
+    } else if (strcmp(o.format, "csv") == 0) {
+        printf("matrix,row");
+        for (int j = 0; j < ss->nx; j++)
+            printf(",%s", ss->x[j].name);
+        putchar('\n');
+        for (int i = 0; i < ss->nx; i++) {
+            printf("A,%s", ss->x[i].name);
+            for (int j = 0; j < ss->nx; j++)
+                printf(",%.15g", LHQ_A(ss, i, j) + 0.0);
+            putchar('\n');
+        }
+        printf("matrix,row");
+        for (int j = 0; j < ss->nu; j++)
+            printf(",%s", ss->u[j].name);
+        putchar('\n');
+        for (int i = 0; i < ss->nx; i++) {
+            printf("B,%s", ss->x[i].name);
+            for (int j = 0; j < ss->nu; j++)
+                printf(",%.15g", LHQ_B(ss, i, j) + 0.0);
+            putchar('\n');
+        }
+    } else if (strcmp(o.format, "m") == 0) {
+        printf("%% %s, n = %g, compat %s (loadhq %s)\n", ac->name, pt->trim.n,
+               lhq_compat_name(o.compat), LOADHQ_VERSION);
+        printf("%% states:");
+        for (int i = 0; i < ss->nx; i++)
+            printf(" %s[%s]", ss->x[i].name, ss->x[i].unit);
+        printf("\n%% inputs:");
+        for (int j = 0; j < ss->nu; j++)
+            printf(" %s[%s]", ss->u[j].name, ss->u[j].unit);
+        printf("\nA = [\n");
+        for (int i = 0; i < ss->nx; i++) {
+            for (int j = 0; j < ss->nx; j++)
+                printf(" %.15g", LHQ_A(ss, i, j) + 0.0);
+            printf(";\n");
+        }
+        printf("];\nB = [\n");
+        for (int i = 0; i < ss->nx; i++) {
+            for (int j = 0; j < ss->nu; j++)
+                printf(" %.15g", LHQ_B(ss, i, j) + 0.0);
+            printf(";\n");
+        }
+        printf("];\n");
+    } else {
+        printf("%s — basic A and B matrices at n = %g g (compat: %s)\n", ac->name, pt->trim.n,
+               lhq_compat_name(o.compat));
+        printf("trim: alpha %.3f deg, theta %.3f deg, phi %.3f deg, beta %.3f deg\n\n",
+               pt->trim.alpha / LHQ_DEG, pt->trim.theta / LHQ_DEG, pt->trim.phi / LHQ_DEG,
+               pt->trim.beta / LHQ_DEG);
+        print_matrix_text("A-MATRIX (row: state derivative; column: state, unit)", ss->A, ss->nx,
+                          ss->nx, ss->x, ss->x);
+        putchar('\n');
+        print_matrix_text("B-MATRIX (row: state derivative; column: input, unit)", ss->B, ss->nx,
+                          ss->nu, ss->x, ss->u);
+    }
+    rc = CLI_OK;
+out:
+    free(ac);
+    free(pt);
+    return rc;
+}

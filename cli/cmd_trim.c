@@ -1,0 +1,127 @@
+/* loadhq trim — steady level turn trim, Tables 2-2 and 2-4 of the seed. */
+#include "cli.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const trim_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--json",
+                                        "--csv", "--format", NULL};
+
+static void trim_help(void)
+{
+    puts("usage: loadhq trim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
+         "                   [--compat none|riemer1984] [--json | --csv]\n"
+         "\n"
+         "Trim of a steady level turn (seed Appendix D, eqs D16-D55).\n"
+         "  --n LIST          stability-axis load factors, e.g. 1,1.5,2 or 1:3:0.5 (default 1)\n"
+         "  --bank LIST       stability-axis bank angles, deg (negative: left turn)\n"
+         "  --turn-rate LIST  turn rates, deg/s (negative: left turn)\n"
+         "  --compat P        riemer1984 reproduces the thesis (theta_e = alpha_e kinematics)\n"
+         "  --json, --csv     machine-readable output (docs/json.md)\n"
+         "Angles print in degrees, rates in deg/s.");
+}
+
+static double d(double rad)
+{
+    return rad / LHQ_DEG;
+}
+
+int cmd_trim(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "trim", trim_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        trim_help();
+        return CLI_OK;
+    }
+    if (strcmp(o.format, "m") == 0) {
+        cli_error("trim", "--format m is for linearize only");
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_trim *tr = malloc(sizeof(lhq_trim) * (size_t)o.ncases);
+    int rc = CLI_EDATA;
+    if (!ac || !tr)
+        goto out;
+    if (cli_load(&o, ac))
+        goto out;
+    for (int i = 0; i < o.ncases; i++) {
+        lhq_error e;
+        if (lhq_trim_solve(ac, &o.cases[i], o.compat, &tr[i], &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+    }
+    if (strcmp(o.format, "json") == 0) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd), *cases = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "file", j_str(jd, o.file));
+        j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_trim *t = &tr[i];
+            struct fy_node *c = j_map(jd);
+            j_put(jd, c, "n", j_num(jd, t->n));
+            j_put(jd, c, "alpha_deg", j_num(jd, d(t->alpha)));
+            j_put(jd, c, "beta_deg", j_num(jd, d(t->beta)));
+            j_put(jd, c, "phi_deg", j_num(jd, d(t->phi)));
+            j_put(jd, c, "phi_stab_deg", j_num(jd, d(t->phi_s)));
+            j_put(jd, c, "theta_deg", j_num(jd, d(t->theta)));
+            j_put(jd, c, "n_body", j_num(jd, t->n_body));
+            j_put(jd, c, "turn_rate_deg_s", j_num(jd, d(t->turn_rate)));
+            j_put(jd, c, "p_deg_s", j_num(jd, d(t->p)));
+            j_put(jd, c, "q_deg_s", j_num(jd, d(t->q)));
+            j_put(jd, c, "r_deg_s", j_num(jd, d(t->r)));
+            j_put(jd, c, "delta_alpha_deg", j_num(jd, d(t->dalpha)));
+            j_put(jd, c, "delta_delta_e_deg", j_num(jd, d(t->dde)));
+            j_put(jd, c, "delta_e_deg", j_num(jd, d(t->de)));
+            j_put(jd, c, "delta_r_deg", j_num(jd, d(t->dr)));
+            j_put(jd, c, "delta_a_deg", j_num(jd, d(t->da)));
+            j_put(jd, c, "iterations", j_int(jd, t->iterations));
+            j_push(cases, c);
+        }
+        j_put(jd, root, "cases", cases);
+        j_emit(jd, root, stdout);
+    } else if (strcmp(o.format, "csv") == 0) {
+        puts("n,alpha_deg,beta_deg,phi_deg,phi_stab_deg,theta_deg,n_body,turn_rate_deg_s,"
+             "p_deg_s,q_deg_s,r_deg_s,delta_alpha_deg,delta_delta_e_deg,delta_e_deg,"
+             "delta_r_deg,delta_a_deg,iterations");
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_trim *t = &tr[i];
+            printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
+                   "%.10g,%.10g,%.10g,%.10g,%d\n",
+                   t->n, d(t->alpha), d(t->beta), d(t->phi), d(t->phi_s), d(t->theta), t->n_body,
+                   d(t->turn_rate), d(t->p), d(t->q), d(t->r), d(t->dalpha), d(t->dde),
+                   d(t->de), d(t->dr), d(t->da), t->iterations);
+        }
+    } else {
+        printf("%s — steady level turn trim (compat: %s)\n\n", ac->name,
+               lhq_compat_name(o.compat));
+        puts("Delta alpha solver (seed Table 2-2 layout; deltas from the 1 g trim)");
+        puts("  DELTA ALPHA  DELTA STAB   STABILITY AXIS        BODY AXIS");
+        puts("  (DEG)        (DEG)        LOAD (G)  BANK (DEG)  LOAD (G)  BANK (DEG)");
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_trim *t = &tr[i];
+            printf("  %9.2f  %10.2f   %8.2f  %10.1f  %8.2f  %10.1f\n", d(t->dalpha), d(t->dde),
+                   t->n, d(t->phi_s), t->n_body, d(t->phi));
+        }
+        puts("\nBody axes equilibrium values (seed Table 2-4 layout; load factor in stability axes)");
+        puts("  LOAD    ALPHA    BETA     BANK     P        Q        R        ELEV     RUDDER   "
+             "AILERON  THETA    TURN RATE  ITER");
+        puts("  (G)     (DEG)    (DEG)    (DEG)    (DEG/S)  (DEG/S)  (DEG/S)  (DEG)    (DEG)    "
+             "(DEG)    (DEG)    (DEG/S)");
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_trim *t = &tr[i];
+            printf("  %-6.3g %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  "
+                   "%9.3f  %4d\n",
+                   t->n, d(t->alpha), d(t->beta), d(t->phi), d(t->p), d(t->q), d(t->r), d(t->de),
+                   d(t->dr), d(t->da), d(t->theta), d(t->turn_rate), t->iterations);
+        }
+    }
+    rc = CLI_OK;
+out:
+    free(ac);
+    free(tr);
+    return rc;
+}

@@ -1,0 +1,46 @@
+/* loadhq — command-line entry point: dispatch to the verbs. */
+#include "cli.h"
+
+#include <string.h>
+
+static void usage(FILE *fp)
+{
+    fputs("usage: loadhq <verb> FILE [options]\n"
+          "\n"
+          "Stability and control of aircraft in steady level turns (loaded flight).\n"
+          "\n"
+          "verbs:\n"
+          "  trim       steady level turn trim (Tables 2-2, 2-4)\n"
+          "  linearize  coupled 8-state body-axis A and B (Tables 2-6..2-8)\n"
+          "  modes      eigenvalues and named modes (Table 3-1)\n"
+          "\n"
+          "loadhq <verb> --help shows the options of a verb; loadhq --version the version.\n"
+          "Example: loadhq modes data/a7d.yaml --n 1,2,3\n",
+          fp);
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return CLI_EUSAGE;
+    }
+    const char *verb = argv[1];
+    if (strcmp(verb, "-h") == 0 || strcmp(verb, "--help") == 0 || strcmp(verb, "help") == 0) {
+        usage(stdout);
+        return CLI_OK;
+    }
+    if (strcmp(verb, "--version") == 0) {
+        printf("loadhq %s\n", LOADHQ_VERSION);
+        return CLI_OK;
+    }
+    if (strcmp(verb, "trim") == 0)
+        return cmd_trim(argc, argv);
+    if (strcmp(verb, "linearize") == 0)
+        return cmd_linearize(argc, argv);
+    if (strcmp(verb, "modes") == 0)
+        return cmd_modes(argc, argv);
+    fprintf(stderr, "loadhq: unknown verb '%s'\n", verb);
+    usage(stderr);
+    return CLI_EUSAGE;
+}

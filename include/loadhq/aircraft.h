@@ -1,0 +1,95 @@
+/* loadhq — the aircraft data package.
+ *
+ * An aircraft file (YAML, docs/data-format.md) gives the flight condition,
+ * mass, geometry, inertias, the 1 g trim and the non-dimensional
+ * stability-axis derivatives (each a constant or a table against angle of
+ * attack).  lhq_aircraft_load() reads it, converts SI to English units and
+ * stability-axis inertias to body axes, and checks every value.
+ */
+#ifndef LOADHQ_AIRCRAFT_H
+#define LOADHQ_AIRCRAFT_H
+
+#include <stddef.h>
+#include "loadhq/error.h"
+#include "loadhq/table.h"
+#include "loadhq/compat.h"
+#include "loadhq/units.h"
+
+/* Stability-axis non-dimensional derivatives, per rad; p and r derivatives
+ * per (p b / 2V), (r b / 2V); q and alpha-dot per (q c / 2V); "_V" per (V/Ve). */
+typedef enum {
+    /* longitudinal (Table 2-3, upper block) */
+    LHQ_CL_V, LHQ_CL_ALPHA, LHQ_CL_ALPHADOT, LHQ_CL_Q, LHQ_CL_DE,
+    LHQ_CD, LHQ_CD_V, LHQ_CD_ALPHA, LHQ_CD_DE,
+    LHQ_CM_V, LHQ_CM_ALPHA, LHQ_CM_ALPHADOT, LHQ_CM_Q, LHQ_CM_DE,
+    /* lateral-directional (Table 2-3, lower block) */
+    LHQ_CY_BETA, LHQ_CY_P, LHQ_CY_R, LHQ_CY_DR, LHQ_CY_DA,
+    LHQ_CLL_BETA, LHQ_CLL_P, LHQ_CLL_R, LHQ_CLL_DR, LHQ_CLL_DA,
+    LHQ_CN_BETA, LHQ_CN_P, LHQ_CN_R, LHQ_CN_DR, LHQ_CN_DA,
+    LHQ_DERIV_COUNT
+} lhq_deriv_id;
+
+/* Key of a derivative in the data file ("CL_alpha", "Cl_beta", ...). */
+const char *lhq_deriv_key(lhq_deriv_id id);
+/* 1 when a file must give the derivative, 0 when it defaults to zero. */
+int lhq_deriv_required(lhq_deriv_id id);
+
+typedef enum { LHQ_AXES_BODY = 0, LHQ_AXES_STABILITY = 1 } lhq_axes;
+
+typedef struct {
+    char source[256];        /* file the data came from (for messages) */
+    char name[128];
+    lhq_units units_given;
+    lhq_compat compat;       /* profile the file asks for (default none) */
+
+    /* flight condition (Table 2-1) */
+    double altitude;         /* ft */
+    double mach;
+    double rho;              /* slug/ft^3 */
+    double V;                /* true airspeed, ft/s */
+    double qbar;             /* 0.5 rho V^2, lb/ft^2 (as the programs) */
+    double g;                /* ft/s^2 */
+
+    /* mass, geometry */
+    double weight;           /* lb */
+    double mass;             /* slug */
+    double cg_pct_mac;       /* % MAC, informational (NaN when absent) */
+    double S, b, cbar;       /* ft^2, ft, ft */
+
+    /* inertias: as given, and the body-axis values used everywhere */
+    lhq_axes inertia_axes;
+    double inertia_ref_alpha;   /* rad; stability axes only */
+    double inertia_given[4];    /* Ix, Iy, Iz, Ixz as in the file */
+    double Ix, Iy, Iz, Ixz;     /* body axes, slug ft^2 */
+
+    /* 1 g reference trim */
+    double alpha0;           /* rad */
+    double de0;              /* rad */
+
+    int extrapolate;         /* allow tables to be extrapolated */
+    lhq_table deriv[LHQ_DERIV_COUNT];
+} lhq_aircraft;
+
+/* Derivatives evaluated at one angle of attack. */
+typedef struct {
+    double alpha;            /* rad */
+    double c[LHQ_DERIV_COUNT];
+} lhq_coeffs;
+
+lhq_status lhq_aircraft_load(const char *path, lhq_aircraft *ac, lhq_error *err);
+
+/* Parse from memory; `name` stands for the file in messages (fuzzing,
+ * tests). */
+lhq_status lhq_aircraft_load_buffer(const char *yaml, size_t len, const char *name,
+                                    lhq_aircraft *ac, lhq_error *err);
+
+/* All derivatives at alpha (rad).  An alpha outside a table, when the file
+ * does not allow extrapolation, is LHQ_ERANGE naming the derivative. */
+lhq_status lhq_aircraft_coeffs(const lhq_aircraft *ac, double alpha,
+                               lhq_coeffs *out, lhq_error *err);
+
+/* Exact rotation of an inertia tensor from stability axes at angle of
+ * attack alpha to body axes.  in/out: Ix, Iy, Iz, Ixz (Ixz = integral x z dm). */
+void lhq_inertia_stability_to_body(const double in[4], double alpha, double out[4]);
+
+#endif

@@ -1,0 +1,49 @@
+/* loadhq — error reporting.
+ *
+ * Every library function that can fail returns an lhq_status and, when it
+ * fails, fills a caller-owned lhq_error with one line that names the file,
+ * the field and the offending value (SQLite style: one error path).
+ */
+#ifndef LOADHQ_ERROR_H
+#define LOADHQ_ERROR_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef enum {
+    LHQ_OK = 0,
+    LHQ_EIO,        /* file cannot be read */
+    LHQ_EPARSE,     /* not well-formed YAML */
+    LHQ_EMISSING,   /* required field absent */
+    LHQ_ETYPE,      /* field of the wrong type */
+    LHQ_EVALUE,     /* value non-finite or physically impossible */
+    LHQ_ERANGE,     /* value outside a table or a valid range */
+    LHQ_ESINGULAR,  /* singular linear system */
+    LHQ_ENOCONV,    /* iteration did not converge */
+    LHQ_EINVAL,     /* bad argument from the caller */
+    LHQ_ENOMEM,     /* allocation failed */
+    LHQ_ELAPACK     /* LAPACK reported a failure */
+} lhq_status;
+
+#define LHQ_ERRMSG_MAX 512
+
+typedef struct {
+    lhq_status code;
+    char msg[LHQ_ERRMSG_MAX];
+} lhq_error;
+
+/* Short stable name of a status code ("missing-field", ...). */
+const char *lhq_status_name(lhq_status code);
+
+/* Fill err (may be NULL) with a printf-style message; returns code. */
+lhq_status lhq_error_set(lhq_error *err, lhq_status code, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+/* Clear err to LHQ_OK and an empty message. */
+void lhq_error_clear(lhq_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

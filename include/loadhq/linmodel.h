@@ -1,0 +1,59 @@
+/* loadhq — the coupled body-axis linear model (eqs 2.22-2.29, B78-B125).
+ *
+ * States V, alpha, q, theta, beta, p, r, phi (ft/s, rad, rad/s); inputs
+ * delta_e, delta_r, delta_a (rad).  The same state-space type carries the
+ * augmented models of later modules, hence the general maximum size.
+ */
+#ifndef LOADHQ_LINMODEL_H
+#define LOADHQ_LINMODEL_H
+
+#include "loadhq/aircraft.h"
+#include "loadhq/trim.h"
+
+#define LHQ_MAX_X 32
+#define LHQ_MAX_U 8
+#define LHQ_NAME_MAX 24
+
+enum { LHQ_X_V, LHQ_X_ALPHA, LHQ_X_Q, LHQ_X_THETA, LHQ_X_BETA, LHQ_X_P,
+       LHQ_X_R, LHQ_X_PHI, LHQ_NX_AIRCRAFT };
+enum { LHQ_U_DE, LHQ_U_DR, LHQ_U_DA, LHQ_NU_AIRCRAFT };
+
+typedef struct {
+    char name[LHQ_NAME_MAX];
+    char unit[LHQ_NAME_MAX];
+} lhq_signal;
+
+typedef struct {
+    int nx, nu;
+    double A[LHQ_MAX_X * LHQ_MAX_X];   /* row-major, leading dimension nx */
+    double B[LHQ_MAX_X * LHQ_MAX_U];   /* row-major, leading dimension nu */
+    lhq_signal x[LHQ_MAX_X];
+    lhq_signal u[LHQ_MAX_U];
+    /* scales making the aircraft states non-dimensional (eqs 3.1-3.4):
+     * V/Ve, q c/2Ve, p b/2Ve, r b/2Ve; 1 for angles and other states */
+    double xscale[LHQ_MAX_X];
+    int n_aircraft;                    /* leading states that are the aircraft's */
+} lhq_ss;
+
+#define LHQ_A(ss, i, j) ((ss)->A[(i) * (ss)->nx + (j)])
+#define LHQ_B(ss, i, j) ((ss)->B[(i) * (ss)->nu + (j)])
+
+/* Body-axis derivatives (program lines 330-470): the lateral set rotated from
+ * stability to body axes at the trim alpha, non-dimensional. */
+typedef struct {
+    double CY_beta, CY_dr, CY_da, CY_p, CY_r;
+    double Cl_beta, Cl_p, Cl_r, Cl_dr, Cl_da;
+    double Cn_beta, Cn_p, Cn_r, Cn_dr, Cn_da;
+} lhq_body_lateral;
+
+void lhq_lateral_to_body(const lhq_coeffs *c, double alpha, lhq_body_lateral *out);
+
+/* Build A (8x8) and B (8x3) at a trim.  compat riemer1984 reproduces the
+ * program's B(7,3) (line 4150); rounding is applied by lhq_ss_round(). */
+lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *trim,
+                         lhq_compat compat, lhq_ss *out, lhq_error *err);
+
+/* Round every element of A and B half up to `decimals` places. */
+void lhq_ss_round(lhq_ss *ss, int decimals);
+
+#endif

@@ -1,0 +1,17 @@
+/* loadhq — umbrella header for libloadhq. */
+#ifndef LOADHQ_H
+#define LOADHQ_H
+
+#include "loadhq/error.h"
+#include "loadhq/units.h"
+#include "loadhq/table.h"
+#include "loadhq/compat.h"
+#include "loadhq/aircraft.h"
+#include "loadhq/trim.h"
+#include "loadhq/linmodel.h"
+#include "loadhq/modes.h"
+#include "loadhq/pipeline.h"
+
+#define LOADHQ_VERSION "0.1.0"
+
+#endif

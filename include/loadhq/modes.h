@@ -1,0 +1,61 @@
+/* loadhq — modal analysis.
+ *
+ * Eigenvalues and right/left eigenvectors with LAPACK dgeev, and naming of
+ * the five aircraft modes from participation factors (|v_k w_k|, invariant
+ * under the non-dimensional scaling of eqs 3.1-3.4), not from root order:
+ * in loaded flight the short period and dutch roll can share a frequency.
+ */
+#ifndef LOADHQ_MODES_H
+#define LOADHQ_MODES_H
+
+#include "loadhq/linmodel.h"
+
+typedef enum {
+    LHQ_MODE_OTHER = 0,
+    LHQ_MODE_PHUGOID,
+    LHQ_MODE_SHORT_PERIOD,
+    LHQ_MODE_DUTCH_ROLL,
+    LHQ_MODE_SPIRAL,
+    LHQ_MODE_ROLL,
+    LHQ_MODE_KIND_COUNT
+} lhq_mode_kind;
+
+/* "phugoid", "short_period", "dutch_roll", "spiral", "roll", "other". */
+const char *lhq_mode_name(lhq_mode_kind k);
+
+typedef struct {
+    lhq_mode_kind kind;
+    int index;               /* eigenvalue index (upper member of a pair) */
+    double re, im;           /* eigenvalue, im >= 0 */
+    int oscillatory;
+    double omega_n;          /* rad/s */
+    double zeta;
+    double period;           /* 2 pi / omega_d, s; NaN for real roots */
+    double time_constant;    /* -1/lambda, s; NaN for complex roots */
+    double t_half;           /* ln 2 / -re when stable, else NaN */
+    double t_double;         /* ln 2 / re when unstable, else NaN */
+    double participation[LHQ_MAX_X]; /* normalized to sum 1 over all states */
+    double aircraft_participation;    /* share of the aircraft states */
+} lhq_mode;
+
+typedef struct {
+    int n;
+    double wr[LHQ_MAX_X], wi[LHQ_MAX_X];
+    double vr[LHQ_MAX_X * LHQ_MAX_X];  /* right eigenvectors, column j, LAPACK packing */
+    double vl[LHQ_MAX_X * LHQ_MAX_X];
+    int nmodes;
+    lhq_mode modes[LHQ_MAX_X];
+    /* workspace for dgeev, owned here so that analysis never allocates */
+    double a_work[LHQ_MAX_X * LHQ_MAX_X];
+    double work[64 * LHQ_MAX_X];
+} lhq_modal;
+
+/* Analyse ss.  Modes are ordered: the named aircraft modes in the order
+ * phugoid, short period, dutch roll, spiral, roll, then the others by
+ * increasing |lambda|. */
+lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *out, lhq_error *err);
+
+/* Mode of a given kind, or NULL. */
+const lhq_mode *lhq_modes_find(const lhq_modal *m, lhq_mode_kind k);
+
+#endif

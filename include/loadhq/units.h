@@ -1,0 +1,46 @@
+/* loadhq — units and angle helpers.
+ *
+ * Internally loadhq works in the seed's engineering English units
+ * (ft, slug, lb, s, rad).  Data files may be written in SI; these factors
+ * convert SI to English on load.
+ */
+#ifndef LOADHQ_UNITS_H
+#define LOADHQ_UNITS_H
+
+#define LHQ_PI 3.14159265358979323846
+#define LHQ_DEG (LHQ_PI / 180.0) /* rad per degree */
+
+/* Exact by definition (international foot and pound). */
+#define LHQ_FT_PER_M        (1.0 / 0.3048)
+#define LHQ_LB_PER_N        (1.0 / 4.4482216152605)
+#define LHQ_SLUG_PER_KG     (1.0 / 14.593902937206364)
+#define LHQ_SLUGFT2_PER_KGM2 (LHQ_SLUG_PER_KG * LHQ_FT_PER_M * LHQ_FT_PER_M)
+#define LHQ_SLUGFT3_PER_KGM3 (LHQ_SLUG_PER_KG / (LHQ_FT_PER_M * LHQ_FT_PER_M * LHQ_FT_PER_M))
+#define LHQ_PSF_PER_PA      (LHQ_LB_PER_N / (LHQ_FT_PER_M * LHQ_FT_PER_M))
+
+typedef enum { LHQ_UNITS_ENGLISH = 0, LHQ_UNITS_SI = 1 } lhq_units;
+
+/* Kinds of quantity a data-file field can carry. */
+typedef enum {
+    LHQ_Q_NONE = 0,   /* dimensionless */
+    LHQ_Q_LENGTH,     /* ft | m */
+    LHQ_Q_AREA,       /* ft^2 | m^2 */
+    LHQ_Q_SPEED,      /* ft/s | m/s */
+    LHQ_Q_ACCEL,      /* ft/s^2 | m/s^2 */
+    LHQ_Q_DENSITY,    /* slug/ft^3 | kg/m^3 */
+    LHQ_Q_PRESSURE,   /* lb/ft^2 | Pa */
+    LHQ_Q_MASS,       /* slug | kg */
+    LHQ_Q_FORCE,      /* lb | N */
+    LHQ_Q_INERTIA     /* slug ft^2 | kg m^2 */
+} lhq_quantity;
+
+/* Factor that turns a value in `units` into loadhq's English unit. */
+double lhq_unit_factor(lhq_units units, lhq_quantity q);
+
+/* English unit label of a quantity ("ft", "slug*ft^2", ...). */
+const char *lhq_unit_label(lhq_quantity q);
+
+/* Round half up to `decimals` places, as Applesoft's INT(X*10^d+.5)/10^d. */
+double lhq_round_half_up(double x, int decimals);
+
+#endif

@@ -1,0 +1,719 @@
+/* loadhq — aircraft data package reader (see include/loadhq/aircraft.h and
+ * docs/data-format.md).  Every refusal is one line: file: field: problem. */
+#include "loadhq/aircraft.h"
+
+#include <libfyaml.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const struct {
+    const char *key;
+    int required;
+} deriv_info[LHQ_DERIV_COUNT] = {
+    [LHQ_CL_V] = {"CL_V", 0},           [LHQ_CL_ALPHA] = {"CL_alpha", 1},
+    [LHQ_CL_ALPHADOT] = {"CL_alphadot", 0}, [LHQ_CL_Q] = {"CL_q", 1},
+    [LHQ_CL_DE] = {"CL_de", 1},         [LHQ_CD] = {"CD", 1},
+    [LHQ_CD_V] = {"CD_V", 0},           [LHQ_CD_ALPHA] = {"CD_alpha", 1},
+    [LHQ_CD_DE] = {"CD_de", 0},         [LHQ_CM_V] = {"Cm_V", 0},
+    [LHQ_CM_ALPHA] = {"Cm_alpha", 1},   [LHQ_CM_ALPHADOT] = {"Cm_alphadot", 0},
+    [LHQ_CM_Q] = {"Cm_q", 1},           [LHQ_CM_DE] = {"Cm_de", 1},
+    [LHQ_CY_BETA] = {"CY_beta", 1},     [LHQ_CY_P] = {"CY_p", 0},
+    [LHQ_CY_R] = {"CY_r", 0},           [LHQ_CY_DR] = {"CY_dr", 1},
+    [LHQ_CY_DA] = {"CY_da", 0},         [LHQ_CLL_BETA] = {"Cl_beta", 1},
+    [LHQ_CLL_P] = {"Cl_p", 1},          [LHQ_CLL_R] = {"Cl_r", 1},
+    [LHQ_CLL_DR] = {"Cl_dr", 1},        [LHQ_CLL_DA] = {"Cl_da", 1},
+    [LHQ_CN_BETA] = {"Cn_beta", 1},     [LHQ_CN_P] = {"Cn_p", 1},
+    [LHQ_CN_R] = {"Cn_r", 1},           [LHQ_CN_DR] = {"Cn_dr", 1},
+    [LHQ_CN_DA] = {"Cn_da", 1},
+};
+
+const char *lhq_deriv_key(lhq_deriv_id id)
+{
+    return (id >= 0 && id < LHQ_DERIV_COUNT) ? deriv_info[id].key : "?";
+}
+
+int lhq_deriv_required(lhq_deriv_id id)
+{
+    return (id >= 0 && id < LHQ_DERIV_COUNT) ? deriv_info[id].required : 0;
+}
+
+void lhq_inertia_stability_to_body(const double in[4], double alpha, double out[4])
+{
+    /* Exact rotation by alpha about y.  The seed's lines 1060-1080 overwrite
+     * Ix before the Iz and Ixz lines use it; here every line reads the
+     * stability-axis originals. */
+    double ca = cos(alpha), sa = sin(alpha);
+    double cs = ca * ca, ss = sa * sa, sc = sa * ca;
+    double ix = in[0], iy = in[1], iz = in[2], ixz = in[3];
+    out[0] = ix * cs + 2.0 * ixz * sc + iz * ss;
+    out[1] = iy;
+    out[2] = iz * cs - 2.0 * ixz * sc + ix * ss;
+    out[3] = (iz - ix) * sc + ixz * (cs - ss);
+}
+
+/* ---- reading helpers ------------------------------------------------- */
+
+typedef struct {
+    const char *file;
+    lhq_error *err;
+    lhq_units units;
+} rd;
+
+static struct fy_node *lookup(struct fy_node *map, const char *key)
+{
+    if (!map || !fy_node_is_mapping(map))
+        return NULL;
+    return fy_node_mapping_lookup_by_string(map, key, FY_NT);
+}
+
+/* Printable copy of a node's text for messages (scalars only). */
+static void node_text(struct fy_node *n, char *buf, size_t len)
+{
+    if (!n) {
+        snprintf(buf, len, "(nothing)");
+        return;
+    }
+    if (fy_node_is_mapping(n)) {
+        snprintf(buf, len, "a mapping");
+        return;
+    }
+    if (fy_node_is_sequence(n)) {
+        snprintf(buf, len, "a sequence");
+        return;
+    }
+    size_t sl = 0;
+    const char *s = fy_node_get_scalar(n, &sl);
+    if (!s)
+        s = "";
+    if (sl > 40)
+        sl = 40;
+    snprintf(buf, len, "'%.*s'", (int)sl, s);
+    for (char *c = buf; *c; c++)
+        if (*c == '\n' || *c == '\r' || *c == '\t')
+            *c = ' ';
+}
+
+static lhq_status fail(rd *r, lhq_status code, const char *field, const char *what,
+                       struct fy_node *n)
+{
+    char v[64];
+    node_text(n, v, sizeof v);
+    return lhq_error_set(r->err, code, "%s: %s: %s (got %s)", r->file, field, what, v);
+}
+
+/* Parse a plain scalar as a finite number. */
+static lhq_status scalar_number(rd *r, struct fy_node *n, const char *field, double *out)
+{
+    if (!n || !fy_node_is_scalar(n) || fy_node_is_alias(n))
+        return fail(r, LHQ_ETYPE, field, "expected a number", n);
+    enum fy_node_style st = fy_node_get_style(n);
+    if (st != FYNS_PLAIN)
+        return fail(r, LHQ_ETYPE, field, "expected a number, not a quoted string", n);
+    size_t len = 0;
+    const char *s = fy_node_get_scalar(n, &len);
+    char buf[64];
+    if (!s || len == 0 || len >= sizeof buf)
+        return fail(r, LHQ_ETYPE, field, "expected a number", n);
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    char *end = NULL;
+    double v = strtod(buf, &end);
+    if (end == buf || *end != '\0') {
+        if (strcmp(buf, ".nan") == 0 || strcmp(buf, ".NaN") == 0 || strcmp(buf, ".inf") == 0 ||
+            strcmp(buf, "-.inf") == 0 || strcmp(buf, ".Inf") == 0)
+            return fail(r, LHQ_EVALUE, field, "must be finite", n);
+        return fail(r, LHQ_ETYPE, field, "expected a number", n);
+    }
+    if (!isfinite(v))
+        return fail(r, LHQ_EVALUE, field, "must be finite", n);
+    *out = v;
+    return LHQ_OK;
+}
+
+enum { OPTIONAL = 0, REQUIRED = 1 };
+
+/* Read section.key as a number in the file's units, converted to English.
+ * Absent optional fields leave *out untouched and return LHQ_OK with
+ * *present = 0. */
+static lhq_status get_number(rd *r, struct fy_node *map, const char *section, const char *key,
+                             int required, lhq_quantity q, double *out, int *present)
+{
+    char field[128];
+    snprintf(field, sizeof field, "%s.%s", section, key);
+    struct fy_node *n = lookup(map, key);
+    if (present)
+        *present = n != NULL;
+    if (!n) {
+        if (required)
+            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing",
+                                 r->file, field);
+        return LHQ_OK;
+    }
+    double v;
+    lhq_status st = scalar_number(r, n, field, &v);
+    if (st)
+        return st;
+    *out = v * lhq_unit_factor(r->units, q);
+    return LHQ_OK;
+}
+
+static lhq_status get_positive(rd *r, struct fy_node *map, const char *section, const char *key,
+                               lhq_quantity q, double *out)
+{
+    lhq_status st = get_number(r, map, section, key, REQUIRED, q, out, NULL);
+    if (st)
+        return st;
+    if (!(*out > 0.0))
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.%s: must be positive (got %g)", r->file,
+                             section, key, *out / lhq_unit_factor(r->units, q));
+    return LHQ_OK;
+}
+
+static lhq_status get_section(rd *r, struct fy_node *root, const char *key, int required,
+                              struct fy_node **out)
+{
+    struct fy_node *n = lookup(root, key);
+    *out = n;
+    if (!n) {
+        if (required)
+            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required section is missing",
+                                 r->file, key);
+        return LHQ_OK;
+    }
+    if (!fy_node_is_mapping(n))
+        return fail(r, LHQ_ETYPE, key, "expected a mapping", n);
+    return LHQ_OK;
+}
+
+/* Refuse keys a section does not know: a typo must not pass silently. */
+static lhq_status check_keys(rd *r, struct fy_node *map, const char *section,
+                             const char *const *allowed)
+{
+    void *it = NULL;
+    struct fy_node_pair *p;
+    while ((p = fy_node_mapping_iterate(map, &it)) != NULL) {
+        struct fy_node *k = fy_node_pair_key(p);
+        size_t len = 0;
+        const char *s = k && fy_node_is_scalar(k) ? fy_node_get_scalar(k, &len) : NULL;
+        if (!s)
+            return lhq_error_set(r->err, LHQ_ETYPE, "%s: %s: keys must be plain strings",
+                                 r->file, section);
+        int ok = 0;
+        for (const char *const *a = allowed; *a; a++)
+            if (strlen(*a) == len && memcmp(*a, s, len) == 0)
+                ok = 1;
+        if (!ok) {
+            if (len == 2 && memcmp(s, "CL", 2) == 0)
+                return lhq_error_set(r->err, LHQ_EVALUE,
+                                     "%s: %s.CL: not a data field: the trim lift coefficient "
+                                     "is computed as n W / (qbar S) (eq D19); remove it",
+                                     r->file, section);
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s%s%.*s: unknown field", r->file,
+                                 section, *section ? "." : "", (int)(len > 60 ? 60 : len), s);
+        }
+    }
+    return LHQ_OK;
+}
+
+static lhq_status get_string(rd *r, struct fy_node *map, const char *section, const char *key,
+                             int required, char *buf, size_t buflen)
+{
+    char field[128];
+    snprintf(field, sizeof field, "%s%s%s", section, *section ? "." : "", key);
+    struct fy_node *n = lookup(map, key);
+    if (!n) {
+        if (required)
+            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing",
+                                 r->file, field);
+        buf[0] = '\0';
+        return LHQ_OK;
+    }
+    if (!fy_node_is_scalar(n))
+        return fail(r, LHQ_ETYPE, field, "expected a string", n);
+    size_t len = 0;
+    const char *s = fy_node_get_scalar(n, &len);
+    if (!s || len == 0)
+        return fail(r, LHQ_EVALUE, field, "must not be empty", n);
+    if (len >= buflen)
+        len = buflen - 1;
+    memcpy(buf, s, len);
+    buf[len] = '\0';
+    return LHQ_OK;
+}
+
+/* A sequence of finite numbers (breakpoints or values). */
+static lhq_status get_vector(rd *r, struct fy_node *n, const char *field, double scale,
+                             double *out, int *count)
+{
+    if (!fy_node_is_sequence(n))
+        return fail(r, LHQ_ETYPE, field, "expected a sequence of numbers", n);
+    int cnt = fy_node_sequence_item_count(n);
+    if (cnt < 2)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a table needs at least 2 points (got %d)",
+                             r->file, field, cnt);
+    if (cnt > LHQ_TABLE_MAX)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: at most %d points (got %d)", r->file,
+                             field, LHQ_TABLE_MAX, cnt);
+    for (int i = 0; i < cnt; i++) {
+        char f[160];
+        snprintf(f, sizeof f, "%s[%d]", field, i);
+        double v;
+        lhq_status st = scalar_number(r, fy_node_sequence_get_by_index(n, i), f, &v);
+        if (st)
+            return st;
+        out[i] = v * scale;
+    }
+    *count = cnt;
+    return LHQ_OK;
+}
+
+static lhq_status check_breakpoints(rd *r, const char *field, const double *x, int n)
+{
+    for (int i = 0; i < n; i++) {
+        if (fabs(x[i]) >= 90.0 * LHQ_DEG)
+            return lhq_error_set(r->err, LHQ_EVALUE,
+                                 "%s: %s[%d]: angle of attack must lie within +-90 deg (got %g)",
+                                 r->file, field, i, x[i] / LHQ_DEG);
+        if (i > 0 && !(x[i] > x[i - 1]))
+            return lhq_error_set(r->err, LHQ_EVALUE,
+                                 "%s: %s[%d]: breakpoints must increase strictly (got %g after %g)",
+                                 r->file, field, i, x[i] / LHQ_DEG, x[i - 1] / LHQ_DEG);
+    }
+    return LHQ_OK;
+}
+
+static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
+{
+    /* allowed keys: the derivative names plus the two settings */
+    const char *allowed[LHQ_DERIV_COUNT + 3];
+    for (int i = 0; i < LHQ_DERIV_COUNT; i++)
+        allowed[i] = deriv_info[i].key;
+    allowed[LHQ_DERIV_COUNT] = "extrapolate";
+    allowed[LHQ_DERIV_COUNT + 1] = "alpha_deg";
+    allowed[LHQ_DERIV_COUNT + 2] = NULL;
+    lhq_status st = check_keys(r, sec, "derivatives", allowed);
+    if (st)
+        return st;
+
+    ac->extrapolate = 0;
+    struct fy_node *ex = lookup(sec, "extrapolate");
+    if (ex) {
+        size_t len = 0;
+        const char *s = fy_node_is_scalar(ex) ? fy_node_get_scalar(ex, &len) : NULL;
+        if (s && len == 4 && memcmp(s, "true", 4) == 0)
+            ac->extrapolate = 1;
+        else if (s && len == 5 && memcmp(s, "false", 5) == 0)
+            ac->extrapolate = 0;
+        else
+            return fail(r, LHQ_ETYPE, "derivatives.extrapolate", "expected true or false", ex);
+    }
+
+    double shared_x[LHQ_TABLE_MAX];
+    int shared_n = 0;
+    struct fy_node *sx = lookup(sec, "alpha_deg");
+    if (sx) {
+        st = get_vector(r, sx, "derivatives.alpha_deg", LHQ_DEG, shared_x, &shared_n);
+        if (st)
+            return st;
+        st = check_breakpoints(r, "derivatives.alpha_deg", shared_x, shared_n);
+        if (st)
+            return st;
+    }
+
+    for (int i = 0; i < LHQ_DERIV_COUNT; i++) {
+        char field[96];
+        snprintf(field, sizeof field, "derivatives.%s", deriv_info[i].key);
+        struct fy_node *n = lookup(sec, deriv_info[i].key);
+        lhq_table *t = &ac->deriv[i];
+        if (!n) {
+            if (deriv_info[i].required)
+                return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required derivative is missing",
+                                     r->file, field);
+            lhq_table_const(t, 0.0);
+            continue;
+        }
+        if (fy_node_is_scalar(n)) {
+            double v;
+            st = scalar_number(r, n, field, &v);
+            if (st)
+                return st;
+            lhq_table_const(t, v);
+        } else if (fy_node_is_sequence(n)) {
+            if (!shared_n)
+                return lhq_error_set(r->err, LHQ_EMISSING,
+                                     "%s: %s: a list of values needs derivatives.alpha_deg "
+                                     "breakpoints", r->file, field);
+            int cnt = 0;
+            st = get_vector(r, n, field, 1.0, t->y, &cnt);
+            if (st)
+                return st;
+            if (cnt != shared_n)
+                return lhq_error_set(r->err, LHQ_EVALUE,
+                                     "%s: %s: %d values for %d breakpoints in derivatives.alpha_deg",
+                                     r->file, field, cnt, shared_n);
+            memcpy(t->x, shared_x, sizeof(double) * (size_t)cnt);
+            t->n = cnt;
+        } else {
+            static const char *const tkeys[] = {"alpha_deg", "values", NULL};
+            st = check_keys(r, n, field, tkeys);
+            if (st)
+                return st;
+            struct fy_node *xs = lookup(n, "alpha_deg"), *ys = lookup(n, "values");
+            if (!xs || !ys)
+                return lhq_error_set(r->err, LHQ_EMISSING,
+                                     "%s: %s: a table needs both alpha_deg and values", r->file,
+                                     field);
+            char f2[128];
+            int nx = 0, ny = 0;
+            snprintf(f2, sizeof f2, "%s.alpha_deg", field);
+            st = get_vector(r, xs, f2, LHQ_DEG, t->x, &nx);
+            if (st)
+                return st;
+            st = check_breakpoints(r, f2, t->x, nx);
+            if (st)
+                return st;
+            snprintf(f2, sizeof f2, "%s.values", field);
+            st = get_vector(r, ys, f2, 1.0, t->y, &ny);
+            if (st)
+                return st;
+            if (nx != ny)
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: %d values for %d breakpoints",
+                                     r->file, field, ny, nx);
+            t->n = nx;
+        }
+    }
+    return LHQ_OK;
+}
+
+static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
+    if (!root)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: the document is empty", r->file);
+    if (!fy_node_is_mapping(root))
+        return fail(r, LHQ_ETYPE, "(top level)", "expected a mapping of sections", root);
+
+    static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
+                                      "mass", "geometry", "inertia", "reference_trim",
+                                      "derivatives", NULL};
+    st = check_keys(r, root, "", top);
+    if (st)
+        return st;
+
+    if ((st = get_string(r, root, "", "name", REQUIRED, ac->name, sizeof ac->name)))
+        return st;
+    char buf[64];
+    if ((st = get_string(r, root, "", "units", REQUIRED, buf, sizeof buf)))
+        return st;
+    if (strcmp(buf, "english") == 0)
+        r->units = LHQ_UNITS_ENGLISH;
+    else if (strcmp(buf, "si") == 0)
+        r->units = LHQ_UNITS_SI;
+    else
+        return fail(r, LHQ_EVALUE, "units", "must be english (ft, slug, lb, s) or si (m, kg, N, s)",
+                    lookup(root, "units"));
+    ac->units_given = r->units;
+    if ((st = get_string(r, root, "", "compat", OPTIONAL, buf, sizeof buf)))
+        return st;
+    ac->compat = LHQ_COMPAT_NONE;
+    if (buf[0] && lhq_compat_parse(buf, &ac->compat, NULL) != LHQ_OK)
+        return fail(r, LHQ_EVALUE, "compat", "unknown profile (known: none, riemer1984)",
+                    lookup(root, "compat"));
+    struct fy_node *notes = lookup(root, "notes");
+    if (notes && !fy_node_is_scalar(notes))
+        return fail(r, LHQ_ETYPE, "notes", "expected a string", notes);
+
+    /* flight condition (Table 2-1) */
+    struct fy_node *fc;
+    if ((st = get_section(r, root, "flight_condition", REQUIRED, &fc)))
+        return st;
+    static const char *const fck[] = {"altitude", "mach", "density", "true_airspeed",
+                                      "dynamic_pressure", "gravity", NULL};
+    if ((st = check_keys(r, fc, "flight_condition", fck)))
+        return st;
+    if ((st = get_number(r, fc, "flight_condition", "altitude", REQUIRED, LHQ_Q_LENGTH,
+                         &ac->altitude, NULL)))
+        return st;
+    if ((st = get_number(r, fc, "flight_condition", "mach", REQUIRED, LHQ_Q_NONE, &ac->mach, NULL)))
+        return st;
+    if (!(ac->mach > 0.0) || ac->mach > 10.0)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: flight_condition.mach: must be in (0, 10] (got %g)", r->file,
+                             ac->mach);
+    if ((st = get_positive(r, fc, "flight_condition", "density", LHQ_Q_DENSITY, &ac->rho)))
+        return st;
+    if ((st = get_positive(r, fc, "flight_condition", "true_airspeed", LHQ_Q_SPEED, &ac->V)))
+        return st;
+    if ((st = get_positive(r, fc, "flight_condition", "gravity", LHQ_Q_ACCEL, &ac->g)))
+        return st;
+    /* the programs use 0.5 rho V^2 (301.327), not the rounded 301.3 of Table 2-1 */
+    ac->qbar = 0.5 * ac->rho * ac->V * ac->V;
+    double qgiven = 0.0;
+    int have_q = 0;
+    if ((st = get_number(r, fc, "flight_condition", "dynamic_pressure", OPTIONAL,
+                         LHQ_Q_PRESSURE, &qgiven, &have_q)))
+        return st;
+    if (have_q && fabs(qgiven - ac->qbar) > 0.01 * ac->qbar)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: flight_condition.dynamic_pressure: %g disagrees with "
+                             "0.5*density*true_airspeed^2 = %g by more than 1%%",
+                             r->file, qgiven / lhq_unit_factor(r->units, LHQ_Q_PRESSURE),
+                             ac->qbar / lhq_unit_factor(r->units, LHQ_Q_PRESSURE));
+
+    /* mass */
+    struct fy_node *ms;
+    if ((st = get_section(r, root, "mass", REQUIRED, &ms)))
+        return st;
+    static const char *const mk[] = {"weight", "mass", "cg_pct_mac", NULL};
+    if ((st = check_keys(r, ms, "mass", mk)))
+        return st;
+    int have_w = 0, have_m = 0;
+    double w = 0, m = 0;
+    if ((st = get_number(r, ms, "mass", "weight", OPTIONAL, LHQ_Q_FORCE, &w, &have_w)))
+        return st;
+    if ((st = get_number(r, ms, "mass", "mass", OPTIONAL, LHQ_Q_MASS, &m, &have_m)))
+        return st;
+    if (!have_w && !have_m)
+        return lhq_error_set(r->err, LHQ_EMISSING,
+                             "%s: mass.weight: required field is missing (give weight or mass)",
+                             r->file);
+    if (have_w && !(w > 0))
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: mass.weight: must be positive (got %g)",
+                             r->file, w / lhq_unit_factor(r->units, LHQ_Q_FORCE));
+    if (have_m && !(m > 0))
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: mass.mass: must be positive (got %g)",
+                             r->file, m / lhq_unit_factor(r->units, LHQ_Q_MASS));
+    if (have_w && have_m && fabs(w - m * ac->g) > 0.001 * w)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: mass: weight and mass disagree with gravity by more than 0.1%%",
+                             r->file);
+    ac->weight = have_w ? w : m * ac->g;
+    ac->mass = have_w ? w / ac->g : m; /* m = W/g, as the program (line 2630) */
+    ac->cg_pct_mac = NAN;
+    if ((st = get_number(r, ms, "mass", "cg_pct_mac", OPTIONAL, LHQ_Q_NONE, &ac->cg_pct_mac, NULL)))
+        return st;
+
+    /* geometry */
+    struct fy_node *ge;
+    if ((st = get_section(r, root, "geometry", REQUIRED, &ge)))
+        return st;
+    static const char *const gk[] = {"wing_area", "span", "mac", NULL};
+    if ((st = check_keys(r, ge, "geometry", gk)))
+        return st;
+    if ((st = get_positive(r, ge, "geometry", "wing_area", LHQ_Q_AREA, &ac->S)))
+        return st;
+    if ((st = get_positive(r, ge, "geometry", "span", LHQ_Q_LENGTH, &ac->b)))
+        return st;
+    if ((st = get_positive(r, ge, "geometry", "mac", LHQ_Q_LENGTH, &ac->cbar)))
+        return st;
+
+    /* inertia */
+    struct fy_node *in;
+    if ((st = get_section(r, root, "inertia", REQUIRED, &in)))
+        return st;
+    static const char *const ik[] = {"axes", "reference_alpha_deg", "ixx", "iyy", "izz", "ixz",
+                                     NULL};
+    if ((st = check_keys(r, in, "inertia", ik)))
+        return st;
+    if ((st = get_string(r, in, "inertia", "axes", REQUIRED, buf, sizeof buf)))
+        return st;
+    if (strcmp(buf, "body") == 0)
+        ac->inertia_axes = LHQ_AXES_BODY;
+    else if (strcmp(buf, "stability") == 0)
+        ac->inertia_axes = LHQ_AXES_STABILITY;
+    else
+        return fail(r, LHQ_EVALUE, "inertia.axes", "must be body or stability", lookup(in, "axes"));
+    if ((st = get_positive(r, in, "inertia", "ixx", LHQ_Q_INERTIA, &ac->inertia_given[0])))
+        return st;
+    if ((st = get_positive(r, in, "inertia", "iyy", LHQ_Q_INERTIA, &ac->inertia_given[1])))
+        return st;
+    if ((st = get_positive(r, in, "inertia", "izz", LHQ_Q_INERTIA, &ac->inertia_given[2])))
+        return st;
+    if ((st = get_number(r, in, "inertia", "ixz", REQUIRED, LHQ_Q_INERTIA, &ac->inertia_given[3],
+                         NULL)))
+        return st;
+    ac->inertia_ref_alpha = 0.0;
+    int have_ra = 0;
+    if ((st = get_number(r, in, "inertia", "reference_alpha_deg", OPTIONAL, LHQ_Q_NONE,
+                         &ac->inertia_ref_alpha, &have_ra)))
+        return st;
+    if (ac->inertia_axes == LHQ_AXES_STABILITY && !have_ra)
+        return lhq_error_set(r->err, LHQ_EMISSING,
+                             "%s: inertia.reference_alpha_deg: required when axes is stability",
+                             r->file);
+    if (ac->inertia_axes == LHQ_AXES_BODY && have_ra)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: inertia.reference_alpha_deg: only meaningful when axes is "
+                             "stability", r->file);
+    if (fabs(ac->inertia_ref_alpha) >= 90.0)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: inertia.reference_alpha_deg: must lie within +-90 deg (got %g)",
+                             r->file, ac->inertia_ref_alpha);
+    ac->inertia_ref_alpha *= LHQ_DEG;
+    double I[4];
+    if (ac->inertia_axes == LHQ_AXES_STABILITY)
+        lhq_inertia_stability_to_body(ac->inertia_given, ac->inertia_ref_alpha, I);
+    else
+        memcpy(I, ac->inertia_given, sizeof I);
+    ac->Ix = I[0];
+    ac->Iy = I[1];
+    ac->Iz = I[2];
+    ac->Ixz = I[3];
+    /* a real mass distribution: the inertia tensor is positive definite and
+     * obeys the triangle inequalities */
+    const double *g4 = ac->inertia_given;
+    if (g4[0] + g4[1] < g4[2] || g4[1] + g4[2] < g4[0] || g4[0] + g4[2] < g4[1])
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: inertia: ixx=%g, iyy=%g, izz=%g violate the triangle "
+                             "inequality (each must not exceed the sum of the other two)",
+                             r->file, g4[0], g4[1], g4[2]);
+    if (!(g4[0] * g4[2] - g4[3] * g4[3] > 0.0))
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: inertia.ixz: |ixz| = %g must be below sqrt(ixx*izz) = %g",
+                             r->file, fabs(g4[3]), sqrt(g4[0] * g4[2]));
+
+    /* 1 g reference trim */
+    struct fy_node *rt;
+    if ((st = get_section(r, root, "reference_trim", REQUIRED, &rt)))
+        return st;
+    static const char *const rk[] = {"alpha_deg", "delta_e_deg", NULL};
+    if ((st = check_keys(r, rt, "reference_trim", rk)))
+        return st;
+    if ((st = get_number(r, rt, "reference_trim", "alpha_deg", REQUIRED, LHQ_Q_NONE, &ac->alpha0,
+                         NULL)))
+        return st;
+    if ((st = get_number(r, rt, "reference_trim", "delta_e_deg", REQUIRED, LHQ_Q_NONE, &ac->de0,
+                         NULL)))
+        return st;
+    if (fabs(ac->alpha0) >= 90.0)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: reference_trim.alpha_deg: must lie within +-90 deg (got %g)",
+                             r->file, ac->alpha0);
+    if (fabs(ac->de0) >= 90.0)
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: reference_trim.delta_e_deg: must lie within +-90 deg (got %g)",
+                             r->file, ac->de0);
+    ac->alpha0 *= LHQ_DEG;
+    ac->de0 *= LHQ_DEG;
+
+    struct fy_node *dv;
+    if ((st = get_section(r, root, "derivatives", REQUIRED, &dv)))
+        return st;
+    if ((st = read_derivatives(r, dv, ac)))
+        return st;
+
+    /* the reference trim itself must be inside every table */
+    lhq_coeffs c0;
+    return lhq_aircraft_coeffs(ac, ac->alpha0, &c0, r->err);
+}
+
+static lhq_status load_common(const char *name, struct fy_document *fyd, struct fy_diag *diag,
+                              lhq_aircraft *ac, lhq_error *err)
+{
+    rd r = {.file = name, .err = err, .units = LHQ_UNITS_ENGLISH};
+    if (!fyd || fy_document_resolve(fyd) != 0) {
+        /* first collected diagnostic: line, column, message */
+        void *it = NULL;
+        struct fy_diag_error *de = diag ? fy_diag_errors_iterate(diag, &it) : NULL;
+        if (de)
+            return lhq_error_set(err, LHQ_EPARSE, "%s:%d:%d: not valid YAML: %s", name,
+                                 de->line + 1, de->column + 1, de->msg ? de->msg : "?");
+        return lhq_error_set(err, LHQ_EPARSE, "%s: not valid YAML", name);
+    }
+    return read_document(&r, fy_document_root(fyd), ac);
+}
+
+static struct fy_diag *make_diag(void)
+{
+    struct fy_diag_cfg dc;
+    fy_diag_cfg_default(&dc);
+    dc.fp = NULL;
+    dc.output_fn = NULL;
+    dc.colorize = false;
+    struct fy_diag *d = fy_diag_create(&dc);
+    if (d)
+        fy_diag_set_collect_errors(d, true);
+    return d;
+}
+
+lhq_status lhq_aircraft_load_buffer(const char *yaml, size_t len, const char *name,
+                                    lhq_aircraft *ac, lhq_error *err)
+{
+    memset(ac, 0, sizeof *ac);
+    snprintf(ac->source, sizeof ac->source, "%s", name);
+    struct fy_diag *diag = make_diag();
+    struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET | FYPCF_DISABLE_RECYCLING, .diag = diag};
+    struct fy_document *fyd = fy_document_build_from_string(&cfg, yaml, len);
+    lhq_status st = load_common(name, fyd, diag, ac, err);
+    if (fyd)
+        fy_document_destroy(fyd);
+    if (diag)
+        fy_diag_destroy(diag);
+    return st;
+}
+
+lhq_status lhq_aircraft_load(const char *path, lhq_aircraft *ac, lhq_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return lhq_error_set(err, LHQ_EIO, "%s: cannot open the file", path);
+    /* read it whole; aircraft files are small */
+    size_t cap = 1 << 16, len = 0;
+    char *buf = malloc(cap);
+    if (!buf) {
+        fclose(f);
+        return lhq_error_set(err, LHQ_ENOMEM, "%s: out of memory", path);
+    }
+    for (;;) {
+        if (len == cap) {
+            if (cap > (64u << 20)) {
+                free(buf);
+                fclose(f);
+                return lhq_error_set(err, LHQ_EIO, "%s: file larger than 64 MiB", path);
+            }
+            char *nb = realloc(buf, cap * 2);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                return lhq_error_set(err, LHQ_ENOMEM, "%s: out of memory", path);
+            }
+            buf = nb;
+            cap *= 2;
+        }
+        size_t got = fread(buf + len, 1, cap - len, f);
+        len += got;
+        if (got == 0)
+            break;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad) {
+        free(buf);
+        return lhq_error_set(err, LHQ_EIO, "%s: read error", path);
+    }
+    if (memchr(buf, '\0', len)) {
+        free(buf);
+        return lhq_error_set(err, LHQ_EPARSE, "%s: not valid YAML: contains a NUL byte", path);
+    }
+    lhq_status st = lhq_aircraft_load_buffer(buf, len, path, ac, err);
+    free(buf);
+    return st;
+}
+
+lhq_status lhq_aircraft_coeffs(const lhq_aircraft *ac, double alpha, lhq_coeffs *out,
+                               lhq_error *err)
+{
+    out->alpha = alpha;
+    for (int i = 0; i < LHQ_DERIV_COUNT; i++) {
+        const lhq_table *t = &ac->deriv[i];
+        if (lhq_table_eval(t, alpha, ac->extrapolate, &out->c[i]) != LHQ_OK)
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: derivatives.%s: alpha %.4g deg is outside the table "
+                                 "(%.4g to %.4g deg) and the file does not allow extrapolation",
+                                 ac->source, deriv_info[i].key, alpha / LHQ_DEG, t->x[0] / LHQ_DEG,
+                                 t->x[t->n - 1] / LHQ_DEG);
+    }
+    return LHQ_OK;
+}

@@ -1,0 +1,249 @@
+/* loadhq — coupled body-axis linear model (see include/loadhq/linmodel.h).
+ *
+ * The linearized equations B78 and B82-B88 are written as
+ *     E xdot = F x + G u
+ * (E couples Vdot, alphadot, betadot in the force equations, alphadot into
+ * the pitching moment through M_alphadot, and pdot/rdot through Ixz) and
+ * solved for A = E^-1 F, B = E^-1 G with LAPACK.  This is algebraically the
+ * elimination of eqs B94-B117 that the program carries out by hand (lines
+ * 2700-4260), without its intermediate groupings.
+ */
+#include "loadhq/linmodel.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+void lhq_lateral_to_body(const lhq_coeffs *co, double alpha, lhq_body_lateral *o)
+{
+    /* program lines 330-470: rotation by alpha about y of forces, moments
+     * and rates (p_s = p cos a + r sin a, r_s = r cos a - p sin a) */
+    const double *c = co->c;
+    double ca = cos(alpha), sa = sin(alpha), cs = ca * ca, ss = sa * sa, sc = sa * ca;
+    o->CY_beta = c[LHQ_CY_BETA];
+    o->CY_dr = c[LHQ_CY_DR];
+    o->CY_da = c[LHQ_CY_DA];
+    o->CY_p = c[LHQ_CY_P] * ca - c[LHQ_CY_R] * sa;
+    o->CY_r = c[LHQ_CY_P] * sa + c[LHQ_CY_R] * ca;
+    o->Cl_beta = c[LHQ_CLL_BETA] * ca - c[LHQ_CN_BETA] * sa;
+    o->Cl_p = c[LHQ_CLL_P] * cs - (c[LHQ_CLL_R] + c[LHQ_CN_P]) * sc + c[LHQ_CN_R] * ss;
+    o->Cl_r = c[LHQ_CLL_R] * cs - (c[LHQ_CN_R] - c[LHQ_CLL_P]) * sc - c[LHQ_CN_P] * ss;
+    o->Cl_dr = c[LHQ_CLL_DR] * ca - c[LHQ_CN_DR] * sa;
+    o->Cl_da = c[LHQ_CLL_DA] * ca - c[LHQ_CN_DA] * sa;
+    o->Cn_beta = c[LHQ_CN_BETA] * ca + c[LHQ_CLL_BETA] * sa;
+    o->Cn_p = c[LHQ_CN_P] * cs - (c[LHQ_CN_R] - c[LHQ_CLL_P]) * sc - c[LHQ_CLL_R] * ss;
+    o->Cn_r = c[LHQ_CN_R] * cs + (c[LHQ_CLL_R] + c[LHQ_CN_P]) * sc + c[LHQ_CLL_P] * ss;
+    o->Cn_dr = c[LHQ_CN_DR] * ca + c[LHQ_CLL_DR] * sa;
+    o->Cn_da = c[LHQ_CN_DA] * ca + c[LHQ_CLL_DA] * sa;
+}
+
+static void set_signal(lhq_signal *s, const char *name, const char *unit)
+{
+    snprintf(s->name, sizeof s->name, "%s", name);
+    snprintf(s->unit, sizeof s->unit, "%s", unit);
+}
+
+enum { NX = LHQ_NX_AIRCRAFT, NU = LHQ_NU_AIRCRAFT };
+
+lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat compat,
+                         lhq_ss *out, lhq_error *err)
+{
+    const double *c = t->coeffs.c;
+    const double m = ac->mass, V = ac->V, W = ac->weight, qS = ac->qbar * ac->S;
+    const double cb = ac->cbar, b = ac->b;
+    const double al = t->alpha, ca = cos(al), sa = sin(al);
+    const double be = t->beta, cB = cos(be), sB = sin(be);
+    const double th = t->theta, cth = cos(th), sth = sin(th), tth = tan(th);
+    const double cf = cos(t->phi), sf = sin(t->phi);
+    const double pe = t->p, qe = t->q, re = t->r;
+    const double Ix = ac->Ix, Iy = ac->Iy, Iz = ac->Iz, Ixz = ac->Ixz;
+
+    /* dimensional longitudinal derivatives (lines 1440-1700) */
+    const double CL = t->n * W / qS; /* trim lift coefficient, L = n W (eq D19) */
+    const double Le = qS * CL, De = qS * c[LHQ_CD];
+    const double LV = qS / V * (2.0 * CL + c[LHQ_CL_V]);
+    const double DV = qS / V * (2.0 * c[LHQ_CD] + c[LHQ_CD_V]);
+    const double MV = qS * cb / V * c[LHQ_CM_V]; /* Cm_e = 0 at trim */
+    const double La = qS * c[LHQ_CL_ALPHA], Da = qS * c[LHQ_CD_ALPHA];
+    const double Ma = qS * cb * c[LHQ_CM_ALPHA];
+    const double Lad = qS * cb / (2.0 * V) * c[LHQ_CL_ALPHADOT];
+    const double Mad = qS * cb * cb / (2.0 * V) * c[LHQ_CM_ALPHADOT];
+    const double Lq = qS * cb / (2.0 * V) * c[LHQ_CL_Q];
+    const double Mq = qS * cb * cb / (2.0 * V) * c[LHQ_CM_Q];
+    const double Lde = qS * c[LHQ_CL_DE], Dde = qS * c[LHQ_CD_DE];
+    const double Mde = qS * cb * c[LHQ_CM_DE];
+
+    /* body-axis X and Z derivatives (lines 1770-1870; X_de per eq 2.13) */
+    const double XV = -DV * ca + LV * sa;
+    const double Xa = De * sa - Da * ca + Le * ca + La * sa;
+    const double Xde = Lde * sa - Dde * ca;
+    const double ZV = -DV * sa - LV * ca;
+    const double Za = -De * ca + Le * sa - La * ca - Da * sa;
+    const double Zde = -Lde * ca - Dde * sa;
+
+    /* dimensional body-axis lateral derivatives (lines 1150-1370) */
+    lhq_body_lateral bl;
+    lhq_lateral_to_body(&t->coeffs, al, &bl);
+    const double q1 = qS, q2 = qS * b, q3 = qS * b / (2.0 * V), q4 = q3 * b;
+    const double Yb = q1 * bl.CY_beta, Ydr = q1 * bl.CY_dr, Yda = q1 * bl.CY_da;
+    const double Yp = q3 * bl.CY_p, Yr = q3 * bl.CY_r;
+    const double Lb = q2 * bl.Cl_beta, Lp = q4 * bl.Cl_p, Lr = q4 * bl.Cl_r;
+    const double Ldr = q2 * bl.Cl_dr, Lda = q2 * bl.Cl_da;
+    const double Nb = q2 * bl.Cn_beta, Np = q4 * bl.Cn_p, Nr = q4 * bl.Cn_r;
+    const double Ndr = q2 * bl.Cn_dr, Nda = q2 * bl.Cn_da;
+
+    /* E xdot = F x + G u; equation rows in state order (V, alpha, q,
+     * theta, beta, p, r, phi).  Column-major for LAPACK. */
+    double E[NX * NX] = {0}, FG[NX * (NX + NU)] = {0};
+#define EE(i, j) E[(j) * NX + (i)]
+#define FF(i, j) FG[(j) * NX + (i)]
+#define GG(i, j) FG[(NX + (j)) * NX + (i)]
+    enum { V_ = LHQ_X_V, A_ = LHQ_X_ALPHA, Q_ = LHQ_X_Q, T_ = LHQ_X_THETA, B_ = LHQ_X_BETA,
+           P_ = LHQ_X_P, R_ = LHQ_X_R, F_ = LHQ_X_PHI };
+    const double mg = m * ac->g;
+
+    /* X force, eq 2.13 / B78 (lines 2700-2790) */
+    EE(V_, V_) = m * ca * cB;
+    EE(V_, A_) = -Lad * sa - m * V * sa * cB;
+    EE(V_, B_) = m * V * ca * sB;
+    FF(V_, V_) = XV - m * qe * sa * cB + m * re * sB;
+    FF(V_, A_) = Xa - m * qe * V * ca * cB;
+    FF(V_, Q_) = Lq * sa - m * V * sa * cB;
+    FF(V_, T_) = -mg * cth;
+    FF(V_, B_) = m * V * (qe * sa * sB + re * cB);
+    FF(V_, R_) = m * V * sB;
+    GG(V_, LHQ_U_DE) = Xde;
+
+    /* Z force, eq 2.15 / B83 (lines 2910-3010) */
+    EE(A_, V_) = m * sa * cB;
+    EE(A_, A_) = Lad * ca + m * V * ca * cB;
+    EE(A_, B_) = -m * V * sa * sB;
+    FF(A_, V_) = ZV - m * pe * sB + m * qe * ca * cB;
+    FF(A_, A_) = Za - m * qe * V * sa * cB;
+    FF(A_, Q_) = -Lq * ca + m * V * ca * cB;
+    FF(A_, T_) = -mg * cf * sth;
+    FF(A_, B_) = -m * V * (pe * cB + qe * ca * sB);
+    FF(A_, P_) = -m * V * sB;
+    FF(A_, F_) = -mg * sf * cth;
+    GG(A_, LHQ_U_DE) = Zde;
+
+    /* pitching moment, eq 2.17 / B85 */
+    EE(Q_, Q_) = Iy;
+    EE(Q_, A_) = -Mad;
+    FF(Q_, V_) = MV;
+    FF(Q_, A_) = Ma;
+    FF(Q_, Q_) = Mq;
+    FF(Q_, P_) = re * (Iz - Ix) - 2.0 * pe * Ixz;
+    FF(Q_, R_) = pe * (Iz - Ix) + 2.0 * re * Ixz;
+    GG(Q_, LHQ_U_DE) = Mde;
+
+    /* theta kinematics, eq 2.20 / B88 */
+    EE(T_, T_) = 1.0;
+    FF(T_, Q_) = cf;
+    FF(T_, R_) = -sf;
+    FF(T_, F_) = -(qe * sf + re * cf);
+
+    /* Y force, eq 2.14 / B82 (lines 2800-2900) */
+    EE(B_, V_) = m * sB;
+    EE(B_, B_) = m * V * cB;
+    FF(B_, V_) = m * cB * (pe * sa - re * ca);
+    FF(B_, A_) = m * V * cB * (re * sa + pe * ca);
+    FF(B_, T_) = -mg * sf * sth;
+    FF(B_, B_) = Yb + m * V * sB * (re * ca - pe * sa);
+    FF(B_, P_) = Yp + m * V * sa * cB;
+    FF(B_, R_) = Yr - m * V * ca * cB;
+    FF(B_, F_) = mg * cf * cth;
+    GG(B_, LHQ_U_DR) = Ydr;
+    GG(B_, LHQ_U_DA) = Yda;
+
+    /* rolling moment, eq 2.16 / B84 */
+    EE(P_, P_) = Ix;
+    EE(P_, R_) = -Ixz;
+    FF(P_, Q_) = re * (Iy - Iz) + pe * Ixz;
+    FF(P_, B_) = Lb;
+    FF(P_, P_) = Lp + qe * Ixz;
+    FF(P_, R_) = Lr + qe * (Iy - Iz);
+    GG(P_, LHQ_U_DR) = Ldr;
+    GG(P_, LHQ_U_DA) = Lda;
+
+    /* yawing moment, eq 2.18 / B86 */
+    EE(R_, R_) = Iz;
+    EE(R_, P_) = -Ixz;
+    FF(R_, Q_) = pe * (Ix - Iy) - re * Ixz;
+    FF(R_, B_) = Nb;
+    FF(R_, P_) = qe * (Ix - Iy) + Np;
+    FF(R_, R_) = -qe * Ixz + Nr;
+    GG(R_, LHQ_U_DR) = Ndr;
+    GG(R_, LHQ_U_DA) = Nda;
+
+    /* phi kinematics, eq 2.19 / B87 */
+    EE(F_, F_) = 1.0;
+    FF(F_, T_) = (re * cf + qe * sf) / (cth * cth);
+    FF(F_, Q_) = sf * tth;
+    FF(F_, P_) = 1.0;
+    FF(F_, R_) = cf * tth;
+    FF(F_, F_) = (qe * cf - re * sf) * tth;
+#undef EE
+#undef FF
+#undef GG
+
+    lapack_int ipiv[NX];
+    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, NX, NX + NU, E, NX, ipiv, FG, NX);
+    if (info != 0)
+        return lhq_error_set(err, LHQ_ESINGULAR,
+                             "%s: linearize: the mass matrix of eqs B78-B88 is singular "
+                             "(LAPACK dgesv info %d) at n = %g", ac->source, (int)info, t->n);
+
+    memset(out, 0, sizeof *out);
+    out->nx = NX;
+    out->nu = NU;
+    out->n_aircraft = NX;
+    for (int i = 0; i < NX; i++) {
+        for (int j = 0; j < NX; j++)
+            out->A[i * NX + j] = FG[j * NX + i];
+        for (int j = 0; j < NU; j++)
+            out->B[i * NU + j] = FG[(NX + j) * NX + i];
+    }
+    if (compat == LHQ_COMPAT_RIEMER1984) {
+        /* line 4150: B(7,3) = (N_da Ix + L_r Ixz)/I1, where eq B115 has L_da */
+        double I1 = Ix * Iz - Ixz * Ixz;
+        out->B[LHQ_X_R * NU + LHQ_U_DA] = (Nda * Ix + Lr * Ixz) / I1;
+    }
+
+    set_signal(&out->x[LHQ_X_V], "V", "ft/s");
+    set_signal(&out->x[LHQ_X_ALPHA], "alpha", "rad");
+    set_signal(&out->x[LHQ_X_Q], "q", "rad/s");
+    set_signal(&out->x[LHQ_X_THETA], "theta", "rad");
+    set_signal(&out->x[LHQ_X_BETA], "beta", "rad");
+    set_signal(&out->x[LHQ_X_P], "p", "rad/s");
+    set_signal(&out->x[LHQ_X_R], "r", "rad/s");
+    set_signal(&out->x[LHQ_X_PHI], "phi", "rad");
+    set_signal(&out->u[LHQ_U_DE], "delta_e", "rad");
+    set_signal(&out->u[LHQ_U_DR], "delta_r", "rad");
+    set_signal(&out->u[LHQ_U_DA], "delta_a", "rad");
+    for (int i = 0; i < NX; i++)
+        out->xscale[i] = 1.0;
+    out->xscale[LHQ_X_V] = 1.0 / V;            /* eq 3.1 */
+    out->xscale[LHQ_X_Q] = cb / (2.0 * V);     /* eq 3.2 */
+    out->xscale[LHQ_X_P] = b / (2.0 * V);      /* eq 3.3 */
+    out->xscale[LHQ_X_R] = b / (2.0 * V);      /* eq 3.4 */
+
+    for (int i = 0; i < NX * NX; i++)
+        if (!isfinite(out->A[i]))
+            return lhq_error_set(err, LHQ_EVALUE, "%s: linearize: A has a non-finite element at "
+                                 "n = %g", ac->source, t->n);
+    for (int i = 0; i < NX * NU; i++)
+        if (!isfinite(out->B[i]))
+            return lhq_error_set(err, LHQ_EVALUE, "%s: linearize: B has a non-finite element at "
+                                 "n = %g", ac->source, t->n);
+    return LHQ_OK;
+}
+
+void lhq_ss_round(lhq_ss *ss, int decimals)
+{
+    for (int i = 0; i < ss->nx * ss->nx; i++)
+        ss->A[i] = lhq_round_half_up(ss->A[i], decimals) + 0.0; /* +0.0: no -0 */
+    for (int i = 0; i < ss->nx * ss->nu; i++)
+        ss->B[i] = lhq_round_half_up(ss->B[i], decimals) + 0.0;
+}

@@ -1,0 +1,184 @@
+/* loadhq — modal analysis (see include/loadhq/modes.h). */
+#include "loadhq/modes.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <string.h>
+
+const char *lhq_mode_name(lhq_mode_kind k)
+{
+    switch (k) {
+    case LHQ_MODE_PHUGOID: return "phugoid";
+    case LHQ_MODE_SHORT_PERIOD: return "short_period";
+    case LHQ_MODE_DUTCH_ROLL: return "dutch_roll";
+    case LHQ_MODE_SPIRAL: return "spiral";
+    case LHQ_MODE_ROLL: return "roll";
+    default: return "other";
+    }
+}
+
+/* Minimum share of a mode's participation that its class states must hold
+ * for the name to be given (else the root stays "other"). */
+#define NAME_THRESHOLD 0.25
+/* The spiral of a loaded turn trades bank for speed: at 3 g the A-7D's
+ * spiral root is 80 % speed and only 16 % bank angle.  It is found as the
+ * real root, after the roll, with the largest lateral participation. */
+#define SPIRAL_THRESHOLD 0.05
+
+static void fill_mode(lhq_mode *md, double re, double im)
+{
+    md->re = re;
+    md->im = im;
+    md->oscillatory = im > 0.0;
+    md->omega_n = hypot(re, im);
+    md->zeta = md->omega_n > 0.0 ? -re / md->omega_n : NAN;
+    md->period = md->oscillatory ? 2.0 * LHQ_PI / im : NAN;
+    md->time_constant = (!md->oscillatory && re != 0.0) ? -1.0 / re : NAN;
+    md->t_half = re < 0.0 ? log(2.0) / -re : NAN;
+    md->t_double = re > 0.0 ? log(2.0) / re : NAN;
+}
+
+/* participation of mode j: |u_kj v_kj| normalized to sum 1 (left and right
+ * eigenvectors from dgeev, complex pairs stored as re/im columns) */
+static void participation(const lhq_modal *m, int j, int pair, double *pf)
+{
+    int n = m->n;
+    double sum = 0.0;
+    for (int k = 0; k < n; k++) {
+        double vr = m->vr[j * n + k], vi = pair ? m->vr[(j + 1) * n + k] : 0.0;
+        double ur = m->vl[j * n + k], ui = pair ? m->vl[(j + 1) * n + k] : 0.0;
+        pf[k] = hypot(vr, vi) * hypot(ur, ui);
+        sum += pf[k];
+    }
+    for (int k = 0; k < n; k++)
+        pf[k] = sum > 0.0 ? pf[k] / sum : 0.0;
+}
+
+static double class_score(lhq_mode_kind k, const lhq_mode *md)
+{
+    const double *p = md->participation;
+    switch (k) {
+    case LHQ_MODE_PHUGOID:
+        return md->oscillatory ? p[LHQ_X_V] + p[LHQ_X_THETA] : 0.0;
+    case LHQ_MODE_SHORT_PERIOD:
+        return md->oscillatory ? p[LHQ_X_ALPHA] + p[LHQ_X_Q] : 0.0;
+    case LHQ_MODE_DUTCH_ROLL:
+        return md->oscillatory ? p[LHQ_X_BETA] + p[LHQ_X_R] : 0.0;
+    case LHQ_MODE_ROLL:
+        return md->oscillatory ? 0.0 : p[LHQ_X_P];
+    case LHQ_MODE_SPIRAL:
+        return md->oscillatory ? 0.0
+                               : p[LHQ_X_BETA] + p[LHQ_X_P] + p[LHQ_X_R] + p[LHQ_X_PHI];
+    default:
+        return 0.0;
+    }
+}
+
+/* Give name k to the untaken candidate with the highest score above thr. */
+static int assign_best(lhq_mode *tmp, int cnt, int *taken, const lhq_mode_kind *kinds, int nk,
+                       int *named, double thr)
+{
+    double best = thr;
+    int bk = -1, bj = -1;
+    for (int i = 0; i < nk; i++) {
+        if (named[kinds[i]])
+            continue;
+        for (int j = 0; j < cnt; j++) {
+            if (taken[j])
+                continue;
+            double s = class_score(kinds[i], &tmp[j]);
+            if (s > best) {
+                best = s;
+                bk = kinds[i];
+                bj = j;
+            }
+        }
+    }
+    if (bk < 0)
+        return 0;
+    named[bk] = 1;
+    taken[bj] = 1;
+    tmp[bj].kind = (lhq_mode_kind)bk;
+    return 1;
+}
+
+lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
+{
+    int n = ss->nx;
+    if (n < 1 || n > LHQ_MAX_X)
+        return lhq_error_set(err, LHQ_EINVAL, "modes: model size %d outside 1..%d", n, LHQ_MAX_X);
+    m->n = n;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            double a = ss->A[i * n + j];
+            if (!isfinite(a))
+                return lhq_error_set(err, LHQ_EVALUE, "modes: A(%d,%d) is not finite", i + 1,
+                                     j + 1);
+            m->a_work[j * n + i] = a; /* column-major copy, dgeev overwrites it */
+        }
+    lapack_int lwork = (lapack_int)(sizeof m->work / sizeof m->work[0]);
+    lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'V', 'V', n, m->a_work, n, m->wr,
+                                         m->wi, m->vl, n, m->vr, n, m->work, lwork);
+    if (info != 0)
+        return lhq_error_set(err, LHQ_ELAPACK, "modes: LAPACK dgeev failed (info %d)", (int)info);
+
+    /* one entry per real root or per complex pair (upper member) */
+    lhq_mode tmp[LHQ_MAX_X];
+    int cnt = 0;
+    for (int j = 0; j < n; j++) {
+        int pair = m->wi[j] != 0.0;
+        lhq_mode *md = &tmp[cnt++];
+        memset(md, 0, sizeof *md);
+        md->kind = LHQ_MODE_OTHER;
+        md->index = j;
+        fill_mode(md, m->wr[j], fabs(m->wi[j]));
+        participation(m, j, pair, md->participation);
+        for (int k = 0; k < ss->n_aircraft && k < n; k++)
+            md->aircraft_participation += md->participation[k];
+        if (pair)
+            j++; /* skip the conjugate */
+    }
+
+    /* names: the oscillatory modes by the best score first (in loaded
+     * flight short period and dutch roll share a frequency, so root order
+     * says nothing), then the roll, then the spiral */
+    int taken[LHQ_MAX_X] = {0};
+    int named[LHQ_MODE_KIND_COUNT] = {0};
+    if (ss->n_aircraft >= LHQ_NX_AIRCRAFT) {
+        static const lhq_mode_kind osc[3] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
+                                             LHQ_MODE_DUTCH_ROLL};
+        static const lhq_mode_kind roll[1] = {LHQ_MODE_ROLL}, spiral[1] = {LHQ_MODE_SPIRAL};
+        while (assign_best(tmp, cnt, taken, osc, 3, named, NAME_THRESHOLD))
+            ;
+        assign_best(tmp, cnt, taken, roll, 1, named, NAME_THRESHOLD);
+        assign_best(tmp, cnt, taken, spiral, 1, named, SPIRAL_THRESHOLD);
+    }
+
+    /* order: named modes by kind, then the others by |lambda| */
+    m->nmodes = 0;
+    for (int k = LHQ_MODE_PHUGOID; k <= LHQ_MODE_ROLL; k++)
+        for (int j = 0; j < cnt; j++)
+            if (tmp[j].kind == (lhq_mode_kind)k)
+                m->modes[m->nmodes++] = tmp[j];
+    int used[LHQ_MAX_X] = {0};
+    for (;;) {
+        int bj = -1;
+        for (int j = 0; j < cnt; j++)
+            if (tmp[j].kind == LHQ_MODE_OTHER && !used[j] &&
+                (bj < 0 || tmp[j].omega_n < tmp[bj].omega_n))
+                bj = j;
+        if (bj < 0)
+            break;
+        used[bj] = 1;
+        m->modes[m->nmodes++] = tmp[bj];
+    }
+    return LHQ_OK;
+}
+
+const lhq_mode *lhq_modes_find(const lhq_modal *m, lhq_mode_kind k)
+{
+    for (int i = 0; i < m->nmodes; i++)
+        if (m->modes[i].kind == k)
+            return &m->modes[i];
+    return NULL;
+}

@@ -1,0 +1,225 @@
+/* loadhq — steady level turn trim (see include/loadhq/trim.h).
+ *
+ * Longitudinal: eqs D23-D33 (coefficient form, as the program's lines
+ * 2380-2390), solved as the 2x2 system D24 with LAPACK.  Kinematics: D16 for
+ * the turn rate; body-axis attitude and rates from the exact geometry of a
+ * level turn, or, under riemer1984, from D34-D53 with theta_e = alpha_e as
+ * the thesis did.  Lateral: D54/D55 with body-axis derivatives.
+ */
+#include "loadhq/trim.h"
+#include "loadhq/linmodel.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <string.h>
+
+#define TRIM_MAX_ITER 50
+#define TRIM_TOL 1e-12 /* rad */
+
+/* Solve the n x n column-major system M x = rhs in place (rhs -> x). */
+static int solve_small(int n, double *m_colmajor, double *rhs)
+{
+    lapack_int ipiv[8];
+    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, n, 1, m_colmajor, n, ipiv, rhs, n);
+    return (int)info;
+}
+
+static lhq_status spec_to_n(const lhq_aircraft *ac, const lhq_turn_spec *spec, double *n,
+                            double *sign, lhq_error *err)
+{
+    double v = spec->value;
+    if (!isfinite(v))
+        return lhq_error_set(err, LHQ_EVALUE, "%s: trim: the turn is specified by a non-finite "
+                             "value", ac->source);
+    *sign = 1.0;
+    switch (spec->kind) {
+    case LHQ_TURN_LOAD_FACTOR:
+        if (v < 1.0)
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: trim: load factor n = %g is below 1; a steady level turn "
+                                 "needs n = 1/cos(phi) >= 1 (eq D19)", ac->source, v);
+        *n = v;
+        break;
+    case LHQ_TURN_BANK:
+        if (fabs(v) >= 90.0 * LHQ_DEG)
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: trim: bank angle %g deg cannot hold a level turn "
+                                 "(|phi| < 90 deg, eq D19)", ac->source, v / LHQ_DEG);
+        *n = 1.0 / cos(v);
+        *sign = v < 0 ? -1.0 : 1.0;
+        break;
+    case LHQ_TURN_RATE: {
+        double t = v * ac->V / ac->g; /* tan phi, eq D16 */
+        *n = sqrt(1.0 + t * t);
+        *sign = v < 0 ? -1.0 : 1.0;
+        break;
+    }
+    default:
+        return lhq_error_set(err, LHQ_EINVAL, "trim: unknown turn specification");
+    }
+    if (*n > LHQ_TRIM_N_MAX)
+        return lhq_error_set(err, LHQ_ERANGE,
+                             "%s: trim: load factor n = %g exceeds %g; no linear derivative "
+                             "model holds there", ac->source, *n, LHQ_TRIM_N_MAX);
+    return LHQ_OK;
+}
+
+/* Chord-mean longitudinal derivatives over [alpha0, alpha] (exact for
+ * tabulated lift and moment slopes; equal to the seed's 1 g values when
+ * the derivatives are constant, as for the A-7D). */
+static lhq_status mean_long(const lhq_aircraft *ac, double alpha, double c[6], double n,
+                            lhq_error *err)
+{
+    static const lhq_deriv_id ids[6] = {LHQ_CM_ALPHA, LHQ_CM_DE, LHQ_CL_ALPHA,
+                                        LHQ_CL_DE, LHQ_CM_Q, LHQ_CL_Q};
+    for (int i = 0; i < 6; i++) {
+        const lhq_table *t = &ac->deriv[ids[i]];
+        if (lhq_table_mean(t, ac->alpha0, alpha, ac->extrapolate, &c[i]) != LHQ_OK)
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: trim: at n = %g the trim alpha %.4g deg is outside the "
+                                 "table of derivatives.%s (%.4g to %.4g deg) and the file does "
+                                 "not allow extrapolation", ac->source, n, alpha / LHQ_DEG,
+                                 lhq_deriv_key(ids[i]), t->x[0] / LHQ_DEG,
+                                 t->x[t->n - 1] / LHQ_DEG);
+    }
+    return LHQ_OK;
+}
+
+lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
+                          lhq_trim *out, lhq_error *err)
+{
+    memset(out, 0, sizeof *out);
+    double n = 1.0, sign = 1.0;
+    lhq_status st = spec_to_n(ac, spec, &n, &sign, err);
+    if (st)
+        return st;
+    out->n = n;
+
+    const double V = ac->V, g = ac->g;
+    const double CW = ac->weight / (ac->qbar * ac->S);             /* line 2280 */
+    const double mu = 2.0 * ac->mass / (ac->rho * ac->S * ac->cbar); /* line 2270 */
+    const double qhat = (n - 1.0) * CW * (n + 1.0) / (2.0 * mu * n); /* q c/2V, eqs D28-D29 */
+
+    /* D24 with re-interpolated derivatives, iterated on alpha */
+    double alpha = ac->alpha0, dalpha = 0.0, dde = 0.0;
+    int it, converged = 0;
+    for (it = 1; it <= TRIM_MAX_ITER; it++) {
+        double c[6]; /* Cm_alpha Cm_de CL_alpha CL_de Cm_q CL_q */
+        if ((st = mean_long(ac, alpha, c, n, err)))
+            return st;
+        double M[4] = {c[0], c[2], c[1], c[3]}; /* column-major [Cma Cmde; CLa CLde] */
+        double rhs[2] = {-c[4] * qhat, (n - 1.0) * CW - c[5] * qhat};
+        double det = c[0] * c[3] - c[2] * c[1];
+        if (!(fabs(det) > 1e-12 * (fabs(c[0] * c[3]) + fabs(c[2] * c[1]) + 1e-300)) ||
+            solve_small(2, M, rhs) != 0)
+            return lhq_error_set(err, LHQ_ESINGULAR,
+                                 "%s: trim: eq D24 is singular (Cm_alpha*CL_de - CL_alpha*Cm_de "
+                                 "= %g): the elevator cannot balance lift and pitching moment",
+                                 ac->source, det);
+        dalpha = rhs[0];
+        dde = rhs[1];
+        double next = ac->alpha0 + dalpha;
+        if (!isfinite(next) || fabs(next) >= 90.0 * LHQ_DEG)
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: trim: at n = %g eq D30 gives alpha = %.4g deg, beyond "
+                                 "+-90 deg", ac->source, n, next / LHQ_DEG);
+        double moved = fabs(next - alpha);
+        alpha = next;
+        if (moved < TRIM_TOL) {
+            converged = 1;
+            break;
+        }
+    }
+    if (!converged)
+        return lhq_error_set(err, LHQ_ENOCONV,
+                             "%s: trim: at n = %g alpha did not settle in %d re-interpolations "
+                             "of the derivative tables", ac->source, n, TRIM_MAX_ITER);
+    double chk[6];
+    if ((st = mean_long(ac, alpha, chk, n, err)))
+        return st;
+    out->iterations = it;
+    out->dalpha = dalpha;
+    out->dde = dde;
+    out->alpha = alpha;
+    out->de = ac->de0 + dde;
+    if (fabs(out->de) >= 90.0 * LHQ_DEG)
+        return lhq_error_set(err, LHQ_ERANGE,
+                             "%s: trim: at n = %g eq D31 gives delta_e = %.4g deg, beyond "
+                             "+-90 deg", ac->source, n, out->de / LHQ_DEG);
+
+    /* local derivatives at the trim alpha (for the linear model) */
+    if ((st = lhq_aircraft_coeffs(ac, alpha, &out->coeffs, err)) != LHQ_OK) {
+        if (!err)
+            return st;
+        char msg[LHQ_ERRMSG_MAX];
+        memcpy(msg, err->msg, sizeof msg);
+        return lhq_error_set(err, st, "%s (trim at n = %g)", msg, n);
+    }
+
+    /* kinematics */
+    const double ca = cos(alpha), sa = sin(alpha);
+    const double phis = sign * acos(1.0 / n); /* D19 */
+    const double psid = g * tan(phis) / V;   /* D16 */
+    out->phi_s = phis;
+    out->turn_rate = psid;
+    if (compat == LHQ_COMPAT_RIEMER1984) {
+        /* D42-D47 (lines 3060-3140) and D34 (lines 4010-4040), theta_e = alpha_e */
+        double C1 = tan(phis), C2 = ca, C3 = ca * ca, C4 = sa * sa;
+        double C5 = -C1 * C3;
+        double C = sqrt(C2 * C2 + C5 * C5);
+        double eta = atan(C5 / C2);
+        double phib = asin(C1 * C4 / C) - eta;
+        double cf = cos(phib), sf = sin(phib);
+        double ci = g * ca * sf / (V * (cf * C3 + C4)); /* line 4010 */
+        out->phi = phib;
+        out->theta = alpha;
+        out->p = -ci * sa;
+        out->q = ci * sf * ca;
+        out->r = ci * cf * ca;
+        out->n_body = ca * (C3 * (1.0 - cf) + cf) / (1.0 + C3 * (cf - 1.0)); /* D53 */
+    } else {
+        /* The body axes are the stability axes pitched up by alpha; in a
+         * level turn the stability x axis is horizontal and banked by phi_s,
+         * so the local vertical in body axes is (-sa cos phis, sin phis,
+         * ca cos phis) = (-sin theta, sin phi cos theta, cos phi cos theta). */
+        double cps = cos(phis), sps = sin(phis);
+        out->theta = asin(sa * cps);
+        out->phi = atan2(sps, ca * cps);
+        out->p = -psid * sa * cps; /* D34 with the true theta */
+        out->q = psid * sps;
+        out->r = psid * ca * cps;
+        out->n_body = n * ca; /* lift n W along stability z, projected on body z */
+    }
+
+    /* lateral trim, D55: body-axis derivatives at the trim alpha */
+    lhq_body_lateral bl;
+    lhq_lateral_to_body(&out->coeffs, alpha, &bl);
+    const double ph = out->p * ac->b / (2.0 * V), rh = out->r * ac->b / (2.0 * V);
+    double M3[9] = {bl.CY_beta, bl.Cl_beta, bl.Cn_beta, /* column-major */
+                    bl.CY_dr,   bl.Cl_dr,   bl.Cn_dr,
+                    bl.CY_da,   bl.Cl_da,   bl.Cn_da};
+    double x3[3] = {-(bl.CY_p * ph + bl.CY_r * rh), -(bl.Cl_p * ph + bl.Cl_r * rh),
+                    -(bl.Cn_p * ph + bl.Cn_r * rh)};
+    double det3 = bl.CY_beta * (bl.Cl_dr * bl.Cn_da - bl.Cn_dr * bl.Cl_da) -
+                  bl.CY_dr * (bl.Cl_beta * bl.Cn_da - bl.Cn_beta * bl.Cl_da) +
+                  bl.CY_da * (bl.Cl_beta * bl.Cn_dr - bl.Cn_beta * bl.Cl_dr);
+    double scale3 = fabs(bl.CY_beta) * fabs(bl.Cl_dr * bl.Cn_da) + fabs(bl.CY_dr) *
+                    fabs(bl.Cl_beta * bl.Cn_da) + fabs(bl.CY_beta * bl.Cn_dr * bl.Cl_da) +
+                    fabs(bl.CY_dr * bl.Cn_beta * bl.Cl_da) + 1e-300;
+    if (!(fabs(det3) > 1e-10 * scale3) || solve_small(3, M3, x3) != 0)
+        return lhq_error_set(err, LHQ_ESINGULAR,
+                             "%s: trim: at n = %g the lateral trim of eq D55 is singular "
+                             "(determinant %g): rudder and aileron cannot balance side force, "
+                             "roll and yaw", ac->source, n, det3);
+    out->beta = x3[0];
+    out->dr = x3[1];
+    out->da = x3[2];
+    for (int i = 0; i < 3; i++)
+        if (!isfinite(x3[i]) || fabs(x3[i]) >= 90.0 * LHQ_DEG)
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: trim: at n = %g eq D55 gives %s = %.4g deg, not a "
+                                 "trimmable turn", ac->source, n,
+                                 i == 0 ? "beta" : i == 1 ? "delta_r" : "delta_a",
+                                 x3[i] / LHQ_DEG);
+    return LHQ_OK;
+}

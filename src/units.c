@@ -1,0 +1,46 @@
+/* loadhq — unit conversion (see include/loadhq/units.h). */
+#include "loadhq/units.h"
+
+#include <math.h>
+
+double lhq_unit_factor(lhq_units units, lhq_quantity q)
+{
+    if (units == LHQ_UNITS_ENGLISH)
+        return 1.0;
+    switch (q) {
+    case LHQ_Q_NONE: return 1.0;
+    case LHQ_Q_LENGTH: return LHQ_FT_PER_M;
+    case LHQ_Q_AREA: return LHQ_FT_PER_M * LHQ_FT_PER_M;
+    case LHQ_Q_SPEED: return LHQ_FT_PER_M;
+    case LHQ_Q_ACCEL: return LHQ_FT_PER_M;
+    case LHQ_Q_DENSITY: return LHQ_SLUGFT3_PER_KGM3;
+    case LHQ_Q_PRESSURE: return LHQ_PSF_PER_PA;
+    case LHQ_Q_MASS: return LHQ_SLUG_PER_KG;
+    case LHQ_Q_FORCE: return LHQ_LB_PER_N;
+    case LHQ_Q_INERTIA: return LHQ_SLUGFT2_PER_KGM2;
+    }
+    return 1.0;
+}
+
+const char *lhq_unit_label(lhq_quantity q)
+{
+    switch (q) {
+    case LHQ_Q_NONE: return "-";
+    case LHQ_Q_LENGTH: return "ft";
+    case LHQ_Q_AREA: return "ft^2";
+    case LHQ_Q_SPEED: return "ft/s";
+    case LHQ_Q_ACCEL: return "ft/s^2";
+    case LHQ_Q_DENSITY: return "slug/ft^3";
+    case LHQ_Q_PRESSURE: return "lb/ft^2";
+    case LHQ_Q_MASS: return "slug";
+    case LHQ_Q_FORCE: return "lb";
+    case LHQ_Q_INERTIA: return "slug*ft^2";
+    }
+    return "-";
+}
+
+double lhq_round_half_up(double x, int decimals)
+{
+    double s = pow(10.0, decimals);
+    return floor(x * s + 0.5) / s;
+}
