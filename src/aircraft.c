@@ -620,7 +620,8 @@ static lhq_status load_common(const char *name, struct fy_document *fyd, struct 
         if (de)
             return lhq_error_set(err, LHQ_EPARSE, "%s:%d:%d: not valid YAML: %s", name,
                                  de->line + 1, de->column + 1, de->msg ? de->msg : "?");
-        return lhq_error_set(err, LHQ_EPARSE, "%s: not valid YAML", name);
+        /* libfyaml builds no document, silently, from an empty stream */
+        return lhq_error_set(err, LHQ_EMISSING, "%s: the document is empty", name);
     }
     return read_document(&r, fy_document_root(fyd), ac);
 }

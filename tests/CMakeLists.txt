@@ -1,1 +1,23 @@
-# placeholder, filled below
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+
+add_library(lhq_testref STATIC ref.c)
+target_link_libraries(lhq_testref PUBLIC loadhq PkgConfig::CMOCKA)
+target_compile_definitions(lhq_testref PUBLIC
+  LHQ_TEST_REF="${CMAKE_CURRENT_SOURCE_DIR}/reference/seed-tables.json"
+  LHQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  LHQ_TEST_REFDIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
+  LHQ_A7D="${PROJECT_SOURCE_DIR}/data/a7d.yaml")
+
+foreach(t test_basics test_aircraft test_trim test_linmodel test_modes test_malformed test_fuzz)
+  add_executable(${t} ${t}.c)
+  target_link_libraries(${t} PRIVATE lhq_testref)
+  add_test(NAME ${t} COMMAND ${t})
+  set_tests_properties(${t} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
+endforeach()
+
+add_test(NAME cli_errors
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:loadhq_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
+add_test(NAME cli_outputs
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:loadhq_cli>
+          ${PROJECT_SOURCE_DIR}/data/a7d.yaml)

@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# CLI error paths: every malformed data file and impossible turn gives exit
+# status 1 (data) or 2 (usage), nothing on stdout, and exactly one line on
+# stderr naming the file/field.  Usage: cli_errors.sh LOADHQ TESTDIR A7D
+set -u
+bin=$1; dir=$2; a7d=$3
+fails=0; n=0
+out=$(mktemp); err=$(mktemp)
+trap 'rm -f "$out" "$err"' EXIT
+
+expect() { # status needle args...
+  local want=$1 needle=$2; shift 2
+  n=$((n+1))
+  "$bin" "$@" >"$out" 2>"$err"; local got=$?
+  local lines; lines=$(wc -l <"$err")
+  if [ "$got" -ne "$want" ] || [ -s "$out" ] || [ "$lines" -ne 1 ] || ! grep -qF -- "$needle" "$err"; then
+    echo "FAIL: loadhq $* -> status $got (want $want), $lines stderr line(s): $(head -c 300 "$err")"
+    fails=$((fails+1))
+  fi
+}
+
+while IFS='|' read -r file needle; do
+  case "$file" in ''|'#'*) continue;; esac
+  expect 1 "$needle" modes "$dir/data/malformed/$file" --n 1
+  expect 1 "malformed/$file" trim "$dir/data/malformed/$file"
+done <"$dir/data/malformed/expected.txt"
+
+expect 1 "n = 0.5 is below 1" trim "$a7d" --n 0.5
+expect 1 "n = 50 exceeds" trim "$a7d" --n 50
+expect 1 "outside the table" modes "$a7d" --n 3.5
+expect 1 "bank angle 95 deg" trim "$a7d" --bank 95
+expect 1 "cannot open the file" trim /nonexistent/file.yaml
+expect 2 "'abc' is not a number" trim "$a7d" --n abc
+expect 2 "--n: empty list" trim "$a7d" --n ,
+expect 2 "start:stop:step" trim "$a7d" --n 3:1:0.5
+expect 2 "unknown option '--bogus'" trim "$a7d" --bogus
+expect 2 "not available" modes "$a7d" --fcs full
+expect 2 "single operating point" linearize "$a7d" --n 1,2
+expect 2 "unknown profile 'riemer'" modes "$a7d" --compat riemer
+expect 2 "--format: expected" linearize "$a7d" --format xml
+expect 2 "missing aircraft file" modes
+expect 2 "--n needs a value" modes "$a7d" --n
+expect 2 "give one of --n, --bank, --turn-rate" trim "$a7d" --n 1 --bank 30
+
+echo "$((n-fails)) passed, $fails failed"
+[ "$fails" -eq 0 ]

@@ -1,0 +1,80 @@
+/* Test helpers (see ref.h). */
+#include "ref.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static struct fy_document *ref_doc;
+
+struct fy_node *ref_root(void)
+{
+    if (!ref_doc) {
+        ref_doc = fy_document_build_from_file(NULL, LHQ_TEST_REF);
+        if (!ref_doc)
+            fail_msg("cannot read %s", LHQ_TEST_REF);
+    }
+    return fy_document_root(ref_doc);
+}
+
+struct fy_node *ref_at(struct fy_node *base, const char *path)
+{
+    struct fy_node *n = fy_node_by_path(base ? base : ref_root(), path, FY_NT, FYNWF_DONT_FOLLOW);
+    if (!n)
+        fail_msg("seed-tables.json: no node at %s", path);
+    return n;
+}
+
+double ref_num(struct fy_node *base, const char *path)
+{
+    struct fy_node *n = ref_at(base, path);
+    const char *s = fy_node_get_scalar0(n);
+    if (!s)
+        fail_msg("seed-tables.json: %s is not a scalar", path);
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || *end)
+        fail_msg("seed-tables.json: %s = '%s' is not a number", path, s);
+    return v;
+}
+
+int ref_decimals(struct fy_node *base, const char *path)
+{
+    const char *s = fy_node_get_scalar0(ref_at(base, path));
+    const char *dot = s ? strchr(s, '.') : NULL;
+    if (!dot)
+        return 0;
+    int d = 0;
+    for (const char *c = dot + 1; *c >= '0' && *c <= '9'; c++)
+        d++;
+    return d;
+}
+
+int ref_count(struct fy_node *base, const char *path)
+{
+    return fy_node_sequence_item_count(ref_at(base, path));
+}
+
+void load_a7d(lhq_aircraft *ac)
+{
+    lhq_error e;
+    if (lhq_aircraft_load(LHQ_A7D, ac, &e) != LHQ_OK)
+        fail_msg("%s", e.msg);
+}
+
+void load_data(const char *name, lhq_aircraft *ac)
+{
+    char path[512];
+    snprintf(path, sizeof path, "%s/%s", LHQ_TEST_DATA, name);
+    lhq_error e;
+    if (lhq_aircraft_load(path, ac, &e) != LHQ_OK)
+        fail_msg("%s", e.msg);
+}
+
+void check_close(const char *what, double got, double want, double tol)
+{
+    if (!(fabs(got - want) <= tol))
+        fail_msg("%s: got %.8g, reference %.8g, |difference| %.3g > tolerance %.3g", what, got,
+                 want, fabs(got - want), tol);
+}

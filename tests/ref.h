@@ -1,0 +1,31 @@
+/* Test helpers: the seed's published tables (tests/reference/seed-tables.json,
+ * a copy of the reconciled reading; see tests/reference/README.md) and
+ * tolerance checks that say what they compare. */
+#ifndef LHQ_TEST_REF_H
+#define LHQ_TEST_REF_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+#include <libfyaml.h>
+#include "loadhq/loadhq.h"
+
+/* The parsed seed-tables.json (kept for the whole test run). */
+struct fy_node *ref_root(void);
+/* Node at a path like "/table_2_2/rows/1/2"; fails the test when absent. */
+struct fy_node *ref_at(struct fy_node *base, const char *path);
+double ref_num(struct fy_node *base, const char *path);
+/* Number of decimals of the scalar as written ("48.2" -> 1). */
+int ref_decimals(struct fy_node *base, const char *path);
+int ref_count(struct fy_node *base, const char *path);
+
+/* Load data/a7d.yaml or a test data file; fails the test on error. */
+void load_a7d(lhq_aircraft *ac);
+void load_data(const char *name, lhq_aircraft *ac);
+
+/* |got - want| <= tol, with a message naming what is compared. */
+void check_close(const char *what, double got, double want, double tol);
+
+#endif

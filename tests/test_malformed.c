@@ -1,0 +1,63 @@
+/* Malformed data files (tests/data/malformed, listed in expected.txt): each
+ * is refused with one line naming the file and the field, never a crash. */
+#include "ref.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void test_malformed_files(void **state)
+{
+    (void)state;
+    char list[512];
+    snprintf(list, sizeof list, "%s/malformed/expected.txt", LHQ_TEST_DATA);
+    FILE *f = fopen(list, "r");
+    assert_non_null(f);
+    char line[1024];
+    int count = 0;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    while (fgets(line, sizeof line, f)) {
+        if (line[0] == '#' || line[0] == '\n')
+            continue;
+        line[strcspn(line, "\n")] = '\0';
+        char *bar = strchr(line, '|');
+        assert_non_null(bar);
+        *bar = '\0';
+        const char *file = line, *want = bar + 1;
+        char path[1700];
+        snprintf(path, sizeof path, "%s/malformed/%s", LHQ_TEST_DATA, file);
+        lhq_error e = {0};
+        lhq_status st = lhq_aircraft_load(path, ac, &e);
+        if (st == LHQ_OK)
+            fail_msg("%s was accepted", file);
+        if (!strstr(e.msg, want))
+            fail_msg("%s: message '%s' lacks '%s'", file, e.msg, want);
+        if (strncmp(e.msg, path, strlen(path)) != 0)
+            fail_msg("%s: message '%s' does not start with the file name", file, e.msg);
+        assert_null(strchr(e.msg, '\n'));
+        count++;
+    }
+    fclose(f);
+    free(ac);
+    printf("  %d malformed files refused\n", count);
+    assert_true(count >= 20);
+}
+
+static void test_missing_file(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_error e;
+    assert_int_equal(lhq_aircraft_load("/nonexistent/x.yaml", ac, &e), LHQ_EIO);
+    assert_non_null(strstr(e.msg, "/nonexistent/x.yaml: cannot open"));
+    free(ac);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_malformed_files),
+        cmocka_unit_test(test_missing_file),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

@@ -1,0 +1,249 @@
+/* Steady-turn trim: the seed's Tables 2-2 and 2-4 (riemer1984 profile) and
+ * the exact level-turn kinematics of the default profile. */
+#include "ref.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static lhq_aircraft *ac;
+
+static int setup(void **state)
+{
+    (void)state;
+    ac = malloc(sizeof *ac);
+    load_a7d(ac);
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    free(ac);
+    return 0;
+}
+
+static void trim_n(double n, lhq_compat c, lhq_trim *t)
+{
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, n};
+    lhq_error e;
+    if (lhq_trim_solve(ac, &s, c, t, &e) != LHQ_OK)
+        fail_msg("%s", e.msg);
+}
+
+static double half_unit(int decimals)
+{
+    return 0.5 * pow(10.0, -decimals) + 1e-9;
+}
+
+/* Table 2-2: every printed digit.  Columns as printed: delta alpha and
+ * delta stabilator 2 decimals, bank angles 1, body load factor 2. */
+static void test_table_2_2(void **state)
+{
+    (void)state;
+    static const int dec[6] = {0, 2, 2, 1, 2, 1};
+    int rows = ref_count(NULL, "/table_2_2/rows");
+    assert_int_equal(rows, 5);
+    for (int i = 0; i < rows; i++) {
+        char p[64];
+        snprintf(p, sizeof p, "/table_2_2/rows/%d", i);
+        struct fy_node *r = ref_at(NULL, p);
+        double n = ref_num(r, "/0");
+        lhq_trim t;
+        trim_n(n, LHQ_COMPAT_RIEMER1984, &t);
+        double got[6] = {n, t.dalpha / LHQ_DEG, t.dde / LHQ_DEG, t.phi_s / LHQ_DEG, t.n_body,
+                         t.phi / LHQ_DEG};
+        static const char *names[6] = {"n", "delta alpha", "delta stabilator", "phi stab",
+                                       "n body", "phi body"};
+        for (int k = 1; k < 6; k++) {
+            char w[96], q[8];
+            snprintf(w, sizeof w, "Table 2-2 n=%g %s", n, names[k]);
+            snprintf(q, sizeof q, "/%d", k);
+            check_close(w, got[k], ref_num(r, q), half_unit(dec[k]));
+        }
+    }
+}
+
+/* Table 2-4: every printed digit (three decimals) of the reconciled
+ * values; beta, delta_r, delta_a at 1.5 and 2.5 g come from interpolated
+ * derivatives (the seed read its data package there) and are held to
+ * 0.02 deg, with the actual difference printed. */
+static void test_table_2_4(void **state)
+{
+    (void)state;
+    static const char *cols[] = {"alpha_deg", "beta_deg", "phi_deg", "p_deg_s", "q_deg_s",
+                                 "r_deg_s", "delta_e_deg", "delta_r_deg", "delta_a_deg"};
+    int rows = ref_count(NULL, "/table_2_4/rows");
+    assert_int_equal(rows, 5);
+    for (int i = 0; i < rows; i++) {
+        char p[64];
+        snprintf(p, sizeof p, "/table_2_4/rows/%d", i);
+        struct fy_node *r = ref_at(NULL, p);
+        double n = ref_num(r, "/n_stab");
+        lhq_trim t;
+        trim_n(n, LHQ_COMPAT_RIEMER1984, &t);
+        double got[9] = {t.alpha, t.beta, t.phi, t.p, t.q, t.r, t.de, t.dr, t.da};
+        int interpolated = fabs(n - 1.5) < 1e-9 || fabs(n - 2.5) < 1e-9;
+        for (int k = 0; k < 9; k++) {
+            char q[64], w[96];
+            snprintf(q, sizeof q, "/%s/value", cols[k]);
+            double want = ref_num(r, q), g = got[k] / LHQ_DEG;
+            int lateral = k == 1 || k == 7 || k == 8;
+            snprintf(w, sizeof w, "Table 2-4 n=%g %s", n, cols[k]);
+            if (lateral && interpolated) {
+                printf("  Table 2-4 n=%.1f %-12s loadhq %8.4f  seed %8.3f  difference %+.4f deg "
+                       "(interpolated derivatives)\n", n, cols[k], g, want, g - want);
+                check_close(w, g, want, 0.02);
+            } else {
+                int d = ref_decimals(r, q);
+                check_close(w, g, want, half_unit(d < 3 ? 3 : d)); /* the table prints 3 */
+            }
+        }
+    }
+}
+
+/* Default profile: the exact geometry of a level turn.  The stability x
+ * axis is horizontal, so the angular velocity (psi-dot about the vertical)
+ * has no component along it, and the side-force balance holds exactly. */
+static void test_exact_kinematics(void **state)
+{
+    (void)state;
+    for (double n = 1.0; n <= 3.01; n += 0.5) {
+        lhq_trim t;
+        trim_n(n, LHQ_COMPAT_NONE, &t);
+        double ca = cos(t.alpha), sa = sin(t.alpha), V = ac->V, g = ac->g;
+        char w[80];
+        snprintf(w, sizeof w, "n=%g |omega| = psi-dot", n);
+        check_close(w, sqrt(t.p * t.p + t.q * t.q + t.r * t.r), fabs(t.turn_rate), 1e-12);
+        snprintf(w, sizeof w, "n=%g stability-axis roll rate p cos a + r sin a = 0", n);
+        check_close(w, t.p * ca + t.r * sa, 0.0, 1e-12);
+        snprintf(w, sizeof w, "n=%g level flight: sin theta = sin alpha cos phi_s", n);
+        check_close(w, sin(t.theta), sa * cos(t.phi_s), 1e-12);
+        snprintf(w, sizeof w, "n=%g Y balance g sin phi cos theta = r u - p w (eq D6)", n);
+        check_close(w, g * sin(t.phi) * cos(t.theta), t.r * V * ca - t.p * V * sa, 1e-9);
+        /* body z: n_body g = g cos phi cos theta + q u  (eq D49 with beta = 0) */
+        snprintf(w, sizeof w, "n=%g Z balance n_body g = g cos phi cos theta + q u", n);
+        check_close(w, t.n_body * g, g * cos(t.phi) * cos(t.theta) + t.q * V * ca, 1e-9);
+        snprintf(w, sizeof w, "n=%g turn rate g tan(phi_s)/V (eq D16)", n);
+        check_close(w, t.turn_rate, g * tan(t.phi_s) / V, 1e-15);
+    }
+}
+
+/* riemer1984: D34-D47 are consistent with D16 under their own assumption
+ * theta = alpha: the body rates have magnitude psi-dot. */
+static void test_compat_kinematics(void **state)
+{
+    (void)state;
+    lhq_trim t;
+    trim_n(2.0, LHQ_COMPAT_RIEMER1984, &t);
+    check_close("theta = alpha", t.theta, t.alpha, 0);
+    check_close("|omega| = psi-dot", sqrt(t.p * t.p + t.q * t.q + t.r * t.r), t.turn_rate, 1e-12);
+    /* the longitudinal trim does not depend on the profile */
+    lhq_trim d;
+    trim_n(2.0, LHQ_COMPAT_NONE, &d);
+    check_close("alpha independent of profile", d.alpha, t.alpha, 0);
+    check_close("delta_e independent of profile", d.de, t.de, 0);
+}
+
+static void test_turn_specs(void **state)
+{
+    (void)state;
+    lhq_trim a, b, c, l;
+    lhq_error e;
+    trim_n(2.0, LHQ_COMPAT_NONE, &a);
+    lhq_turn_spec bank = {LHQ_TURN_BANK, 60.0 * LHQ_DEG};
+    assert_int_equal(lhq_trim_solve(ac, &bank, LHQ_COMPAT_NONE, &b, &e), LHQ_OK);
+    check_close("bank 60 deg is n = 2", b.n, 2.0, 1e-12);
+    check_close("same alpha", b.alpha, a.alpha, 1e-12);
+    check_close("same delta_a", b.da, a.da, 1e-12);
+    lhq_turn_spec rate = {LHQ_TURN_RATE, a.turn_rate};
+    assert_int_equal(lhq_trim_solve(ac, &rate, LHQ_COMPAT_NONE, &c, &e), LHQ_OK);
+    check_close("turn rate spec gives n = 2", c.n, 2.0, 1e-12);
+    /* a left turn is the mirror image */
+    lhq_turn_spec left = {LHQ_TURN_BANK, -60.0 * LHQ_DEG};
+    assert_int_equal(lhq_trim_solve(ac, &left, LHQ_COMPAT_NONE, &l, &e), LHQ_OK);
+    check_close("left: phi", l.phi, -a.phi, 1e-12);
+    check_close("left: p", l.p, -a.p, 1e-12);
+    check_close("left: q", l.q, a.q, 1e-12);
+    check_close("left: r", l.r, -a.r, 1e-12);
+    check_close("left: beta", l.beta, -a.beta, 1e-12);
+    check_close("left: delta_r", l.dr, -a.dr, 1e-12);
+    check_close("left: delta_a", l.da, -a.da, 1e-12);
+    check_close("left: delta_e", l.de, a.de, 1e-12);
+    assert_int_equal(a.iterations, 2); /* constant longitudinal derivatives: one move, one check */
+    lhq_trim one;
+    trim_n(1.0, LHQ_COMPAT_NONE, &one);
+    assert_int_equal(one.iterations, 1);
+    check_close("1 g: alpha0", one.alpha, ac->alpha0, 0);
+    check_close("1 g: beta", one.beta, 0.0, 1e-15);
+}
+
+/* A lift slope that varies with alpha: the converged trim satisfies the
+ * lift and moment increments with the chord-mean slopes (D24). */
+static void test_iterated_trim(void **state)
+{
+    (void)state;
+    lhq_aircraft *v = malloc(sizeof *v);
+    memcpy(v, ac, sizeof *v);
+    lhq_table *t = &v->deriv[LHQ_CL_ALPHA];
+    t->n = 3;
+    t->x[0] = 4.36 * LHQ_DEG;
+    t->x[1] = 7.47 * LHQ_DEG;
+    t->x[2] = 10.579 * LHQ_DEG;
+    t->y[0] = 4.4404;
+    t->y[1] = 4.2;
+    t->y[2] = 3.7;
+    v->extrapolate = 1;
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 3.0};
+    lhq_trim r;
+    lhq_error e;
+    assert_int_equal(lhq_trim_solve(v, &s, LHQ_COMPAT_NONE, &r, &e), LHQ_OK);
+    assert_true(r.iterations > 2);
+    double CLa, n = 3.0;
+    lhq_table_mean(t, v->alpha0, r.alpha, 1, &CLa);
+    double CW = v->weight / (v->qbar * v->S), mu = 2 * v->mass / (v->rho * v->S * v->cbar);
+    double qh = (n * n - 1) * CW / (2 * mu * n);
+    double lift = CLa * r.dalpha + 0.5959 * r.dde + 1.956 * qh;
+    double mom = -0.4584 * r.dalpha - 0.9053 * r.dde - 3.95 * qh;
+    check_close("lift increment = (n-1) W/qS", lift, (n - 1) * CW, 1e-10);
+    check_close("pitching moment balance", mom, 0.0, 1e-10);
+    assert_true(r.alpha > 10.579 * LHQ_DEG); /* lower slope: more alpha needed */
+    free(v);
+}
+
+static void expect_error(lhq_turn_kind k, double v, lhq_status code, const char *needle)
+{
+    lhq_turn_spec s = {k, v};
+    lhq_trim t;
+    lhq_error e = {0};
+    lhq_status st = lhq_trim_solve(ac, &s, LHQ_COMPAT_NONE, &t, &e);
+    if (st != code)
+        fail_msg("value %g: status %s, expected %s (%s)", v, lhq_status_name(st),
+                 lhq_status_name(code), e.msg);
+    if (!strstr(e.msg, needle))
+        fail_msg("value %g: message '%s' lacks '%s'", v, e.msg, needle);
+    assert_null(strchr(e.msg, '\n'));
+}
+
+static void test_impossible_turns(void **state)
+{
+    (void)state;
+    expect_error(LHQ_TURN_LOAD_FACTOR, 0.5, LHQ_ERANGE, "n = 0.5 is below 1");
+    expect_error(LHQ_TURN_LOAD_FACTOR, 50.0, LHQ_ERANGE, "n = 50");
+    expect_error(LHQ_TURN_LOAD_FACTOR, 3.5, LHQ_ERANGE, "outside the table");
+    expect_error(LHQ_TURN_LOAD_FACTOR, NAN, LHQ_EVALUE, "non-finite");
+    expect_error(LHQ_TURN_BANK, 95.0 * LHQ_DEG, LHQ_ERANGE, "bank angle 95");
+    expect_error(LHQ_TURN_RATE, 1.0, LHQ_ERANGE, "exceeds");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_table_2_2),       cmocka_unit_test(test_table_2_4),
+        cmocka_unit_test(test_exact_kinematics), cmocka_unit_test(test_compat_kinematics),
+        cmocka_unit_test(test_turn_specs),      cmocka_unit_test(test_iterated_trim),
+        cmocka_unit_test(test_impossible_turns),
+    };
+    return cmocka_run_group_tests(tests, setup, teardown);
+}
