@@ -24,13 +24,13 @@ static void print_matrix_text(const char *title, const double *M, int rows, int 
 {
     printf("%s\n%-16s", title, "");
     for (int j = 0; j < cols; j++) {
-        char h[48];
+        char h[64];
         snprintf(h, sizeof h, "%s (%s)", cn[j].name, cn[j].unit);
         printf(" %14s", h);
     }
     putchar('\n');
     for (int i = 0; i < rows; i++) {
-        char h[48];
+        char h[64];
         snprintf(h, sizeof h, "d%s/dt", rn[i].name);
         printf("%-16s", h);
         for (int j = 0; j < cols; j++)
