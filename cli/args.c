@@ -139,7 +139,7 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
         } else if (strcmp(a, "--compat") == 0) {
             lhq_error e;
             if (lhq_compat_parse(v, &o->compat, &e)) {
-                cli_error(verb, "--compat: unknown profile '%s' (known: none, riemer1984)", v);
+                cli_error(verb, "--compat: %s", e.msg + strlen("compat: "));
                 return -1;
             }
             o->compat_given = 1;

@@ -419,7 +419,9 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
         return st;
     ac->compat = LHQ_COMPAT_NONE;
     if (buf[0] && lhq_compat_parse(buf, &ac->compat, NULL) != LHQ_OK)
-        return fail(r, LHQ_EVALUE, "compat", "unknown profile (known: none, riemer1984)",
+        return fail(r, LHQ_EVALUE, "compat",
+                    "unknown profile (known: none, riemer1984, riemer1984:lr, "
+                    "riemer1984:round, riemer1984:kinematics)",
                     lookup(root, "compat"));
     struct fy_node *notes = lookup(root, "notes");
     if (notes && !fy_node_is_scalar(notes))

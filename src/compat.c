@@ -3,21 +3,55 @@
 
 #include <string.h>
 
+static const struct {
+    const char *name;
+    lhq_compat bits;
+} words[] = {
+    {"none", LHQ_COMPAT_NONE},
+    {"riemer1984", LHQ_COMPAT_RIEMER1984},
+    {"riemer1984:lr", LHQ_COMPAT_LR_IN_NDA},
+    {"riemer1984:round", LHQ_COMPAT_ROUND5},
+    {"riemer1984:kinematics", LHQ_COMPAT_THETA_ALPHA},
+};
+
 lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
 {
-    if (strcmp(name, "none") == 0) {
-        *out = LHQ_COMPAT_NONE;
-        return LHQ_OK;
+    lhq_compat bits = 0;
+    const char *p = name;
+    if (!*p)
+        return lhq_error_set(err, LHQ_EVALUE, "compat: empty profile name");
+    while (*p) {
+        size_t len = strcspn(p, ",");
+        int found = 0;
+        for (size_t i = 0; i < sizeof words / sizeof words[0]; i++)
+            if (strlen(words[i].name) == len && strncmp(words[i].name, p, len) == 0) {
+                bits |= words[i].bits;
+                found = 1;
+            }
+        if (!found)
+            return lhq_error_set(err, LHQ_EVALUE,
+                                 "compat: unknown profile '%.*s' (known: none, riemer1984, "
+                                 "riemer1984:lr, riemer1984:round, riemer1984:kinematics)",
+                                 (int)(len > 40 ? 40 : len), p);
+        p += len;
+        if (*p == ',')
+            p++;
     }
-    if (strcmp(name, "riemer1984") == 0) {
-        *out = LHQ_COMPAT_RIEMER1984;
-        return LHQ_OK;
-    }
-    return lhq_error_set(err, LHQ_EVALUE,
-                         "compat: unknown profile '%s' (known: none, riemer1984)", name);
+    *out = bits;
+    return LHQ_OK;
 }
 
 const char *lhq_compat_name(lhq_compat c)
 {
-    return c == LHQ_COMPAT_RIEMER1984 ? "riemer1984" : "none";
+    static const char *const names[8] = {
+        "none",
+        "riemer1984:lr",
+        "riemer1984:round",
+        "riemer1984:lr,riemer1984:round",
+        "riemer1984:kinematics",
+        "riemer1984:lr,riemer1984:kinematics",
+        "riemer1984:round,riemer1984:kinematics",
+        "riemer1984",
+    };
+    return names[c & 7u];
 }

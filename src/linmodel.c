@@ -205,7 +205,7 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
         for (int j = 0; j < NU; j++)
             out->B[i * NU + j] = FG[(NX + j) * NX + i];
     }
-    if (compat == LHQ_COMPAT_RIEMER1984) {
+    if (compat & LHQ_COMPAT_LR_IN_NDA) {
         /* line 4150: B(7,3) = (N_da Ix + L_r Ixz)/I1, where eq B115 has L_da */
         double I1 = Ix * Iz - Ixz * Ixz;
         out->B[LHQ_X_R * NU + LHQ_U_DA] = (Nda * Ix + Lr * Ixz) / I1;

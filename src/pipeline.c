@@ -10,7 +10,7 @@ lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lh
     st = lhq_linearize(ac, &out->trim, compat, &out->model, err);
     if (st)
         return st;
-    if (compat == LHQ_COMPAT_RIEMER1984)
+    if (compat & LHQ_COMPAT_ROUND5)
         lhq_ss_round(&out->model, 5); /* the printed matrices fed Table 3-1 */
     return LHQ_OK;
 }

@@ -162,7 +162,7 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
     const double psid = g * tan(phis) / V;   /* D16 */
     out->phi_s = phis;
     out->turn_rate = psid;
-    if (compat == LHQ_COMPAT_RIEMER1984) {
+    if (compat & LHQ_COMPAT_THETA_ALPHA) {
         /* D42-D47 (lines 3060-3140) and D34 (lines 4010-4040), theta_e = alpha_e */
         double C1 = tan(phis), C2 = ca, C3 = ca * ca, C4 = sa * sa;
         double C5 = -C1 * C3;

@@ -158,12 +158,52 @@ static void test_naming_other_aircraft(void **state)
     free(p);
 }
 
+/* The profile's elements one at a time: what each moves in the basic
+ * aircraft.  L_r for L_da (item 1) touches only B, so basic eigenvalues
+ * must not move at all. */
+static void test_compat_elements(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p), *d = malloc(sizeof *d);
+    load_a7d(ac);
+    static const lhq_compat el[3] = {LHQ_COMPAT_LR_IN_NDA, LHQ_COMPAT_ROUND5,
+                                     LHQ_COMPAT_THETA_ALPHA};
+    puts("  relative move of each basic root from the default, per profile element:");
+    for (int g = 2; g <= 3; g++) {
+        lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
+        lhq_error e;
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, d, &e))
+            fail_msg("%s", e.msg);
+        for (int k = 0; k < 3; k++) {
+            if (lhq_point_run(ac, &s, el[k], p, &e))
+                fail_msg("%s", e.msg);
+            printf("  %d g %-22s", g, lhq_compat_name(el[k]));
+            for (int m = 0; m < 5; m++) {
+                const lhq_mode *a = lhq_modes_find(&p->modal, mode_kinds[m]);
+                const lhq_mode *b = lhq_modes_find(&d->modal, mode_kinds[m]);
+                assert_non_null(a);
+                assert_non_null(b);
+                double mv = hypot(a->re - b->re, a->im - b->im) / b->omega_n;
+                printf(" %s %6.2f%%", mode_keys[m], 100 * mv);
+                if (el[k] == LHQ_COMPAT_LR_IN_NDA)
+                    check_close("L_r element leaves basic roots", mv, 0.0, 1e-12);
+            }
+            putchar('\n');
+        }
+    }
+    free(ac);
+    free(p);
+    free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_analytic_roots),
         cmocka_unit_test(test_table_3_1_basic),
         cmocka_unit_test(test_naming_other_aircraft),
+        cmocka_unit_test(test_compat_elements),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -17,13 +17,21 @@
 
 #include "loadhq/error.h"
 
-typedef enum {
-    LHQ_COMPAT_NONE = 0,
-    LHQ_COMPAT_RIEMER1984 = 1
-} lhq_compat;
+/* A profile is a set of named deviations; riemer1984 is all three.  The
+ * elements can be asked for one at a time to see what each one moves. */
+typedef unsigned lhq_compat;
+#define LHQ_COMPAT_NONE 0u
+#define LHQ_COMPAT_LR_IN_NDA 1u    /* "riemer1984:lr"         item 1 */
+#define LHQ_COMPAT_ROUND5 2u       /* "riemer1984:round"      item 2 */
+#define LHQ_COMPAT_THETA_ALPHA 4u  /* "riemer1984:kinematics" item 3 */
+#define LHQ_COMPAT_RIEMER1984 7u   /* "riemer1984" */
 
-/* "none" or "riemer1984"; LHQ_EVALUE otherwise. */
+/* A comma-separated list of "none", "riemer1984" and the element names;
+ * LHQ_EVALUE naming the bad word otherwise. */
 lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err);
+
+/* "none", "riemer1984", or the element names joined by commas.  Points to
+ * static storage that holds every combination (no buffer needed). */
 const char *lhq_compat_name(lhq_compat c);
 
 #endif
