@@ -11,6 +11,7 @@ endif()
 option(LOADHQ_WERROR "Treat warnings as errors" ON)
 option(LOADHQ_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(LOADHQ_TESTS "Build the cmocka test suite" ON)
+option(LOADHQ_FUZZ "Build the libFuzzer harness (needs clang)" OFF)
 
 add_compile_options(-Wall -Wextra -Wshadow -Wstrict-prototypes -Wmissing-prototypes)
 if(LOADHQ_WERROR)
@@ -19,6 +20,9 @@ endif()
 if(LOADHQ_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(LOADHQ_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link) # coverage for the whole library
 endif()
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 
@@ -55,6 +59,13 @@ target_link_libraries(loadhq_cli PRIVATE loadhq)
 
 add_executable(bench_pipeline bench/pipeline.c)
 target_link_libraries(bench_pipeline PRIVATE loadhq)
+
+if(LOADHQ_FUZZ)
+  add_executable(fuzz_aircraft tests/fuzz/fuzz_aircraft.c)
+  target_compile_options(fuzz_aircraft PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_aircraft PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_aircraft PRIVATE loadhq)
+endif()
 
 if(LOADHQ_TESTS)
   enable_testing()

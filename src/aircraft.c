@@ -106,7 +106,10 @@ static lhq_status fail(rd *r, lhq_status code, const char *field, const char *wh
 /* Parse a plain scalar as a finite number. */
 static lhq_status scalar_number(rd *r, struct fy_node *n, const char *field, double *out)
 {
-    if (!n || !fy_node_is_scalar(n) || fy_node_is_alias(n))
+    if (n && fy_node_is_alias(n))
+        return fail(r, LHQ_ETYPE, field, "expected a number; anchors and aliases are not "
+                    "supported in data files", n);
+    if (!n || !fy_node_is_scalar(n))
         return fail(r, LHQ_ETYPE, field, "expected a number", n);
     enum fy_node_style st = fy_node_get_style(n);
     if (st != FYNS_PLAIN)
@@ -615,7 +618,10 @@ static lhq_status load_common(const char *name, struct fy_document *fyd, struct 
                               lhq_aircraft *ac, lhq_error *err)
 {
     rd r = {.file = name, .err = err, .units = LHQ_UNITS_ENGLISH};
-    if (!fyd || fy_document_resolve(fyd) != 0) {
+    /* No fy_document_resolve(): a data package has no use for anchors and
+     * aliases, and resolving them would let a small file expand without
+     * bound ("billion laughs").  An alias is refused where it stands. */
+    if (!fyd) {
         /* first collected diagnostic: line, column, message */
         void *it = NULL;
         struct fy_diag_error *de = diag ? fy_diag_errors_iterate(diag, &it) : NULL;
@@ -641,11 +647,56 @@ static struct fy_diag *make_diag(void)
     return d;
 }
 
+/* Offset of the first byte that is not well-formed UTF-8 (or a NUL), or
+ * len.  libfyaml 0.7.12 loops forever on some invalid sequences after a
+ * '%' directive indicator, so text is checked before it is parsed. */
+static size_t utf8_invalid_at(const unsigned char *s, size_t len)
+{
+    size_t i = 0;
+    while (i < len) {
+        unsigned c = s[i];
+        size_t n;
+        unsigned min;
+        if (c == 0)
+            return i;
+        if (c < 0x80) {
+            i++;
+            continue;
+        } else if (c >= 0xC2 && c <= 0xDF) {
+            n = 1;
+            min = 0x80;
+        } else if (c >= 0xE0 && c <= 0xEF) {
+            n = 2;
+            min = 0x800;
+        } else if (c >= 0xF0 && c <= 0xF4) {
+            n = 3;
+            min = 0x10000;
+        } else {
+            return i;
+        }
+        unsigned cp = c & (0x3Fu >> n);
+        for (size_t k = 1; k <= n; k++) {
+            if (i + k >= len || (s[i + k] & 0xC0) != 0x80)
+                return i;
+            cp = (cp << 6) | (s[i + k] & 0x3Fu);
+        }
+        if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF))
+            return i;
+        i += n + 1;
+    }
+    return len;
+}
+
 lhq_status lhq_aircraft_load_buffer(const char *yaml, size_t len, const char *name,
                                     lhq_aircraft *ac, lhq_error *err)
 {
     memset(ac, 0, sizeof *ac);
     snprintf(ac->source, sizeof ac->source, "%s", name);
+    size_t bad = utf8_invalid_at((const unsigned char *)yaml, len);
+    if (bad < len)
+        return lhq_error_set(err, LHQ_EPARSE,
+                             "%s: not valid YAML: %s at byte %zu (data files are UTF-8 text)",
+                             name, yaml[bad] ? "invalid UTF-8" : "a NUL byte", bad);
     struct fy_diag *diag = make_diag();
     struct fy_parse_cfg cfg = {.flags = FYPCF_QUIET | FYPCF_DISABLE_RECYCLING, .diag = diag};
     struct fy_document *fyd = fy_document_build_from_string(&cfg, yaml, len);
@@ -695,10 +746,6 @@ lhq_status lhq_aircraft_load(const char *path, lhq_aircraft *ac, lhq_error *err)
     if (bad) {
         free(buf);
         return lhq_error_set(err, LHQ_EIO, "%s: read error", path);
-    }
-    if (memchr(buf, '\0', len)) {
-        free(buf);
-        return lhq_error_set(err, LHQ_EPARSE, "%s: not valid YAML: contains a NUL byte", path);
     }
     lhq_status st = lhq_aircraft_load_buffer(buf, len, path, ac, err);
     free(buf);
