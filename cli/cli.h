@@ -33,6 +33,12 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
  * wins over the file).  Prints the error and returns non-zero on failure. */
 int cli_load(cli_opts *o, lhq_aircraft *ac);
 
+/* A value for display: rounding noise near zero prints as 0, not -0. */
+static inline double cli_nz(double x)
+{
+    return (x < 1e-12 && x > -1e-12) ? 0.0 : x;
+}
+
 void cli_error(const char *verb, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* JSON building over libfyaml; numbers that are not finite become null. */

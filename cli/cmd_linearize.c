@@ -34,7 +34,7 @@ static void print_matrix_text(const char *title, const double *M, int rows, int 
         snprintf(h, sizeof h, "d%s/dt", rn[i].name);
         printf("%-16s", h);
         for (int j = 0; j < cols; j++)
-            printf(" %14.6g", M[i * cols + j] + 0.0);
+            printf(" %14.5f", cli_nz(M[i * cols + j])); /* 5 decimals, as Tables 2-6..2-8 */
         putchar('\n');
     }
 }

@@ -31,6 +31,96 @@ static void fmt_opt(char *buf, size_t n, double v, const char *f)
         snprintf(buf, n, "-");
 }
 
+#define COLW 24
+
+/* one row of the Table 3-1 layout: a label, then one cell per case */
+typedef void (*cell_fn)(const lhq_mode *md, char *buf, size_t n);
+
+static void cell_eig(const lhq_mode *md, char *b, size_t n)
+{
+    if (md->oscillatory)
+        snprintf(b, n, "%.4f +- %.4fi", cli_nz(md->re), md->im);
+    else
+        snprintf(b, n, "%.4f", cli_nz(md->re));
+}
+static void cell_wn(const lhq_mode *md, char *b, size_t n) { snprintf(b, n, "%.4f", md->omega_n); }
+static void cell_zeta(const lhq_mode *md, char *b, size_t n) { snprintf(b, n, "%.4f", md->zeta); }
+static void cell_period(const lhq_mode *md, char *b, size_t n) { fmt_opt(b, n, md->period, "%.3f"); }
+static void cell_tc(const lhq_mode *md, char *b, size_t n) { fmt_opt(b, n, md->time_constant, "%.3f"); }
+static void cell_t2(const lhq_mode *md, char *b, size_t n)
+{
+    if (isfinite(md->t_half))
+        snprintf(b, n, "%.2f (half)", md->t_half);
+    else if (isfinite(md->t_double))
+        snprintf(b, n, "%.2f (double)", md->t_double);
+    else
+        snprintf(b, n, "-");
+}
+
+static void row(const char *label, const lhq_point *pts, int ncases, lhq_mode_kind kind,
+                int nth_other, cell_fn fn)
+{
+    printf("  %-24s", label);
+    for (int i = 0; i < ncases; i++) {
+        const lhq_mode *md = NULL;
+        int seen = 0;
+        for (int j = 0; j < pts[i].modal.nmodes && !md; j++)
+            if (pts[i].modal.modes[j].kind == kind && (kind != LHQ_MODE_OTHER || seen++ == nth_other))
+                md = &pts[i].modal.modes[j];
+        char b[64] = "-";
+        if (md)
+            fn(md, b, sizeof b);
+        else
+            snprintf(b, sizeof b, "(not found)");
+        printf(" %-*s", COLW, b);
+    }
+    putchar('\n');
+}
+
+static void print_table(const lhq_aircraft *ac, const cli_opts *o, const lhq_point *pts)
+{
+    printf("%s — modal characteristics, fcs basic (compat: %s)\n", ac->name,
+           lhq_compat_name(o->compat));
+    printf("(seed Table 3-1 layout: modes down, cases across; roots named from participation "
+           "factors)\n\n");
+    printf("  %-24s", "");
+    for (int i = 0; i < o->ncases; i++) {
+        char h[48];
+        snprintf(h, sizeof h, "n = %.4g g", pts[i].trim.n);
+        printf(" %-*s", COLW, h);
+    }
+    putchar('\n');
+    static const struct { lhq_mode_kind k; const char *title; int osc; } mk[] = {
+        {LHQ_MODE_PHUGOID, "PHUGOID", 1},       {LHQ_MODE_SHORT_PERIOD, "SHORT PERIOD", 1},
+        {LHQ_MODE_DUTCH_ROLL, "DUTCH ROLL", 1}, {LHQ_MODE_SPIRAL, "SPIRAL", 0},
+        {LHQ_MODE_ROLL, "ROLL", 0}};
+    for (size_t k = 0; k < sizeof mk / sizeof mk[0]; k++) {
+        printf("%s\n", mk[k].title);
+        row("eigenvalue (1/s)", pts, o->ncases, mk[k].k, 0, cell_eig);
+        if (mk[k].osc) {
+            row("omega_n (rad/s)", pts, o->ncases, mk[k].k, 0, cell_wn);
+            row("zeta", pts, o->ncases, mk[k].k, 0, cell_zeta);
+            row("period 2pi/wd (s)", pts, o->ncases, mk[k].k, 0, cell_period);
+        } else {
+            row("time constant (s)", pts, o->ncases, mk[k].k, 0, cell_tc);
+        }
+        row("time to half/double (s)", pts, o->ncases, mk[k].k, 0, cell_t2);
+    }
+    int nother = 0;
+    for (int i = 0; i < o->ncases; i++) {
+        int c = 0;
+        for (int j = 0; j < pts[i].modal.nmodes; j++)
+            c += pts[i].modal.modes[j].kind == LHQ_MODE_OTHER;
+        if (c > nother)
+            nother = c;
+    }
+    if (nother) {
+        printf("OTHER ROOTS (not aircraft modes)\n");
+        for (int r = 0; r < nother; r++)
+            row("eigenvalue (1/s)", pts, o->ncases, LHQ_MODE_OTHER, r, cell_eig);
+    }
+}
+
 int cmd_modes(int argc, char **argv)
 {
     cli_opts o;
@@ -94,38 +184,7 @@ int cmd_modes(int argc, char **argv)
         j_put(jd, root, "cases", cases);
         j_emit(jd, root, stdout);
     } else {
-        printf("%s — modal characteristics, fcs basic (compat: %s)\n", ac->name,
-               lhq_compat_name(o.compat));
-        printf("%-13s %-7s %-24s %-9s %-8s %-9s %-10s %-9s %-9s\n", "MODE", "N (G)",
-               "EIGENVALUE (1/s)", "WN (R/S)", "ZETA", "PERIOD", "TIME CONST", "T HALF",
-               "T DOUBLE");
-        printf("%-13s %-7s %-24s %-9s %-8s %-9s %-10s %-9s %-9s\n", "", "", "", "", "", "(S)",
-               "(S)", "(S)", "(S)");
-        for (int k = LHQ_MODE_PHUGOID; k <= LHQ_MODE_KIND_COUNT; k++) {
-            /* the five named modes in seed order, then the other roots */
-            lhq_mode_kind kind = k == LHQ_MODE_KIND_COUNT ? LHQ_MODE_OTHER : (lhq_mode_kind)k;
-            for (int i = 0; i < o.ncases; i++) {
-                const lhq_modal *m = &pts[i].modal;
-                for (int j = 0; j < m->nmodes; j++) {
-                    const lhq_mode *md = &m->modes[j];
-                    if (md->kind != kind)
-                        continue;
-                    char ev[40], wn[16], ze[16], pe[16], tc[16], th[16], td[16];
-                    if (md->oscillatory)
-                        snprintf(ev, sizeof ev, "%.4f +- %.4fi", md->re, md->im);
-                    else
-                        snprintf(ev, sizeof ev, "%.4f", md->re);
-                    fmt_opt(wn, sizeof wn, md->omega_n, "%.4f");
-                    fmt_opt(ze, sizeof ze, md->oscillatory ? md->zeta : NAN, "%.4f");
-                    fmt_opt(pe, sizeof pe, md->period, "%.3f");
-                    fmt_opt(tc, sizeof tc, md->time_constant, "%.3f");
-                    fmt_opt(th, sizeof th, md->t_half, "%.2f");
-                    fmt_opt(td, sizeof td, md->t_double, "%.2f");
-                    printf("%-13s %-7.3g %-24s %-9s %-8s %-9s %-10s %-9s %-9s\n",
-                           lhq_mode_name(md->kind), pts[i].trim.n, ev, wn, ze, pe, tc, th, td);
-                }
-            }
-        }
+        print_table(ac, &o, pts);
     }
     rc = CLI_OK;
 out:

@@ -23,7 +23,7 @@ static void trim_help(void)
 
 static double d(double rad)
 {
-    return rad / LHQ_DEG;
+    return cli_nz(rad / LHQ_DEG);
 }
 
 int cmd_trim(int argc, char **argv)
@@ -104,7 +104,7 @@ int cmd_trim(int argc, char **argv)
         for (int i = 0; i < o.ncases; i++) {
             const lhq_trim *t = &tr[i];
             printf("  %9.2f  %10.2f   %8.2f  %10.1f  %8.2f  %10.1f\n", d(t->dalpha), d(t->dde),
-                   t->n, d(t->phi_s), t->n_body, d(t->phi));
+                   t->n, d(t->phi_s), cli_nz(t->n_body), d(t->phi));
         }
         puts("\nBody axes equilibrium values (seed Table 2-4 layout; load factor in stability axes)");
         puts("  LOAD    ALPHA    BETA     BANK     P        Q        R        ELEV     RUDDER   "

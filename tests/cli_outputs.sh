@@ -20,7 +20,7 @@ check "linearize --format csv" "\"$bin\" linearize \"$a7d\" --n 2 --format csv |
 check "linearize --format m" "\"$bin\" linearize \"$a7d\" --n 2 --format m | grep -q '^A = \\['"
 check "trim --csv header" "\"$bin\" trim \"$a7d\" --n 1:3:0.5 --csv | head -1 | grep -q '^n,alpha_deg,beta_deg'"
 check "trim --csv rows" "[ \$(\"$bin\" trim \"$a7d\" --n 1:3:0.5 --csv | wc -l) -eq 6 ]"
-check "modes text names five modes" "[ \$(\"$bin\" modes \"$a7d\" --n 3 | grep -cE '^(phugoid|short_period|dutch_roll|spiral|roll) ') -eq 5 ]"
+check "modes text names five modes" "[ \$(\"$bin\" modes \"$a7d\" --n 1,2,3 | grep -cE '^(PHUGOID|SHORT PERIOD|DUTCH ROLL|SPIRAL|ROLL)\$') -eq 5 ] && ! \"$bin\" modes \"$a7d\" --n 1,2,3 | grep -q 'not found'"
 
 echo "$((n-fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]
