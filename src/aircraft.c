@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 
 static const struct {
     const char *key;
@@ -124,8 +125,9 @@ static lhq_status scalar_number(rd *r, struct fy_node *n, const char *field, dou
     char *end = NULL;
     double v = strtod(buf, &end);
     if (end == buf || *end != '\0') {
-        if (strcmp(buf, ".nan") == 0 || strcmp(buf, ".NaN") == 0 || strcmp(buf, ".inf") == 0 ||
-            strcmp(buf, "-.inf") == 0 || strcmp(buf, ".Inf") == 0)
+        /* YAML's own spellings: .nan .NaN .NAN, [+-].inf .Inf .INF */
+        const char *t = buf + (buf[0] == '+' || buf[0] == '-');
+        if (strcasecmp(t, ".nan") == 0 || strcasecmp(t, ".inf") == 0)
             return fail(r, LHQ_EVALUE, field, "must be finite", n);
         return fail(r, LHQ_ETYPE, field, "expected a number", n);
     }
@@ -158,7 +160,10 @@ static lhq_status get_number(rd *r, struct fy_node *map, const char *section, co
     lhq_status st = scalar_number(r, n, field, &v);
     if (st)
         return st;
-    *out = v * lhq_unit_factor(r->units, q);
+    v *= lhq_unit_factor(r->units, q);
+    if (!isfinite(v))
+        return fail(r, LHQ_EVALUE, field, "overflows on conversion to English units", n);
+    *out = v;
     return LHQ_OK;
 }
 
@@ -609,6 +614,13 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     if ((st = read_derivatives(r, dv, ac)))
         return st;
 
+    /* derived quantities of absurd but finite inputs must stay usable */
+    if (!isfinite(ac->qbar) || !(ac->qbar > 0.0) || !isfinite(ac->mass) || !(ac->mass > 0.0) ||
+        !isfinite(ac->weight) || !(ac->weight > 0.0))
+        return lhq_error_set(r->err, LHQ_EVALUE,
+                             "%s: flight_condition, mass: dynamic pressure %g lb/ft^2 or mass %g "
+                             "slug is not a positive finite number", r->file, ac->qbar, ac->mass);
+
     /* the reference trim itself must be inside every table */
     lhq_coeffs c0;
     return lhq_aircraft_coeffs(ac, ac->alpha0, &c0, r->err);
@@ -760,8 +772,8 @@ lhq_status lhq_aircraft_coeffs(const lhq_aircraft *ac, double alpha, lhq_coeffs 
         const lhq_table *t = &ac->deriv[i];
         if (lhq_table_eval(t, alpha, ac->extrapolate, &out->c[i]) != LHQ_OK)
             return lhq_error_set(err, LHQ_ERANGE,
-                                 "%s: derivatives.%s: alpha %.4g deg is outside the table "
-                                 "(%.4g to %.4g deg) and the file does not allow extrapolation",
+                                 "%s: derivatives.%s: alpha %.6g deg is outside the table "
+                                 "(%.6g to %.6g deg) and the file does not allow extrapolation",
                                  ac->source, deriv_info[i].key, alpha / LHQ_DEG, t->x[0] / LHQ_DEG,
                                  t->x[t->n - 1] / LHQ_DEG);
     }

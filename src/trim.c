@@ -115,7 +115,7 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
             return lhq_error_set(err, LHQ_ESINGULAR,
                                  "%s: trim: eq D24 is singular (Cm_alpha*CL_de - CL_alpha*Cm_de "
                                  "= %g): the elevator cannot balance lift and pitching moment",
-                                 ac->source, det);
+                                 ac->source, det + 0.0);
         dalpha = rhs[0];
         dde = rhs[1];
         double next = ac->alpha0 + dalpha;
@@ -153,7 +153,7 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
             return st;
         char msg[LHQ_ERRMSG_MAX];
         memcpy(msg, err->msg, sizeof msg);
-        return lhq_error_set(err, st, "%s (trim at n = %g)", msg, n);
+        return lhq_error_set(err, st, "%s (the trim alpha of eq D30 at n = %g)", msg, n);
     }
 
     /* kinematics */
@@ -210,7 +210,7 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
         return lhq_error_set(err, LHQ_ESINGULAR,
                              "%s: trim: at n = %g the lateral trim of eq D55 is singular "
                              "(determinant %g): rudder and aileron cannot balance side force, "
-                             "roll and yaw", ac->source, n, det3);
+                             "roll and yaw", ac->source, n, det3 + 0.0);
     out->beta = x3[0];
     out->dr = x3[1];
     out->da = x3[2];
