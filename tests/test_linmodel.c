@@ -32,18 +32,11 @@ static void model_at(const lhq_aircraft *a, double n, lhq_compat c, lhq_point *p
         fail_msg("%s", e.msg);
 }
 
-/* Elements the test does not hold to the printed value, and why. */
-static const char *excused(int g, char m, int i, int j)
-{
-    /* 3 g A(6,6): the OCR '-.2.21256' is reconciled to -2.31356; the
-     * program's own equations give -2.31357, one unit in the fifth
-     * decimal (within the 0.2 % rule anyway); nothing is excused today. */
-    (void)g; (void)m; (void)i; (void)j;
-    return NULL;
-}
-
 /* Every element within half a unit of the printed fifth decimal or 0.2 % of
- * the reconciled value, under the riemer1984 profile. */
+ * the reconciled value, under the riemer1984 profile.  No element is
+ * excused.  The largest relative difference is 1 g A(1,2), 4.61056 against
+ * 4.60561 (0.11 %): the thesis entered CL = .2242 for n W/qS = .224235
+ * (Table 2-5's L = 25334.10 lb); loadhq computes CL from the trim. */
 static void check_tables(int g)
 {
     lhq_point *p = malloc(sizeof *p);
@@ -52,6 +45,8 @@ static void check_tables(int g)
     snprintf(base, sizeof base, "/tables_2_6_2_7_2_8/%dg", g);
     struct fy_node *t = ref_at(NULL, base);
     int bad = 0;
+    double worst = 0.0;
+    char worst_at[32] = "";
     for (int mi = 0; mi < 2; mi++) {
         char m = mi ? 'B' : 'A';
         int cols = mi ? 3 : 8;
@@ -62,16 +57,20 @@ static void check_tables(int g)
                 double want = ref_num(t, q);
                 double got = mi ? LHQ_B(&p->model, i, j) : LHQ_A(&p->model, i, j);
                 double tol = fmax(0.5e-5, 0.002 * fabs(want)) + 1e-12;
+                if (fabs(got - want) > 0.5e-5 && fabs(got - want) / fabs(want) > worst) {
+                    worst = fabs(got - want) / fabs(want);
+                    snprintf(worst_at, sizeof worst_at, "%c(%d,%d)", m, i + 1, j + 1);
+                }
                 if (fabs(got - want) > tol) {
-                    const char *why = excused(g, m, i + 1, j + 1);
-                    printf("  %d g %c(%d,%d): loadhq %.6g, seed %.6g%s%s\n", g, m, i + 1, j + 1,
-                           got, want, why ? " excused: " : " FAIL", why ? why : "");
-                    if (!why)
-                        bad++;
+                    printf("  %d g %c(%d,%d): loadhq %.6g, seed %.6g FAIL\n", g, m, i + 1, j + 1,
+                           got, want);
+                    bad++;
                 }
             }
     }
     free(p);
+    printf("  %d g: largest relative difference beyond the fifth decimal %.3f %% at %s\n", g,
+           100 * worst, worst_at);
     if (bad)
         fail_msg("%d elements of the %d g matrices outside tolerance", bad, g);
 }
