@@ -28,6 +28,19 @@ static int parse_double(const char *s, double *out)
     return 0;
 }
 
+static int push_case(const char *verb, const char *opt, cli_opts *o, lhq_turn_kind kind,
+                     double value)
+{
+    if (o->ncases >= CLI_MAX_CASES) {
+        cli_error(verb, "%s: more than %d cases", opt, CLI_MAX_CASES);
+        return -1;
+    }
+    o->cases[o->ncases].kind = kind;
+    o->cases[o->ncases].value = value;
+    o->ncases++;
+    return 0;
+}
+
 /* "1,1.5,2" or "1:3:0.5" (start:stop:step, inclusive) */
 static int parse_list(const char *verb, const char *opt, const char *arg, lhq_turn_kind kind,
                       double scale, cli_opts *o)
@@ -50,13 +63,8 @@ static int parse_list(const char *verb, const char *opt, const char *arg, lhq_tu
             double x = x0 + i * dx;
             if (x > x1 + 1e-9 * fabs(dx))
                 break;
-            if (o->ncases >= CLI_MAX_CASES) {
-                cli_error(verb, "%s: more than %d cases", opt, CLI_MAX_CASES);
+            if (push_case(verb, opt, o, kind, x * scale))
                 return -1;
-            }
-            o->cases[o->ncases].kind = kind;
-            o->cases[o->ncases].value = x * scale;
-            o->ncases++;
         }
         return 0;
     }
@@ -66,13 +74,8 @@ static int parse_list(const char *verb, const char *opt, const char *arg, lhq_tu
             cli_error(verb, "%s: '%s' is not a number", opt, tok);
             return -1;
         }
-        if (o->ncases >= CLI_MAX_CASES) {
-            cli_error(verb, "%s: more than %d cases", opt, CLI_MAX_CASES);
+        if (push_case(verb, opt, o, kind, v * scale))
             return -1;
-        }
-        o->cases[o->ncases].kind = kind;
-        o->cases[o->ncases].value = v * scale;
-        o->ncases++;
     }
     if (o->ncases == 0) {
         cli_error(verb, "%s: empty list", opt);

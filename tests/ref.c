@@ -63,6 +63,22 @@ void load_a7d(lhq_aircraft *ac)
         fail_msg("%s", e.msg);
 }
 
+int a7d_group_setup(void **state)
+{
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    if (!ac)
+        return -1;
+    load_a7d(ac);
+    *state = ac;
+    return 0;
+}
+
+int a7d_group_teardown(void **state)
+{
+    free(*state);
+    return 0;
+}
+
 void load_data(const char *name, lhq_aircraft *ac)
 {
     char path[512];

@@ -25,6 +25,10 @@ int ref_count(struct fy_node *base, const char *path);
 void load_a7d(lhq_aircraft *ac);
 void load_data(const char *name, lhq_aircraft *ac);
 
+/* cmocka group setup/teardown that load data/a7d.yaml into *state. */
+int a7d_group_setup(void **state);
+int a7d_group_teardown(void **state);
+
 /* |got - want| <= tol, with a message naming what is compared. */
 void check_close(const char *what, double got, double want, double tol);
 

@@ -7,21 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-static lhq_aircraft *ac;
+static lhq_aircraft *ac; /* the group's A-7D, loaded by a7d_group_setup */
 
 static int setup(void **state)
 {
-    (void)state;
-    ac = malloc(sizeof *ac);
-    load_a7d(ac);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    free(ac);
-    return 0;
+    int rc = a7d_group_setup(state);
+    ac = *state;
+    return rc;
 }
 
 static void model_at(const lhq_aircraft *a, double n, lhq_compat c, lhq_point *p)
@@ -346,5 +338,5 @@ int main(void)
         cmocka_unit_test(test_one_g_structure), cmocka_unit_test(test_si_twin_same_matrices),
         cmocka_unit_test(test_table_2_3_body),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, a7d_group_teardown);
 }

@@ -7,21 +7,13 @@
 #include <stdlib.h>
 #include <string.h>
 
-static lhq_aircraft *ac;
+static lhq_aircraft *ac; /* the group's A-7D, loaded by a7d_group_setup */
 
 static int setup(void **state)
 {
-    (void)state;
-    ac = malloc(sizeof *ac);
-    load_a7d(ac);
-    return 0;
-}
-
-static int teardown(void **state)
-{
-    (void)state;
-    free(ac);
-    return 0;
+    int rc = a7d_group_setup(state);
+    ac = *state;
+    return rc;
 }
 
 static void trim_n(double n, lhq_compat c, lhq_trim *t)
@@ -245,5 +237,5 @@ int main(void)
         cmocka_unit_test(test_turn_specs),      cmocka_unit_test(test_iterated_trim),
         cmocka_unit_test(test_impossible_turns),
     };
-    return cmocka_run_group_tests(tests, setup, teardown);
+    return cmocka_run_group_tests(tests, setup, a7d_group_teardown);
 }
