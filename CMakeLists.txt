@@ -37,6 +37,7 @@ add_library(loadhq
   src/units.c
   src/table.c
   src/compat.c
+  src/yamlread.c
   src/aircraft.c
   src/trim.c
   src/linmodel.c

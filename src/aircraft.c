@@ -1,6 +1,7 @@
 /* loadhq — aircraft data package reader (see include/loadhq/aircraft.h and
  * docs/data-format.md).  Every refusal is one line: file: field: problem. */
 #include "loadhq/aircraft.h"
+#include "yamlread.h"
 
 #include <libfyaml.h>
 #include <math.h>
@@ -54,229 +55,6 @@ void lhq_inertia_stability_to_body(const double in[4], double alpha, double out[
     out[3] = (iz - ix) * sc + ixz * (cs - ss);
 }
 
-/* ---- reading helpers ------------------------------------------------- */
-
-typedef struct {
-    const char *file;
-    lhq_error *err;
-    lhq_units units;
-} rd;
-
-static struct fy_node *lookup(struct fy_node *map, const char *key)
-{
-    if (!map || !fy_node_is_mapping(map))
-        return NULL;
-    return fy_node_mapping_lookup_by_string(map, key, FY_NT);
-}
-
-/* Printable copy of a node's text for messages (scalars only). */
-static void node_text(struct fy_node *n, char *buf, size_t len)
-{
-    if (!n) {
-        snprintf(buf, len, "(nothing)");
-        return;
-    }
-    if (fy_node_is_mapping(n)) {
-        snprintf(buf, len, "a mapping");
-        return;
-    }
-    if (fy_node_is_sequence(n)) {
-        snprintf(buf, len, "a sequence");
-        return;
-    }
-    size_t sl = 0;
-    const char *s = fy_node_get_scalar(n, &sl);
-    if (!s)
-        s = "";
-    if (sl > 40)
-        sl = 40;
-    snprintf(buf, len, "'%.*s'", (int)sl, s);
-    for (char *c = buf; *c; c++)
-        if (*c == '\n' || *c == '\r' || *c == '\t')
-            *c = ' ';
-}
-
-static lhq_status fail(rd *r, lhq_status code, const char *field, const char *what,
-                       struct fy_node *n)
-{
-    char v[64];
-    node_text(n, v, sizeof v);
-    return lhq_error_set(r->err, code, "%s: %s: %s (got %s)", r->file, field, what, v);
-}
-
-/* Parse a plain scalar as a finite number. */
-static lhq_status scalar_number(rd *r, struct fy_node *n, const char *field, double *out)
-{
-    if (n && fy_node_is_alias(n))
-        return fail(r, LHQ_ETYPE, field, "expected a number; anchors and aliases are not "
-                    "supported in data files", n);
-    if (!n || !fy_node_is_scalar(n))
-        return fail(r, LHQ_ETYPE, field, "expected a number", n);
-    enum fy_node_style st = fy_node_get_style(n);
-    if (st != FYNS_PLAIN)
-        return fail(r, LHQ_ETYPE, field, "expected a number, not a quoted string", n);
-    size_t len = 0;
-    const char *s = fy_node_get_scalar(n, &len);
-    char buf[64];
-    if (!s || len == 0 || len >= sizeof buf)
-        return fail(r, LHQ_ETYPE, field, "expected a number", n);
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    char *end = NULL;
-    double v = strtod(buf, &end);
-    if (end == buf || *end != '\0') {
-        /* YAML's own spellings: .nan .NaN .NAN, [+-].inf .Inf .INF */
-        const char *t = buf + (buf[0] == '+' || buf[0] == '-');
-        if (strcasecmp(t, ".nan") == 0 || strcasecmp(t, ".inf") == 0)
-            return fail(r, LHQ_EVALUE, field, "must be finite", n);
-        return fail(r, LHQ_ETYPE, field, "expected a number", n);
-    }
-    if (!isfinite(v))
-        return fail(r, LHQ_EVALUE, field, "must be finite", n);
-    *out = v;
-    return LHQ_OK;
-}
-
-enum { OPTIONAL = 0, REQUIRED = 1 };
-
-/* Read section.key as a number in the file's units, converted to English.
- * Absent optional fields leave *out untouched and return LHQ_OK with
- * *present = 0. */
-static lhq_status get_number(rd *r, struct fy_node *map, const char *section, const char *key,
-                             int required, lhq_quantity q, double *out, int *present)
-{
-    char field[128];
-    snprintf(field, sizeof field, "%s.%s", section, key);
-    struct fy_node *n = lookup(map, key);
-    if (present)
-        *present = n != NULL;
-    if (!n) {
-        if (required)
-            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing",
-                                 r->file, field);
-        return LHQ_OK;
-    }
-    double v;
-    lhq_status st = scalar_number(r, n, field, &v);
-    if (st)
-        return st;
-    v *= lhq_unit_factor(r->units, q);
-    if (!isfinite(v))
-        return fail(r, LHQ_EVALUE, field, "overflows on conversion to English units", n);
-    *out = v;
-    return LHQ_OK;
-}
-
-static lhq_status get_positive(rd *r, struct fy_node *map, const char *section, const char *key,
-                               lhq_quantity q, double *out)
-{
-    lhq_status st = get_number(r, map, section, key, REQUIRED, q, out, NULL);
-    if (st)
-        return st;
-    if (!(*out > 0.0))
-        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.%s: must be positive (got %g)", r->file,
-                             section, key, *out / lhq_unit_factor(r->units, q));
-    return LHQ_OK;
-}
-
-static lhq_status get_section(rd *r, struct fy_node *root, const char *key, int required,
-                              struct fy_node **out)
-{
-    struct fy_node *n = lookup(root, key);
-    *out = n;
-    if (!n) {
-        if (required)
-            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required section is missing",
-                                 r->file, key);
-        return LHQ_OK;
-    }
-    if (!fy_node_is_mapping(n))
-        return fail(r, LHQ_ETYPE, key, "expected a mapping", n);
-    return LHQ_OK;
-}
-
-/* Refuse keys a section does not know: a typo must not pass silently. */
-static lhq_status check_keys(rd *r, struct fy_node *map, const char *section,
-                             const char *const *allowed)
-{
-    void *it = NULL;
-    struct fy_node_pair *p;
-    while ((p = fy_node_mapping_iterate(map, &it)) != NULL) {
-        struct fy_node *k = fy_node_pair_key(p);
-        size_t len = 0;
-        const char *s = k && fy_node_is_scalar(k) ? fy_node_get_scalar(k, &len) : NULL;
-        if (!s)
-            return lhq_error_set(r->err, LHQ_ETYPE, "%s: %s: keys must be plain strings",
-                                 r->file, section);
-        int ok = 0;
-        for (const char *const *a = allowed; *a; a++)
-            if (strlen(*a) == len && memcmp(*a, s, len) == 0)
-                ok = 1;
-        if (!ok) {
-            if (len == 2 && memcmp(s, "CL", 2) == 0)
-                return lhq_error_set(r->err, LHQ_EVALUE,
-                                     "%s: %s.CL: not a data field: the trim lift coefficient "
-                                     "is computed as n W / (qbar S) (eq D19); remove it",
-                                     r->file, section);
-            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s%s%.*s: unknown field", r->file,
-                                 section, *section ? "." : "", (int)(len > 60 ? 60 : len), s);
-        }
-    }
-    return LHQ_OK;
-}
-
-static lhq_status get_string(rd *r, struct fy_node *map, const char *section, const char *key,
-                             int required, char *buf, size_t buflen)
-{
-    char field[128];
-    snprintf(field, sizeof field, "%s%s%s", section, *section ? "." : "", key);
-    struct fy_node *n = lookup(map, key);
-    if (!n) {
-        if (required)
-            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing",
-                                 r->file, field);
-        buf[0] = '\0';
-        return LHQ_OK;
-    }
-    if (!fy_node_is_scalar(n))
-        return fail(r, LHQ_ETYPE, field, "expected a string", n);
-    size_t len = 0;
-    const char *s = fy_node_get_scalar(n, &len);
-    if (!s || len == 0)
-        return fail(r, LHQ_EVALUE, field, "must not be empty", n);
-    if (len >= buflen)
-        len = buflen - 1;
-    memcpy(buf, s, len);
-    buf[len] = '\0';
-    return LHQ_OK;
-}
-
-/* A sequence of finite numbers (breakpoints or values). */
-static lhq_status get_vector(rd *r, struct fy_node *n, const char *field, double scale,
-                             double *out, int *count)
-{
-    if (!fy_node_is_sequence(n))
-        return fail(r, LHQ_ETYPE, field, "expected a sequence of numbers", n);
-    int cnt = fy_node_sequence_item_count(n);
-    if (cnt < 2)
-        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a table needs at least 2 points (got %d)",
-                             r->file, field, cnt);
-    if (cnt > LHQ_TABLE_MAX)
-        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: at most %d points (got %d)", r->file,
-                             field, LHQ_TABLE_MAX, cnt);
-    for (int i = 0; i < cnt; i++) {
-        char f[160];
-        snprintf(f, sizeof f, "%s[%d]", field, i);
-        double v;
-        lhq_status st = scalar_number(r, fy_node_sequence_get_by_index(n, i), f, &v);
-        if (st)
-            return st;
-        out[i] = v * scale;
-    }
-    *count = cnt;
-    return LHQ_OK;
-}
-
 static lhq_status check_breakpoints(rd *r, const char *field, const double *x, int n)
 {
     for (int i = 0; i < n; i++) {
@@ -301,12 +79,12 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
     allowed[LHQ_DERIV_COUNT] = "extrapolate";
     allowed[LHQ_DERIV_COUNT + 1] = "alpha_deg";
     allowed[LHQ_DERIV_COUNT + 2] = NULL;
-    lhq_status st = check_keys(r, sec, "derivatives", allowed);
+    lhq_status st = lhq_yr_check_keys(r, sec, "derivatives", allowed);
     if (st)
         return st;
 
     ac->extrapolate = 0;
-    struct fy_node *ex = lookup(sec, "extrapolate");
+    struct fy_node *ex = lhq_yr_lookup(sec, "extrapolate");
     if (ex) {
         size_t len = 0;
         const char *s = fy_node_is_scalar(ex) ? fy_node_get_scalar(ex, &len) : NULL;
@@ -315,14 +93,14 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
         else if (s && len == 5 && memcmp(s, "false", 5) == 0)
             ac->extrapolate = 0;
         else
-            return fail(r, LHQ_ETYPE, "derivatives.extrapolate", "expected true or false", ex);
+            return lhq_yr_fail(r, LHQ_ETYPE, "derivatives.extrapolate", "expected true or false", ex);
     }
 
     double shared_x[LHQ_TABLE_MAX];
     int shared_n = 0;
-    struct fy_node *sx = lookup(sec, "alpha_deg");
+    struct fy_node *sx = lhq_yr_lookup(sec, "alpha_deg");
     if (sx) {
-        st = get_vector(r, sx, "derivatives.alpha_deg", LHQ_DEG, shared_x, &shared_n);
+        st = lhq_yr_get_vector(r, sx, "derivatives.alpha_deg", LHQ_DEG, shared_x, &shared_n);
         if (st)
             return st;
         st = check_breakpoints(r, "derivatives.alpha_deg", shared_x, shared_n);
@@ -333,7 +111,7 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
     for (int i = 0; i < LHQ_DERIV_COUNT; i++) {
         char field[96];
         snprintf(field, sizeof field, "derivatives.%s", deriv_info[i].key);
-        struct fy_node *n = lookup(sec, deriv_info[i].key);
+        struct fy_node *n = lhq_yr_lookup(sec, deriv_info[i].key);
         lhq_table *t = &ac->deriv[i];
         if (!n) {
             if (deriv_info[i].required)
@@ -344,7 +122,7 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
         }
         if (fy_node_is_scalar(n)) {
             double v;
-            st = scalar_number(r, n, field, &v);
+            st = lhq_yr_scalar_number(r, n, field, &v);
             if (st)
                 return st;
             lhq_table_const(t, v);
@@ -354,7 +132,7 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
                                      "%s: %s: a list of values needs derivatives.alpha_deg "
                                      "breakpoints", r->file, field);
             int cnt = 0;
-            st = get_vector(r, n, field, 1.0, t->y, &cnt);
+            st = lhq_yr_get_vector(r, n, field, 1.0, t->y, &cnt);
             if (st)
                 return st;
             if (cnt != shared_n)
@@ -365,10 +143,10 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
             t->n = cnt;
         } else {
             static const char *const tkeys[] = {"alpha_deg", "values", NULL};
-            st = check_keys(r, n, field, tkeys);
+            st = lhq_yr_check_keys(r, n, field, tkeys);
             if (st)
                 return st;
-            struct fy_node *xs = lookup(n, "alpha_deg"), *ys = lookup(n, "values");
+            struct fy_node *xs = lhq_yr_lookup(n, "alpha_deg"), *ys = lhq_yr_lookup(n, "values");
             if (!xs || !ys)
                 return lhq_error_set(r->err, LHQ_EMISSING,
                                      "%s: %s: a table needs both alpha_deg and values", r->file,
@@ -376,14 +154,14 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
             char f2[128];
             int nx = 0, ny = 0;
             snprintf(f2, sizeof f2, "%s.alpha_deg", field);
-            st = get_vector(r, xs, f2, LHQ_DEG, t->x, &nx);
+            st = lhq_yr_get_vector(r, xs, f2, LHQ_DEG, t->x, &nx);
             if (st)
                 return st;
             st = check_breakpoints(r, f2, t->x, nx);
             if (st)
                 return st;
             snprintf(f2, sizeof f2, "%s.values", field);
-            st = get_vector(r, ys, f2, 1.0, t->y, &ny);
+            st = lhq_yr_get_vector(r, ys, f2, 1.0, t->y, &ny);
             if (st)
                 return st;
             if (nx != ny)
@@ -401,68 +179,68 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     if (!root)
         return lhq_error_set(r->err, LHQ_EMISSING, "%s: the document is empty", r->file);
     if (!fy_node_is_mapping(root))
-        return fail(r, LHQ_ETYPE, "(top level)", "expected a mapping of sections", root);
+        return lhq_yr_fail(r, LHQ_ETYPE, "(top level)", "expected a mapping of sections", root);
 
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
                                       "derivatives", NULL};
-    st = check_keys(r, root, "", top);
+    st = lhq_yr_check_keys(r, root, "", top);
     if (st)
         return st;
 
-    if ((st = get_string(r, root, "", "name", REQUIRED, ac->name, sizeof ac->name)))
+    if ((st = lhq_yr_get_string(r, root, "", "name", REQUIRED, ac->name, sizeof ac->name)))
         return st;
     char buf[64];
-    if ((st = get_string(r, root, "", "units", REQUIRED, buf, sizeof buf)))
+    if ((st = lhq_yr_get_string(r, root, "", "units", REQUIRED, buf, sizeof buf)))
         return st;
     if (strcmp(buf, "english") == 0)
         r->units = LHQ_UNITS_ENGLISH;
     else if (strcmp(buf, "si") == 0)
         r->units = LHQ_UNITS_SI;
     else
-        return fail(r, LHQ_EVALUE, "units", "must be english (ft, slug, lb, s) or si (m, kg, N, s)",
-                    lookup(root, "units"));
+        return lhq_yr_fail(r, LHQ_EVALUE, "units", "must be english (ft, slug, lb, s) or si (m, kg, N, s)",
+                    lhq_yr_lookup(root, "units"));
     ac->units_given = r->units;
-    if ((st = get_string(r, root, "", "compat", OPTIONAL, buf, sizeof buf)))
+    if ((st = lhq_yr_get_string(r, root, "", "compat", OPTIONAL, buf, sizeof buf)))
         return st;
     ac->compat = LHQ_COMPAT_NONE;
     if (buf[0] && lhq_compat_parse(buf, &ac->compat, NULL) != LHQ_OK)
-        return fail(r, LHQ_EVALUE, "compat",
+        return lhq_yr_fail(r, LHQ_EVALUE, "compat",
                     "unknown profile (known: none, riemer1984, riemer1984:lr, "
                     "riemer1984:round, riemer1984:kinematics)",
-                    lookup(root, "compat"));
-    struct fy_node *notes = lookup(root, "notes");
+                    lhq_yr_lookup(root, "compat"));
+    struct fy_node *notes = lhq_yr_lookup(root, "notes");
     if (notes && !fy_node_is_scalar(notes))
-        return fail(r, LHQ_ETYPE, "notes", "expected a string", notes);
+        return lhq_yr_fail(r, LHQ_ETYPE, "notes", "expected a string", notes);
 
     /* flight condition (Table 2-1) */
     struct fy_node *fc;
-    if ((st = get_section(r, root, "flight_condition", REQUIRED, &fc)))
+    if ((st = lhq_yr_get_section(r, root, "flight_condition", REQUIRED, &fc)))
         return st;
     static const char *const fck[] = {"altitude", "mach", "density", "true_airspeed",
                                       "dynamic_pressure", "gravity", NULL};
-    if ((st = check_keys(r, fc, "flight_condition", fck)))
+    if ((st = lhq_yr_check_keys(r, fc, "flight_condition", fck)))
         return st;
-    if ((st = get_number(r, fc, "flight_condition", "altitude", REQUIRED, LHQ_Q_LENGTH,
+    if ((st = lhq_yr_get_number(r, fc, "flight_condition", "altitude", REQUIRED, LHQ_Q_LENGTH,
                          &ac->altitude, NULL)))
         return st;
-    if ((st = get_number(r, fc, "flight_condition", "mach", REQUIRED, LHQ_Q_NONE, &ac->mach, NULL)))
+    if ((st = lhq_yr_get_number(r, fc, "flight_condition", "mach", REQUIRED, LHQ_Q_NONE, &ac->mach, NULL)))
         return st;
     if (!(ac->mach > 0.0) || ac->mach > 10.0)
         return lhq_error_set(r->err, LHQ_EVALUE,
                              "%s: flight_condition.mach: must be in (0, 10] (got %g)", r->file,
                              ac->mach);
-    if ((st = get_positive(r, fc, "flight_condition", "density", LHQ_Q_DENSITY, &ac->rho)))
+    if ((st = lhq_yr_get_positive(r, fc, "flight_condition", "density", LHQ_Q_DENSITY, &ac->rho)))
         return st;
-    if ((st = get_positive(r, fc, "flight_condition", "true_airspeed", LHQ_Q_SPEED, &ac->V)))
+    if ((st = lhq_yr_get_positive(r, fc, "flight_condition", "true_airspeed", LHQ_Q_SPEED, &ac->V)))
         return st;
-    if ((st = get_positive(r, fc, "flight_condition", "gravity", LHQ_Q_ACCEL, &ac->g)))
+    if ((st = lhq_yr_get_positive(r, fc, "flight_condition", "gravity", LHQ_Q_ACCEL, &ac->g)))
         return st;
     /* the programs use 0.5 rho V^2 (301.327), not the rounded 301.3 of Table 2-1 */
     ac->qbar = 0.5 * ac->rho * ac->V * ac->V;
     double qgiven = 0.0;
     int have_q = 0;
-    if ((st = get_number(r, fc, "flight_condition", "dynamic_pressure", OPTIONAL,
+    if ((st = lhq_yr_get_number(r, fc, "flight_condition", "dynamic_pressure", OPTIONAL,
                          LHQ_Q_PRESSURE, &qgiven, &have_q)))
         return st;
     if (have_q && fabs(qgiven - ac->qbar) > 0.01 * ac->qbar)
@@ -474,16 +252,16 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
 
     /* mass */
     struct fy_node *ms;
-    if ((st = get_section(r, root, "mass", REQUIRED, &ms)))
+    if ((st = lhq_yr_get_section(r, root, "mass", REQUIRED, &ms)))
         return st;
     static const char *const mk[] = {"weight", "mass", "cg_pct_mac", NULL};
-    if ((st = check_keys(r, ms, "mass", mk)))
+    if ((st = lhq_yr_check_keys(r, ms, "mass", mk)))
         return st;
     int have_w = 0, have_m = 0;
     double w = 0, m = 0;
-    if ((st = get_number(r, ms, "mass", "weight", OPTIONAL, LHQ_Q_FORCE, &w, &have_w)))
+    if ((st = lhq_yr_get_number(r, ms, "mass", "weight", OPTIONAL, LHQ_Q_FORCE, &w, &have_w)))
         return st;
-    if ((st = get_number(r, ms, "mass", "mass", OPTIONAL, LHQ_Q_MASS, &m, &have_m)))
+    if ((st = lhq_yr_get_number(r, ms, "mass", "mass", OPTIONAL, LHQ_Q_MASS, &m, &have_m)))
         return st;
     if (!have_w && !have_m)
         return lhq_error_set(r->err, LHQ_EMISSING,
@@ -502,51 +280,51 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->weight = have_w ? w : m * ac->g;
     ac->mass = have_w ? w / ac->g : m; /* m = W/g, as the program (line 2630) */
     ac->cg_pct_mac = NAN;
-    if ((st = get_number(r, ms, "mass", "cg_pct_mac", OPTIONAL, LHQ_Q_NONE, &ac->cg_pct_mac, NULL)))
+    if ((st = lhq_yr_get_number(r, ms, "mass", "cg_pct_mac", OPTIONAL, LHQ_Q_NONE, &ac->cg_pct_mac, NULL)))
         return st;
 
     /* geometry */
     struct fy_node *ge;
-    if ((st = get_section(r, root, "geometry", REQUIRED, &ge)))
+    if ((st = lhq_yr_get_section(r, root, "geometry", REQUIRED, &ge)))
         return st;
     static const char *const gk[] = {"wing_area", "span", "mac", NULL};
-    if ((st = check_keys(r, ge, "geometry", gk)))
+    if ((st = lhq_yr_check_keys(r, ge, "geometry", gk)))
         return st;
-    if ((st = get_positive(r, ge, "geometry", "wing_area", LHQ_Q_AREA, &ac->S)))
+    if ((st = lhq_yr_get_positive(r, ge, "geometry", "wing_area", LHQ_Q_AREA, &ac->S)))
         return st;
-    if ((st = get_positive(r, ge, "geometry", "span", LHQ_Q_LENGTH, &ac->b)))
+    if ((st = lhq_yr_get_positive(r, ge, "geometry", "span", LHQ_Q_LENGTH, &ac->b)))
         return st;
-    if ((st = get_positive(r, ge, "geometry", "mac", LHQ_Q_LENGTH, &ac->cbar)))
+    if ((st = lhq_yr_get_positive(r, ge, "geometry", "mac", LHQ_Q_LENGTH, &ac->cbar)))
         return st;
 
     /* inertia */
     struct fy_node *in;
-    if ((st = get_section(r, root, "inertia", REQUIRED, &in)))
+    if ((st = lhq_yr_get_section(r, root, "inertia", REQUIRED, &in)))
         return st;
     static const char *const ik[] = {"axes", "reference_alpha_deg", "ixx", "iyy", "izz", "ixz",
                                      NULL};
-    if ((st = check_keys(r, in, "inertia", ik)))
+    if ((st = lhq_yr_check_keys(r, in, "inertia", ik)))
         return st;
-    if ((st = get_string(r, in, "inertia", "axes", REQUIRED, buf, sizeof buf)))
+    if ((st = lhq_yr_get_string(r, in, "inertia", "axes", REQUIRED, buf, sizeof buf)))
         return st;
     if (strcmp(buf, "body") == 0)
         ac->inertia_axes = LHQ_AXES_BODY;
     else if (strcmp(buf, "stability") == 0)
         ac->inertia_axes = LHQ_AXES_STABILITY;
     else
-        return fail(r, LHQ_EVALUE, "inertia.axes", "must be body or stability", lookup(in, "axes"));
-    if ((st = get_positive(r, in, "inertia", "ixx", LHQ_Q_INERTIA, &ac->inertia_given[0])))
+        return lhq_yr_fail(r, LHQ_EVALUE, "inertia.axes", "must be body or stability", lhq_yr_lookup(in, "axes"));
+    if ((st = lhq_yr_get_positive(r, in, "inertia", "ixx", LHQ_Q_INERTIA, &ac->inertia_given[0])))
         return st;
-    if ((st = get_positive(r, in, "inertia", "iyy", LHQ_Q_INERTIA, &ac->inertia_given[1])))
+    if ((st = lhq_yr_get_positive(r, in, "inertia", "iyy", LHQ_Q_INERTIA, &ac->inertia_given[1])))
         return st;
-    if ((st = get_positive(r, in, "inertia", "izz", LHQ_Q_INERTIA, &ac->inertia_given[2])))
+    if ((st = lhq_yr_get_positive(r, in, "inertia", "izz", LHQ_Q_INERTIA, &ac->inertia_given[2])))
         return st;
-    if ((st = get_number(r, in, "inertia", "ixz", REQUIRED, LHQ_Q_INERTIA, &ac->inertia_given[3],
+    if ((st = lhq_yr_get_number(r, in, "inertia", "ixz", REQUIRED, LHQ_Q_INERTIA, &ac->inertia_given[3],
                          NULL)))
         return st;
     ac->inertia_ref_alpha = 0.0;
     int have_ra = 0;
-    if ((st = get_number(r, in, "inertia", "reference_alpha_deg", OPTIONAL, LHQ_Q_NONE,
+    if ((st = lhq_yr_get_number(r, in, "inertia", "reference_alpha_deg", OPTIONAL, LHQ_Q_NONE,
                          &ac->inertia_ref_alpha, &have_ra)))
         return st;
     if (ac->inertia_axes == LHQ_AXES_STABILITY && !have_ra)
@@ -586,15 +364,15 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
 
     /* 1 g reference trim */
     struct fy_node *rt;
-    if ((st = get_section(r, root, "reference_trim", REQUIRED, &rt)))
+    if ((st = lhq_yr_get_section(r, root, "reference_trim", REQUIRED, &rt)))
         return st;
     static const char *const rk[] = {"alpha_deg", "delta_e_deg", NULL};
-    if ((st = check_keys(r, rt, "reference_trim", rk)))
+    if ((st = lhq_yr_check_keys(r, rt, "reference_trim", rk)))
         return st;
-    if ((st = get_number(r, rt, "reference_trim", "alpha_deg", REQUIRED, LHQ_Q_NONE, &ac->alpha0,
+    if ((st = lhq_yr_get_number(r, rt, "reference_trim", "alpha_deg", REQUIRED, LHQ_Q_NONE, &ac->alpha0,
                          NULL)))
         return st;
-    if ((st = get_number(r, rt, "reference_trim", "delta_e_deg", REQUIRED, LHQ_Q_NONE, &ac->de0,
+    if ((st = lhq_yr_get_number(r, rt, "reference_trim", "delta_e_deg", REQUIRED, LHQ_Q_NONE, &ac->de0,
                          NULL)))
         return st;
     if (fabs(ac->alpha0) >= 90.0)
@@ -609,7 +387,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->de0 *= LHQ_DEG;
 
     struct fy_node *dv;
-    if ((st = get_section(r, root, "derivatives", REQUIRED, &dv)))
+    if ((st = lhq_yr_get_section(r, root, "derivatives", REQUIRED, &dv)))
         return st;
     if ((st = read_derivatives(r, dv, ac)))
         return st;
