@@ -39,6 +39,8 @@ add_library(loadhq
   src/compat.c
   src/yamlread.c
   src/aircraft.c
+  src/fcs_read.c
+  src/fcs.c
   src/trim.c
   src/linmodel.c
   src/modes.c

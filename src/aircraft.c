@@ -2,6 +2,7 @@
  * docs/data-format.md).  Every refusal is one line: file: field: problem. */
 #include "loadhq/aircraft.h"
 #include "yamlread.h"
+#include "fcs_read.h"
 
 #include <libfyaml.h>
 #include <math.h>
@@ -183,7 +184,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
 
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
-                                      "derivatives", NULL};
+                                      "derivatives", "flight_control", NULL};
     st = lhq_yr_check_keys(r, root, "", top);
     if (st)
         return st;
@@ -390,6 +391,12 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     if ((st = lhq_yr_get_section(r, root, "derivatives", REQUIRED, &dv)))
         return st;
     if ((st = read_derivatives(r, dv, ac)))
+        return st;
+
+    struct fy_node *fcs;
+    if ((st = lhq_yr_get_section(r, root, "flight_control", OPTIONAL, &fcs)))
+        return st;
+    if ((st = lhq_fcs_read(r, fcs, &ac->fcs)))
         return st;
 
     /* derived quantities of absurd but finite inputs must stay usable */

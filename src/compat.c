@@ -12,6 +12,7 @@ static const struct {
     {"riemer1984:lr", LHQ_COMPAT_LR_IN_NDA},
     {"riemer1984:round", LHQ_COMPAT_ROUND5},
     {"riemer1984:kinematics", LHQ_COMPAT_THETA_ALPHA},
+    {"riemer1984:sensor", LHQ_COMPAT_SENSOR},
 };
 
 lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
@@ -31,7 +32,8 @@ lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
         if (!found)
             return lhq_error_set(err, LHQ_EVALUE,
                                  "compat: unknown profile '%.*s' (known: none, riemer1984, "
-                                 "riemer1984:lr, riemer1984:round, riemer1984:kinematics)",
+                                 "riemer1984:lr, riemer1984:round, riemer1984:kinematics, "
+                                 "riemer1984:sensor)",
                                  (int)(len > 40 ? 40 : len), p);
         p += len;
         if (*p == ',')
@@ -43,7 +45,8 @@ lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
 
 const char *lhq_compat_name(lhq_compat c)
 {
-    static const char *const names[8] = {
+    /* every combination of the four elements, in bit order */
+    static const char *const names[16] = {
         "none",
         "riemer1984:lr",
         "riemer1984:round",
@@ -51,7 +54,15 @@ const char *lhq_compat_name(lhq_compat c)
         "riemer1984:kinematics",
         "riemer1984:lr,riemer1984:kinematics",
         "riemer1984:round,riemer1984:kinematics",
+        "riemer1984:lr,riemer1984:round,riemer1984:kinematics",
+        "riemer1984:sensor",
+        "riemer1984:lr,riemer1984:sensor",
+        "riemer1984:round,riemer1984:sensor",
+        "riemer1984:lr,riemer1984:round,riemer1984:sensor",
+        "riemer1984:kinematics,riemer1984:sensor",
+        "riemer1984:lr,riemer1984:kinematics,riemer1984:sensor",
+        "riemer1984:round,riemer1984:kinematics,riemer1984:sensor",
         "riemer1984",
     };
-    return names[c & 7u];
+    return names[c & 15u];
 }

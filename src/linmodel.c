@@ -9,6 +9,7 @@
  * 2700-4260), without its intermediate groupings.
  */
 #include "loadhq/linmodel.h"
+#include "loadhq/augment.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -46,11 +47,91 @@ static void set_signal(lhq_signal *s, const char *name, const char *unit)
 
 enum { NX = LHQ_NX_AIRCRAFT, NU = LHQ_NU_AIRCRAFT };
 
+/* Dimensional derivatives at a trim (program lines 1150-1930). */
+typedef struct {
+    double Le, De, LV, DV, MV, La, Da, Ma, Lad, Mad, Lq, Mq, Lde, Dde, Mde;
+    double XV, Xa, Xde, ZV, Za, Zde;
+    double Yb, Ydr, Yda, Yp, Yr, Lb, Lp, Lr, Ldr, Lda, Nb, Np, Nr, Ndr, Nda;
+} dimderiv;
+
+static void dimensional(const lhq_aircraft *ac, const lhq_trim *t, dimderiv *d)
+{
+    const double *c = t->coeffs.c;
+    const double V = ac->V, W = ac->weight, qS = ac->qbar * ac->S;
+    const double cb = ac->cbar, b = ac->b;
+    const double al = t->alpha, ca = cos(al), sa = sin(al);
+
+    /* longitudinal (lines 1440-1700) */
+    const double CL = t->n * W / qS; /* trim lift coefficient, L = n W (eq D19) */
+    d->Le = qS * CL;
+    d->De = qS * c[LHQ_CD];
+    d->LV = qS / V * (2.0 * CL + c[LHQ_CL_V]);
+    d->DV = qS / V * (2.0 * c[LHQ_CD] + c[LHQ_CD_V]);
+    d->MV = qS * cb / V * c[LHQ_CM_V]; /* Cm_e = 0 at trim */
+    d->La = qS * c[LHQ_CL_ALPHA];
+    d->Da = qS * c[LHQ_CD_ALPHA];
+    d->Ma = qS * cb * c[LHQ_CM_ALPHA];
+    d->Lad = qS * cb / (2.0 * V) * c[LHQ_CL_ALPHADOT];
+    d->Mad = qS * cb * cb / (2.0 * V) * c[LHQ_CM_ALPHADOT];
+    d->Lq = qS * cb / (2.0 * V) * c[LHQ_CL_Q];
+    d->Mq = qS * cb * cb / (2.0 * V) * c[LHQ_CM_Q];
+    d->Lde = qS * c[LHQ_CL_DE];
+    d->Dde = qS * c[LHQ_CD_DE];
+    d->Mde = qS * cb * c[LHQ_CM_DE];
+
+    /* body-axis X and Z (lines 1770-1870; X_de per eq 2.13) */
+    d->XV = -d->DV * ca + d->LV * sa;
+    d->Xa = d->De * sa - d->Da * ca + d->Le * ca + d->La * sa;
+    d->Xde = d->Lde * sa - d->Dde * ca;
+    d->ZV = -d->DV * sa - d->LV * ca;
+    d->Za = -d->De * ca + d->Le * sa - d->La * ca - d->Da * sa;
+    d->Zde = -d->Lde * ca - d->Dde * sa;
+
+    /* body-axis lateral (lines 1150-1370) */
+    lhq_body_lateral bl;
+    lhq_lateral_to_body(&t->coeffs, al, &bl);
+    const double q1 = qS, q2 = qS * b, q3 = qS * b / (2.0 * V), q4 = q3 * b;
+    d->Yb = q1 * bl.CY_beta;
+    d->Ydr = q1 * bl.CY_dr;
+    d->Yda = q1 * bl.CY_da;
+    d->Yp = q3 * bl.CY_p;
+    d->Yr = q3 * bl.CY_r;
+    d->Lb = q2 * bl.Cl_beta;
+    d->Lp = q4 * bl.Cl_p;
+    d->Lr = q4 * bl.Cl_r;
+    d->Ldr = q2 * bl.Cl_dr;
+    d->Lda = q2 * bl.Cl_da;
+    d->Nb = q2 * bl.Cn_beta;
+    d->Np = q4 * bl.Cn_p;
+    d->Nr = q4 * bl.Cn_r;
+    d->Ndr = q2 * bl.Cn_dr;
+    d->Nda = q2 * bl.Cn_da;
+}
+
+void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows *o)
+{
+    dimderiv d;
+    dimensional(ac, t, &d);
+    const double m = ac->mass, ca = cos(t->alpha);
+    memset(o, 0, sizeof *o);
+    /* eq C13: body-z aerodynamic force over mass */
+    o->az_x[LHQ_X_V] = d.ZV / m;
+    o->az_x[LHQ_X_ALPHA] = d.Za / m;
+    o->az_x[LHQ_X_Q] = -d.Lq * ca / m;
+    o->az_alphadot = -d.Lad * ca / m;
+    o->az_u[LHQ_U_DE] = d.Zde / m;
+    /* eq C46: side force over mass */
+    o->ay_x[LHQ_X_BETA] = d.Yb / m;
+    o->ay_x[LHQ_X_P] = d.Yp / m;
+    o->ay_x[LHQ_X_R] = d.Yr / m;
+    o->ay_u[LHQ_U_DR] = d.Ydr / m;
+    o->ay_u[LHQ_U_DA] = d.Yda / m;
+}
+
 lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat compat,
                          lhq_ss *out, lhq_error *err)
 {
-    const double *c = t->coeffs.c;
-    const double m = ac->mass, V = ac->V, W = ac->weight, qS = ac->qbar * ac->S;
+    const double m = ac->mass, V = ac->V;
     const double cb = ac->cbar, b = ac->b;
     const double al = t->alpha, ca = cos(al), sa = sin(al);
     const double be = t->beta, cB = cos(be), sB = sin(be);
@@ -58,40 +139,14 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     const double cf = cos(t->phi), sf = sin(t->phi);
     const double pe = t->p, qe = t->q, re = t->r;
     const double Ix = ac->Ix, Iy = ac->Iy, Iz = ac->Iz, Ixz = ac->Ixz;
-
-    /* dimensional longitudinal derivatives (lines 1440-1700) */
-    const double CL = t->n * W / qS; /* trim lift coefficient, L = n W (eq D19) */
-    const double Le = qS * CL, De = qS * c[LHQ_CD];
-    const double LV = qS / V * (2.0 * CL + c[LHQ_CL_V]);
-    const double DV = qS / V * (2.0 * c[LHQ_CD] + c[LHQ_CD_V]);
-    const double MV = qS * cb / V * c[LHQ_CM_V]; /* Cm_e = 0 at trim */
-    const double La = qS * c[LHQ_CL_ALPHA], Da = qS * c[LHQ_CD_ALPHA];
-    const double Ma = qS * cb * c[LHQ_CM_ALPHA];
-    const double Lad = qS * cb / (2.0 * V) * c[LHQ_CL_ALPHADOT];
-    const double Mad = qS * cb * cb / (2.0 * V) * c[LHQ_CM_ALPHADOT];
-    const double Lq = qS * cb / (2.0 * V) * c[LHQ_CL_Q];
-    const double Mq = qS * cb * cb / (2.0 * V) * c[LHQ_CM_Q];
-    const double Lde = qS * c[LHQ_CL_DE], Dde = qS * c[LHQ_CD_DE];
-    const double Mde = qS * cb * c[LHQ_CM_DE];
-
-    /* body-axis X and Z derivatives (lines 1770-1870; X_de per eq 2.13) */
-    const double XV = -DV * ca + LV * sa;
-    const double Xa = De * sa - Da * ca + Le * ca + La * sa;
-    const double Xde = Lde * sa - Dde * ca;
-    const double ZV = -DV * sa - LV * ca;
-    const double Za = -De * ca + Le * sa - La * ca - Da * sa;
-    const double Zde = -Lde * ca - Dde * sa;
-
-    /* dimensional body-axis lateral derivatives (lines 1150-1370) */
-    lhq_body_lateral bl;
-    lhq_lateral_to_body(&t->coeffs, al, &bl);
-    const double q1 = qS, q2 = qS * b, q3 = qS * b / (2.0 * V), q4 = q3 * b;
-    const double Yb = q1 * bl.CY_beta, Ydr = q1 * bl.CY_dr, Yda = q1 * bl.CY_da;
-    const double Yp = q3 * bl.CY_p, Yr = q3 * bl.CY_r;
-    const double Lb = q2 * bl.Cl_beta, Lp = q4 * bl.Cl_p, Lr = q4 * bl.Cl_r;
-    const double Ldr = q2 * bl.Cl_dr, Lda = q2 * bl.Cl_da;
-    const double Nb = q2 * bl.Cn_beta, Np = q4 * bl.Cn_p, Nr = q4 * bl.Cn_r;
-    const double Ndr = q2 * bl.Cn_dr, Nda = q2 * bl.Cn_da;
+    dimderiv d;
+    dimensional(ac, t, &d);
+    const double XV = d.XV, Xa = d.Xa, Xde = d.Xde, ZV = d.ZV, Za = d.Za, Zde = d.Zde;
+    const double Lad = d.Lad, Lq = d.Lq, MV = d.MV, Ma = d.Ma, Mad = d.Mad, Mq = d.Mq;
+    const double Mde = d.Mde;
+    const double Yb = d.Yb, Ydr = d.Ydr, Yda = d.Yda, Yp = d.Yp, Yr = d.Yr;
+    const double Lb = d.Lb, Lp = d.Lp, Lr = d.Lr, Ldr = d.Ldr, Lda = d.Lda;
+    const double Nb = d.Nb, Np = d.Np, Nr = d.Nr, Ndr = d.Ndr, Nda = d.Nda;
 
     /* E xdot = F x + G u; equation rows in state order (V, alpha, q,
      * theta, beta, p, r, phi).  Column-major for LAPACK. */

@@ -14,6 +14,7 @@
 #include "loadhq/table.h"
 #include "loadhq/compat.h"
 #include "loadhq/units.h"
+#include "loadhq/fcs.h"
 
 /* Stability-axis non-dimensional derivatives, per rad; p and r derivatives
  * per (p b / 2V), (r b / 2V); q and alpha-dot per (q c / 2V); "_V" per (V/Ve). */
@@ -68,6 +69,8 @@ typedef struct {
 
     int extrapolate;         /* allow tables to be extrapolated */
     lhq_table deriv[LHQ_DERIV_COUNT];
+
+    lhq_fcs fcs;             /* flight control system (fcs.present = 0: none) */
 } lhq_aircraft;
 
 /* Derivatives evaluated at one angle of attack. */

@@ -10,7 +10,10 @@
  *      (the eigenvalues of Table 3-1 were taken from the printed matrices);
  *   3. steady-turn kinematics with theta_e = alpha_e (Appendix D, eqs D34-D53
  *      and the gravity/kinematic terms of program lines 2760-3000, 4180-4230),
- *      which holds only wings level.
+ *      which holds only wings level;
+ *   4. an accelerometer off the cg senses only the lever arm of the angular
+ *      acceleration (eq C38: a_y + 7 rdot), without the terms of the turn's
+ *      own rates in omega x (omega x r).
  */
 #ifndef LOADHQ_COMPAT_H
 #define LOADHQ_COMPAT_H
@@ -24,7 +27,8 @@ typedef unsigned lhq_compat;
 #define LHQ_COMPAT_LR_IN_NDA 1u    /* "riemer1984:lr"         item 1 */
 #define LHQ_COMPAT_ROUND5 2u       /* "riemer1984:round"      item 2 */
 #define LHQ_COMPAT_THETA_ALPHA 4u  /* "riemer1984:kinematics" item 3 */
-#define LHQ_COMPAT_RIEMER1984 7u   /* "riemer1984" */
+#define LHQ_COMPAT_SENSOR 8u       /* "riemer1984:sensor"     item 4 */
+#define LHQ_COMPAT_RIEMER1984 15u  /* "riemer1984" */
 
 /* A comma-separated list of "none", "riemer1984" and the element names;
  * LHQ_EVALUE naming the bad word otherwise. */

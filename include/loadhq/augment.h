@@ -1,0 +1,60 @@
+/* loadhq — assembly of the aircraft and its flight control system.
+ *
+ * The closed loop has the 8 aircraft states followed by the control-system
+ * states in the order the file declares its blocks, and the pilot inputs
+ * the file declares (e.g. delta_ep, delta_rp, delta_ap in lb).
+ */
+#ifndef LOADHQ_AUGMENT_H
+#define LOADHQ_AUGMENT_H
+
+#include "loadhq/aircraft.h"
+#include "loadhq/trim.h"
+#include "loadhq/linmodel.h"
+
+/* Aerodynamic specific force at the cg, the accelerometer signals of eqs
+ * C13 and C46: a_z = (Z_V V + Z_a alpha + Z_q q + Z_ad alphadot + Z_de de)/m,
+ * a_y = (Y_b beta + Y_p p + Y_r r + Y_dr dr + Y_da da)/m (ft/s^2, body axes). */
+typedef struct {
+    double az_x[LHQ_NX_AIRCRAFT], az_u[LHQ_NU_AIRCRAFT], az_alphadot;
+    double ay_x[LHQ_NX_AIRCRAFT], ay_u[LHQ_NU_AIRCRAFT];
+} lhq_accel_rows;
+
+void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows *out);
+
+/* Workspace of one assembly (caller-owned, so that assembling never
+ * allocates): every signal w of the network is written as
+ * w = M [x xi u] + Mw w, every control-system state as
+ * xidot = F [x xi u] + Fw w. */
+#define LHQ_FCS_MAXW (LHQ_NX_AIRCRAFT + 2 + LHQ_FCS_MAX_SENSORS + LHQ_FCS_MAX_BLOCKS)
+#define LHQ_FCS_MAXXI (LHQ_MAX_X - LHQ_NX_AIRCRAFT)
+#define LHQ_FCS_MAXCOL (LHQ_NX_AIRCRAFT + LHQ_FCS_MAXXI + LHQ_FCS_MAX_INPUTS)
+typedef struct {
+    int nw, nxi, nu, ncol;
+    int xi0[LHQ_FCS_MAX_BLOCKS];
+    double M[LHQ_FCS_MAXW * LHQ_FCS_MAXCOL];
+    double Mw[LHQ_FCS_MAXW * LHQ_FCS_MAXW];
+    double F[LHQ_FCS_MAXXI * LHQ_FCS_MAXCOL];
+    double Fw[LHQ_FCS_MAXXI * LHQ_FCS_MAXW];
+    double lhs[LHQ_FCS_MAXW * LHQ_FCS_MAXW];
+    double rhs[LHQ_FCS_MAXW * LHQ_FCS_MAXCOL];
+    int ipiv[LHQ_FCS_MAXW];
+} lhq_fcs_work;
+
+/* Close the loop of configuration `config` (an index into ac->fcs.configs)
+ * around the basic model `basic` (8 states, inputs delta_e, delta_r,
+ * delta_a).  Under the riemer1984:sensor element a sensor off the cg
+ * senses only the angular-acceleration lever arm, as the seed's eq C38. */
+lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
+                            const lhq_accel_rows *acc, int config, lhq_compat compat,
+                            lhq_fcs_work *work, lhq_ss *out, lhq_error *err);
+
+/* Static gain (s -> 0) from each pilot input to each surface of the
+ * control system alone, the aircraft signals held at zero: the quantity of
+ * the seed's Chapter III conversion table.  gain[surface][input], surfaces
+ * in the order delta_e, delta_r, delta_a; NaN where no finite static gain
+ * exists (an integrator reached from the input). */
+lhq_status lhq_fcs_static_gains(const lhq_aircraft *ac, const lhq_trim *t, int config,
+                                double gain[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS],
+                                lhq_error *err);
+
+#endif

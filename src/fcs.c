@@ -1,0 +1,467 @@
+/* loadhq — assembly of aircraft and flight control system (see
+ * include/loadhq/augment.h and fcs.h).
+ *
+ * Every signal w (state rates, accelerations, sensors, block outputs) is
+ * written as  w = Mx x + Mxi xi + Mu u + Mw w  (x aircraft states, xi
+ * control-system states, u pilot inputs), solved as (I - Mw) W = [Mx Mxi Mu]
+ * with LAPACK, and the state equations of both parts are then linear in
+ * x, xi, u.  The same W gives the surfaces that close the loop. */
+#include "loadhq/augment.h"
+#include "loadhq/fcs.h"
+
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { NX = LHQ_NX_AIRCRAFT, NU = LHQ_NU_AIRCRAFT };
+enum { W_RATES = 0, W_AZ = NX, W_AY = NX + 1, W_SENSORS = NX + 2 };
+typedef lhq_fcs_work work;
+static const char *const state_names[NX] = {"V", "alpha", "q", "theta", "beta", "p", "r", "phi"};
+_Static_assert(sizeof(lapack_int) == sizeof(int), "lhq_fcs_work.ipiv holds lapack_int");
+
+#define MIDX(w, i, j) ((w)->M[(i) * (w)->ncol + (j)])
+#define MWIDX(w, i, j) ((w)->Mw[(i) * LHQ_FCS_MAXW + (j)])
+#define FIDX(w, i, j) ((w)->F[(i) * (w)->ncol + (j)])
+#define FWIDX(w, i, j) ((w)->Fw[(i) * LHQ_FCS_MAXW + (j)])
+
+static int state_index(const char *s)
+{
+    for (int i = 0; i < NX; i++)
+        if (strcmp(state_names[i], s) == 0)
+            return i;
+    return -1;
+}
+
+static int rate_index(const char *s)
+{
+    size_t n = strlen(s);
+    if (n < 4 || strcmp(s + n - 3, "dot") != 0)
+        return -1;
+    for (int i = 0; i < NX; i++)
+        if (strlen(state_names[i]) == n - 3 && strncmp(state_names[i], s, n - 3) == 0)
+            return i;
+    return -1;
+}
+
+/* Where a named signal lives: kind 0 state (x), 1 pilot input (u), 2 signal (w). */
+static int locate(const lhq_fcs *f, const char *s, int *kind, int *idx)
+{
+    int i;
+    if ((i = state_index(s)) >= 0) {
+        *kind = 0;
+        *idx = i;
+        return 0;
+    }
+    if ((i = rate_index(s)) >= 0) {
+        *kind = 2;
+        *idx = W_RATES + i;
+        return 0;
+    }
+    if (strcmp(s, "a_z") == 0 || strcmp(s, "a_y") == 0) {
+        *kind = 2;
+        *idx = s[2] == 'z' ? W_AZ : W_AY;
+        return 0;
+    }
+    for (i = 0; i < f->ninputs; i++)
+        if (strcmp(f->inputs[i].name, s) == 0) {
+            *kind = 1;
+            *idx = i;
+            return 0;
+        }
+    for (i = 0; i < f->nsensors; i++)
+        if (strcmp(f->sensors[i].name, s) == 0) {
+            *kind = 2;
+            *idx = W_SENSORS + i;
+            return 0;
+        }
+    for (i = 0; i < f->nblocks; i++)
+        if (strcmp(f->blocks[i].name, s) == 0) {
+            *kind = 2;
+            *idx = W_SENSORS + f->nsensors + i;
+            return 0;
+        }
+    return -1;
+}
+
+static lhq_status schedule_value(const lhq_aircraft *ac, const lhq_fcs_schedule *s,
+                                 const lhq_trim *t, double *out, lhq_error *err)
+{
+    double x = s->by == LHQ_SCHED_BY_N ? t->n : t->de;
+    const double tol = 1e-9 * (1.0 + fabs(x));
+    if (x < s->x[0] - tol || x > s->x[s->n - 1] + tol)
+        return lhq_error_set(err, LHQ_ERANGE,
+                             "%s: flight_control.schedules.%s: %s = %g is outside the schedule "
+                             "(%g to %g)", ac->source, s->name,
+                             s->by == LHQ_SCHED_BY_N ? "n" : "delta_e_trim_deg",
+                             s->by == LHQ_SCHED_BY_N ? x : x / LHQ_DEG,
+                             s->by == LHQ_SCHED_BY_N ? s->x[0] : s->x[0] / LHQ_DEG,
+                             s->by == LHQ_SCHED_BY_N ? s->x[s->n - 1] : s->x[s->n - 1] / LHQ_DEG);
+    int k = 0;
+    while (k < s->n - 2 && x > s->x[k + 1])
+        k++;
+    double fr = (x - s->x[k]) / (s->x[k + 1] - s->x[k]);
+    if (fr < 0.0)
+        fr = 0.0;
+    if (fr > 1.0)
+        fr = 1.0;
+    *out = s->y[k] + fr * (s->y[k + 1] - s->y[k]);
+    return LHQ_OK;
+}
+
+/* Gain of a term in a configuration (0 when its switch is off). */
+static lhq_status term_gain(const lhq_aircraft *ac, const lhq_fcs_term *tm, unsigned on,
+                            const lhq_trim *t, double *g, lhq_error *err)
+{
+    if (tm->when >= 0 && !(on & (1u << tm->when))) {
+        *g = 0.0;
+        return LHQ_OK;
+    }
+    if (tm->schedule >= 0)
+        return schedule_value(ac, &ac->fcs.schedules[tm->schedule], t, g, err);
+    *g = tm->gain;
+    return LHQ_OK;
+}
+
+/* add g * signal to row `row` of (M, Mw) or (F, Fw) */
+static void add_source(work *w, int rowF, int row, int kind, int idx, double g)
+{
+    if (g == 0.0)
+        return;
+    int col = kind == 0 ? idx : kind == 1 ? NX + w->nxi + idx : -1;
+    if (rowF) {
+        if (col >= 0)
+            FIDX(w, row, col) += g;
+        else
+            FWIDX(w, row, idx) += g;
+    } else {
+        if (col >= 0)
+            MIDX(w, row, col) += g;
+        else
+            MWIDX(w, row, idx) += g;
+    }
+}
+
+/* Fill the signal and state equations.  with_aircraft = 0 leaves the
+ * aircraft's signals at zero (the control system alone). */
+static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
+                        const lhq_accel_rows *acc, int config, lhq_compat compat,
+                        int with_aircraft, work *w, lhq_error *err)
+{
+    const lhq_fcs *f = &ac->fcs;
+    const unsigned on = f->configs[config].switches;
+    w->nxi = 0;
+    for (int b = 0; b < f->nblocks; b++) {
+        const lhq_fcs_block *bl = &f->blocks[b];
+        int ns = bl->kind == LHQ_BLK_SUM ? 0 : bl->kind == LHQ_BLK_STATE_SPACE ? bl->ns : 1;
+        w->xi0[b] = ns ? w->nxi : -1;
+        w->nxi += ns;
+    }
+    w->nu = f->ninputs;
+    w->nw = W_SENSORS + f->nsensors + f->nblocks;
+    w->ncol = NX + w->nxi + w->nu;
+    if (NX + w->nxi > LHQ_MAX_X)
+        return lhq_error_set(err, LHQ_EINVAL, "%s: flight_control: %d states exceed %d",
+                             ac->source, NX + w->nxi, LHQ_MAX_X);
+    memset(w->M, 0, sizeof w->M);
+    memset(w->Mw, 0, sizeof w->Mw);
+    memset(w->F, 0, sizeof w->F);
+    memset(w->Fw, 0, sizeof w->Fw);
+
+    int surf[NU];
+    static const char *const surf_names[NU] = {"delta_e", "delta_r", "delta_a"};
+    for (int j = 0; j < NU; j++) {
+        int kind, idx;
+        surf[j] = locate(f, surf_names[j], &kind, &idx) == 0 && kind == 2 ? idx : -1;
+    }
+
+    if (with_aircraft) {
+        /* state rates: xdot = A x + B delta */
+        for (int i = 0; i < NX; i++) {
+            for (int j = 0; j < NX; j++)
+                MIDX(w, W_RATES + i, j) = LHQ_A(basic, i, j);
+            for (int j = 0; j < NU; j++)
+                if (surf[j] >= 0)
+                    MWIDX(w, W_RATES + i, surf[j]) += LHQ_B(basic, i, j);
+        }
+        /* accelerations at the cg, eqs C13 and C46 */
+        for (int j = 0; j < NX; j++) {
+            MIDX(w, W_AZ, j) = acc->az_x[j];
+            MIDX(w, W_AY, j) = acc->ay_x[j];
+        }
+        MWIDX(w, W_AZ, W_RATES + LHQ_X_ALPHA) += acc->az_alphadot;
+        for (int j = 0; j < NU; j++)
+            if (surf[j] >= 0) {
+                MWIDX(w, W_AZ, surf[j]) += acc->az_u[j];
+                MWIDX(w, W_AY, surf[j]) += acc->ay_u[j];
+            }
+        /* sensors: f = f_cg + omegadot x r + d[omega x (omega x r)] */
+        const double we[3] = {t->p, t->q, t->r};
+        static const int wstate[3] = {LHQ_X_P, LHQ_X_Q, LHQ_X_R};
+        for (int s = 0; s < f->nsensors; s++) {
+            const lhq_fcs_sensor *se = &f->sensors[s];
+            const int row = W_SENSORS + s, k = se->kind == LHQ_SENSOR_AY ? 1 : 2;
+            const double *r = se->r;
+            MWIDX(w, row, k == 1 ? W_AY : W_AZ) += 1.0;
+            /* (omegadot x r)_k with omegadot = (pdot, qdot, rdot) */
+            double cr[3][3] = {{0, r[2], -r[1]}, {-r[2], 0, r[0]}, {r[1], -r[0], 0}};
+            /* cr[k][m]: coefficient of omegadot_m in (omegadot x r)_k */
+            for (int mm = 0; mm < 3; mm++)
+                MWIDX(w, row, W_RATES + wstate[mm]) += cr[k][mm];
+            if (!(compat & LHQ_COMPAT_SENSOR)) {
+                double wr = we[0] * r[0] + we[1] * r[1] + we[2] * r[2];
+                for (int mm = 0; mm < 3; mm++) {
+                    double g = (mm == k ? wr : 0.0) + we[k] * r[mm] - 2.0 * r[k] * we[mm];
+                    MIDX(w, row, wstate[mm]) += g;
+                }
+            }
+        }
+    }
+
+    /* blocks */
+    for (int b = 0; b < f->nblocks; b++) {
+        const lhq_fcs_block *bl = &f->blocks[b];
+        const int row = W_SENSORS + f->nsensors + b, x0 = w->xi0[b];
+        const int live = bl->when < 0 || (on & (1u << bl->when));
+        double g[LHQ_FCS_MAX_TERMS];
+        int kind[LHQ_FCS_MAX_TERMS], idx[LHQ_FCS_MAX_TERMS];
+        for (int i = 0; i < bl->nterms; i++) {
+            lhq_status st = term_gain(ac, &bl->terms[i], on, t, &g[i], err);
+            if (st)
+                return st;
+            if (!live)
+                g[i] = 0.0; /* a block switched off keeps its state, loses its inputs */
+            if (locate(f, bl->terms[i].signal, &kind[i], &idx[i]))
+                return lhq_error_set(err, LHQ_EINVAL, "flight_control: signal %s vanished",
+                                     bl->terms[i].signal);
+        }
+        const int xcol = NX + x0; /* column of the block's first state */
+        switch (bl->kind) {
+        case LHQ_BLK_SUM:
+            for (int i = 0; i < bl->nterms; i++)
+                add_source(w, 0, row, kind[i], idx[i], g[i]);
+            break;
+        case LHQ_BLK_LAG: /* y = xi, xidot = -a xi + k u */
+            MIDX(w, row, xcol) = 1.0;
+            FIDX(w, x0, xcol) = -bl->a;
+            for (int i = 0; i < bl->nterms; i++)
+                add_source(w, 1, x0, kind[i], idx[i], bl->k * g[i]);
+            break;
+        case LHQ_BLK_INTEGRATOR: /* y = xi, xidot = k u */
+            MIDX(w, row, xcol) = 1.0;
+            for (int i = 0; i < bl->nterms; i++)
+                add_source(w, 1, x0, kind[i], idx[i], bl->k * g[i]);
+            break;
+        case LHQ_BLK_WASHOUT: /* xidot = -a xi + u, y = k (u - a xi) */
+            MIDX(w, row, xcol) = -bl->k * bl->a;
+            FIDX(w, x0, xcol) = -bl->a;
+            for (int i = 0; i < bl->nterms; i++) {
+                add_source(w, 0, row, kind[i], idx[i], bl->k * g[i]);
+                add_source(w, 1, x0, kind[i], idx[i], g[i]);
+            }
+            break;
+        case LHQ_BLK_STATE_SPACE:
+            for (int a = 0; a < bl->ns; a++) {
+                MIDX(w, row, xcol + a) = bl->ssC[a];
+                for (int c = 0; c < bl->ns; c++)
+                    FIDX(w, x0 + a, xcol + c) = bl->ssA[a * bl->ns + c];
+                for (int i = 0; i < bl->nterms; i++)
+                    add_source(w, 1, x0 + a, kind[i], idx[i], bl->ssB[a * bl->nterms + i] * g[i]);
+            }
+            for (int i = 0; i < bl->nterms; i++)
+                add_source(w, 0, row, kind[i], idx[i], bl->ssD[i] * g[i]);
+            break;
+        }
+    }
+    return LHQ_OK;
+}
+
+/* W = (I - Mw)^-1 M, stored column-major in w->rhs (nw x ncol). */
+static lhq_status solve_signals(const lhq_aircraft *ac, work *w, lhq_error *err)
+{
+    const int nw = w->nw, nc = w->ncol;
+    for (int i = 0; i < nw; i++)
+        for (int j = 0; j < nw; j++)
+            w->lhs[j * nw + i] = (i == j ? 1.0 : 0.0) - MWIDX(w, i, j);
+    for (int i = 0; i < nw; i++)
+        for (int j = 0; j < nc; j++)
+            w->rhs[j * nw + i] = MIDX(w, i, j);
+    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, nw, nc, w->lhs, nw, (lapack_int *)w->ipiv, w->rhs, nw);
+    if (info != 0) {
+        /* name the signals that take part in direct (algebraic) feedthrough */
+        char names[256] = "";
+        const lhq_fcs *f = &ac->fcs;
+        for (int b = 0; b < f->nblocks; b++) {
+            int row = W_SENSORS + f->nsensors + b, in = 0, out = 0;
+            for (int j = 0; j < nw; j++) {
+                in |= MWIDX(w, row, j) != 0.0;
+                out |= MWIDX(w, j, row) != 0.0;
+            }
+            if (in && out && strlen(names) + strlen(f->blocks[b].name) + 2 < sizeof names) {
+                if (names[0])
+                    strcat(names, ", ");
+                strcat(names, f->blocks[b].name);
+            }
+        }
+        return lhq_error_set(err, LHQ_ESINGULAR,
+                             "%s: flight_control: a loop without dynamics cannot be solved "
+                             "(I - M singular; blocks with direct feedthrough: %s)", ac->source,
+                             names[0] ? names : "none");
+    }
+    return LHQ_OK;
+}
+
+#define WCOL(w, i, j) ((w)->rhs[(j) * (w)->nw + (i)])
+
+lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
+                            const lhq_accel_rows *acc, int config, lhq_compat compat,
+                            lhq_fcs_work *w, lhq_ss *out, lhq_error *err)
+{
+    const lhq_fcs *f = &ac->fcs;
+    if (!f->present || config < 0 || config >= f->nconfigs)
+        return lhq_error_set(err, LHQ_EINVAL, "%s: flight_control: no configuration %d",
+                             ac->source, config);
+    lhq_status st = build(ac, t, basic, acc, config, compat, 1, w, err);
+    if (!st)
+        st = solve_signals(ac, w, err);
+    if (st)
+        return st;
+    const int n = NX + w->nxi, nu = w->nu, nw = w->nw;
+    int surf[NU];
+    static const char *const surf_names[NU] = {"delta_e", "delta_r", "delta_a"};
+    for (int j = 0; j < NU; j++) {
+        int kind, idx;
+        surf[j] = locate(f, surf_names[j], &kind, &idx) == 0 && kind == 2 ? idx : -1;
+    }
+    memset(out, 0, sizeof *out);
+    out->nx = n;
+    out->nu = nu;
+    out->n_aircraft = NX;
+    /* aircraft rows: A x + B delta(x, xi, u) */
+    for (int i = 0; i < NX; i++) {
+        for (int c = 0; c < w->ncol; c++) {
+            double v = c < NX ? LHQ_A(basic, i, c) : 0.0;
+            for (int j = 0; j < NU; j++)
+                if (surf[j] >= 0)
+                    v += LHQ_B(basic, i, j) * WCOL(w, surf[j], c);
+            if (c < n)
+                out->A[i * n + c] = v;
+            else
+                out->B[i * nu + (c - n)] = v;
+        }
+    }
+    /* control-system rows: F [x xi u] + Fw W */
+    for (int i = 0; i < w->nxi; i++) {
+        for (int c = 0; c < w->ncol; c++) {
+            double v = FIDX(w, i, c);
+            for (int k = 0; k < nw; k++)
+                if (FWIDX(w, i, k) != 0.0)
+                    v += FWIDX(w, i, k) * WCOL(w, k, c);
+            if (c < n)
+                out->A[(NX + i) * n + c] = v;
+            else
+                out->B[(NX + i) * nu + (c - n)] = v;
+        }
+    }
+    for (int i = 0; i < NX; i++) {
+        out->x[i] = basic->x[i];
+        out->xscale[i] = basic->xscale[i];
+    }
+    for (int b = 0; b < f->nblocks; b++) {
+        const lhq_fcs_block *bl = &f->blocks[b];
+        if (w->xi0[b] < 0)
+            continue;
+        int ns = bl->kind == LHQ_BLK_STATE_SPACE ? bl->ns : 1;
+        for (int a = 0; a < ns; a++) {
+            lhq_signal *s = &out->x[NX + w->xi0[b] + a];
+            if (ns == 1)
+                snprintf(s->name, sizeof s->name, "%s", bl->name);
+            else
+                snprintf(s->name, sizeof s->name, "%.19s_%c", bl->name, '1' + a);
+            snprintf(s->unit, sizeof s->unit, "-");
+            out->xscale[NX + w->xi0[b] + a] = 1.0;
+        }
+    }
+    for (int j = 0; j < nu; j++) {
+        snprintf(out->u[j].name, sizeof out->u[j].name, "%s", f->inputs[j].name);
+        snprintf(out->u[j].unit, sizeof out->u[j].unit, "%s", f->inputs[j].unit);
+    }
+    for (int i = 0; i < n * n; i++)
+        if (!isfinite(out->A[i]))
+            return lhq_error_set(err, LHQ_EVALUE, "%s: flight_control: the assembled A has a "
+                                 "non-finite element", ac->source);
+    return LHQ_OK;
+}
+
+/* G(s) of the control system alone at a real s (surface j, input k). */
+static void fcs_gain_at(const work *w, double s, double G[NU][LHQ_FCS_MAX_INPUTS],
+                        const int *surf)
+{
+    /* xi-dot = (Fxi + Fw Wxi) xi + (Fu + Fw Wu) u ; delta = Wxi xi + Wu u */
+    const int nxi = w->nxi, nu = w->nu, nw = w->nw;
+    double Ac[LHQ_FCS_MAXXI * LHQ_FCS_MAXXI], Bc[LHQ_FCS_MAXXI * LHQ_FCS_MAX_INPUTS];
+    lapack_int ip[LHQ_FCS_MAXXI];
+    for (int i = 0; i < nxi; i++) {
+        for (int c = 0; c < nxi + nu; c++) {
+            int col = NX + c;
+            double v = FIDX(w, i, col);
+            for (int k = 0; k < nw; k++)
+                v += FWIDX(w, i, k) * WCOL(w, k, col);
+            if (c < nxi)
+                Ac[c * nxi + i] = (i == c ? s : 0.0) - v; /* column-major sI - A */
+            else
+                Bc[(c - nxi) * nxi + i] = v;
+        }
+    }
+    int ok = nxi == 0 || LAPACKE_dgesv_work(LAPACK_COL_MAJOR, nxi, nu, Ac, nxi, ip, Bc, nxi) == 0;
+    for (int j = 0; j < NU; j++)
+        for (int k = 0; k < nu; k++) {
+            if (surf[j] < 0) {
+                G[j][k] = 0.0;
+                continue;
+            }
+            double v = WCOL(w, surf[j], NX + nxi + k);
+            for (int i = 0; i < nxi && ok; i++)
+                v += WCOL(w, surf[j], NX + i) * Bc[k * nxi + i];
+            G[j][k] = ok ? v : NAN; /* a pole at s: no finite gain there */
+        }
+}
+
+lhq_status lhq_fcs_static_gains(const lhq_aircraft *ac, const lhq_trim *t, int config,
+                                double gain[NU][LHQ_FCS_MAX_INPUTS], lhq_error *err)
+{
+    const lhq_fcs *f = &ac->fcs;
+    if (!f->present || config < 0 || config >= f->nconfigs)
+        return lhq_error_set(err, LHQ_EINVAL, "%s: flight_control: no configuration %d",
+                             ac->source, config);
+    work *w = malloc(sizeof *w);
+    if (!w)
+        return lhq_error_set(err, LHQ_ENOMEM, "flight_control: out of memory");
+    lhq_status st = build(ac, t, NULL, NULL, config, LHQ_COMPAT_NONE, 0, w, err);
+    if (!st)
+        st = solve_signals(ac, w, err);
+    if (st) {
+        free(w);
+        return st;
+    }
+    int surf[NU];
+    static const char *const surf_names[NU] = {"delta_e", "delta_r", "delta_a"};
+    for (int j = 0; j < NU; j++) {
+        int kind, idx;
+        surf[j] = locate(f, surf_names[j], &kind, &idx) == 0 && kind == 2 ? idx : -1;
+    }
+    /* s -> 0 from two small s: a finite limit agrees; an integrator reached
+     * from the input grows like 1/s */
+    double g1[NU][LHQ_FCS_MAX_INPUTS], g2[NU][LHQ_FCS_MAX_INPUTS];
+    fcs_gain_at(w, 1e-7, g1, surf);
+    fcs_gain_at(w, 1e-9, g2, surf);
+    for (int j = 0; j < NU; j++)
+        for (int k = 0; k < w->nu; k++) {
+            double a = g1[j][k], b = g2[j][k];
+            gain[j][k] = (isfinite(a) && isfinite(b) &&
+                          fabs(a - b) <= 1e-6 * (fabs(b) + 1e-12)) ? b : NAN;
+        }
+    free(w);
+    return LHQ_OK;
+}

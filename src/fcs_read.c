@@ -1,0 +1,557 @@
+/* loadhq — reader of the `flight_control` section of an aircraft file
+ * (docs/data-format.md).  Names are resolved and checked here, so that an
+ * undefined signal, an unknown switch or a lag without a pole is refused on
+ * load with the field that says so. */
+#include "fcs_read.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* signals every aircraft provides (body axes, loadhq units) */
+static const char *const aircraft_signals[] = {
+    "V",     "alpha",    "q",       "theta",    "beta",    "p",    "r",    "phi",
+    "Vdot",  "alphadot", "qdot",    "thetadot", "betadot", "pdot", "rdot", "phidot",
+    "a_z",   "a_y",      NULL};
+
+static int is_aircraft_signal(const char *s)
+{
+    for (const char *const *a = aircraft_signals; *a; a++)
+        if (strcmp(*a, s) == 0)
+            return 1;
+    return 0;
+}
+
+/* copy a scalar's text into buf (NUL-terminated), 0 on success */
+static int scalar_text(struct fy_node *n, char *buf, size_t len)
+{
+    if (!n || !fy_node_is_scalar(n) || fy_node_is_alias(n))
+        return -1;
+    size_t sl = 0;
+    const char *s = fy_node_get_scalar(n, &sl);
+    if (!s || sl == 0 || sl >= len)
+        return -1;
+    memcpy(buf, s, sl);
+    buf[sl] = '\0';
+    return 0;
+}
+
+static lhq_status name_of(rd *r, struct fy_node *n, const char *field, char *buf)
+{
+    if (scalar_text(n, buf, LHQ_FCS_NAME))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a name of at most 23 characters", n);
+    for (const char *c = buf; *c; c++)
+        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+              *c == '_' || *c == '-'))
+            return lhq_yr_fail(r, LHQ_EVALUE, field,
+                               "names use letters, digits, '_' and '-' only", n);
+    return LHQ_OK;
+}
+
+static int switch_index(const lhq_fcs *f, const char *s)
+{
+    for (int i = 0; i < f->nswitches; i++)
+        if (strcmp(f->switches[i], s) == 0)
+            return i;
+    return -1;
+}
+
+static int schedule_index(const lhq_fcs *f, const char *s)
+{
+    for (int i = 0; i < f->nschedules; i++)
+        if (strcmp(f->schedules[i].name, s) == 0)
+            return i;
+    return -1;
+}
+
+int lhq_fcs_config_index(const lhq_fcs *f, const char *name)
+{
+    for (int i = 0; i < f->nconfigs; i++)
+        if (strcmp(f->configs[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+static lhq_status read_when(rd *r, lhq_fcs *f, struct fy_node *n, const char *field, int *out)
+{
+    char s[LHQ_FCS_NAME];
+    lhq_status st = name_of(r, n, field, s);
+    if (st)
+        return st;
+    *out = switch_index(f, s);
+    if (*out < 0)
+        return lhq_yr_fail(r, LHQ_EVALUE, field, "unknown switch (declare it in "
+                           "flight_control.switches)", n);
+    return LHQ_OK;
+}
+
+/* gain: a number or the name of a schedule */
+static lhq_status read_gain(rd *r, lhq_fcs *f, struct fy_node *n, const char *field,
+                            double *gain, int *sched)
+{
+    *sched = -1;
+    *gain = 1.0;
+    if (n && fy_node_is_scalar(n) && !fy_node_is_alias(n) && fy_node_get_style(n) == FYNS_PLAIN) {
+        char s[64];
+        if (!scalar_text(n, s, sizeof s) && ((s[0] >= 'a' && s[0] <= 'z') ||
+                                             (s[0] >= 'A' && s[0] <= 'Z') || s[0] == '_')) {
+            *sched = schedule_index(f, s);
+            if (*sched >= 0)
+                return LHQ_OK;
+        }
+    }
+    lhq_status st = lhq_yr_scalar_number(r, n, field, gain);
+    if (st && n && fy_node_is_scalar(n))
+        return lhq_yr_fail(r, LHQ_EVALUE, field,
+                           "expected a number or the name of a schedule", n);
+    return st;
+}
+
+static lhq_status read_terms(rd *r, lhq_fcs *f, struct fy_node *in, const char *field,
+                             lhq_fcs_block *b)
+{
+    if (!fy_node_is_mapping(in))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a mapping of signal: gain", in);
+    void *it = NULL;
+    struct fy_node_pair *p;
+    b->nterms = 0;
+    while ((p = fy_node_mapping_iterate(in, &it)) != NULL) {
+        if (b->nterms >= LHQ_FCS_MAX_TERMS)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: at most %d inputs per block",
+                                 r->file, field, LHQ_FCS_MAX_TERMS);
+        lhq_fcs_term *t = &b->terms[b->nterms];
+        char tf[160];
+        snprintf(tf, sizeof tf, "%s (key)", field);
+        lhq_status st = name_of(r, fy_node_pair_key(p), tf, t->signal);
+        if (st)
+            return st;
+        snprintf(tf, sizeof tf, "%s.%s", field, t->signal);
+        struct fy_node *v = fy_node_pair_value(p);
+        t->when = -1;
+        if (v && fy_node_is_mapping(v)) {
+            static const char *const keys[] = {"gain", "when", NULL};
+            if ((st = lhq_yr_check_keys(r, v, tf, keys)))
+                return st;
+            struct fy_node *g = lhq_yr_lookup(v, "gain"), *w = lhq_yr_lookup(v, "when");
+            if (!g)
+                return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.gain: required field is "
+                                     "missing", r->file, tf);
+            char gf[200];
+            snprintf(gf, sizeof gf, "%s.gain", tf);
+            if ((st = read_gain(r, f, g, gf, &t->gain, &t->schedule)))
+                return st;
+            if (w) {
+                snprintf(gf, sizeof gf, "%s.when", tf);
+                if ((st = read_when(r, f, w, gf, &t->when)))
+                    return st;
+            }
+        } else if ((st = read_gain(r, f, v, tf, &t->gain, &t->schedule))) {
+            return st;
+        }
+        b->nterms++;
+    }
+    return LHQ_OK;
+}
+
+/* a small dense matrix given as a sequence of rows */
+static lhq_status read_matrix(rd *r, struct fy_node *n, const char *field, int rows, int cols,
+                              double *out)
+{
+    if (!n || !fy_node_is_sequence(n) || fy_node_sequence_item_count(n) != rows)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: expected %d rows", r->file, field,
+                             rows);
+    for (int i = 0; i < rows; i++) {
+        struct fy_node *row = fy_node_sequence_get_by_index(n, i);
+        if (!row || !fy_node_is_sequence(row) || fy_node_sequence_item_count(row) != cols)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s[%d]: expected %d numbers", r->file,
+                                 field, i, cols);
+        for (int j = 0; j < cols; j++) {
+            char ef[160];
+            snprintf(ef, sizeof ef, "%s[%d][%d]", field, i, j);
+            lhq_status st =
+                lhq_yr_scalar_number(r, fy_node_sequence_get_by_index(row, j), ef, &out[i * cols + j]);
+            if (st)
+                return st;
+        }
+    }
+    return LHQ_OK;
+}
+
+static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
+{
+    char field[96];
+    snprintf(field, sizeof field, "flight_control.blocks[%d]", idx);
+    if (!n || !fy_node_is_mapping(n))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a mapping", n);
+    static const char *const keys[] = {"name", "type", "k", "a", "in", "when", "A", "B", "C",
+                                       "D", "note", NULL};
+    lhq_status st = lhq_yr_check_keys(r, n, field, keys);
+    if (st)
+        return st;
+    lhq_fcs_block *b = &f->blocks[idx];
+    memset(b, 0, sizeof *b);
+    char sub[128];
+    snprintf(sub, sizeof sub, "%s.name", field);
+    struct fy_node *nm = lhq_yr_lookup(n, "name");
+    if (!nm)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing", r->file,
+                             sub);
+    if ((st = name_of(r, nm, sub, b->name)))
+        return st;
+    /* from here on name the block in messages */
+    snprintf(field, sizeof field, "flight_control.blocks.%s", b->name);
+    if (is_aircraft_signal(b->name))
+        return lhq_yr_fail(r, LHQ_EVALUE, field, "the name is an aircraft signal", nm);
+    for (int i = 0; i < idx; i++)
+        if (strcmp(f->blocks[i].name, b->name) == 0)
+            return lhq_yr_fail(r, LHQ_EVALUE, field, "a block of that name already exists", nm);
+    for (int i = 0; i < f->ninputs; i++)
+        if (strcmp(f->inputs[i].name, b->name) == 0)
+            return lhq_yr_fail(r, LHQ_EVALUE, field, "the name is a pilot input", nm);
+    for (int i = 0; i < f->nsensors; i++)
+        if (strcmp(f->sensors[i].name, b->name) == 0)
+            return lhq_yr_fail(r, LHQ_EVALUE, field, "the name is a sensor", nm);
+
+    char type[24];
+    snprintf(sub, sizeof sub, "%s.type", field);
+    if ((st = lhq_yr_get_string(r, n, field, "type", REQUIRED, type, sizeof type)))
+        return st;
+    if (strcmp(type, "sum") == 0 || strcmp(type, "gain") == 0)
+        b->kind = LHQ_BLK_SUM;
+    else if (strcmp(type, "lag") == 0)
+        b->kind = LHQ_BLK_LAG;
+    else if (strcmp(type, "washout") == 0)
+        b->kind = LHQ_BLK_WASHOUT;
+    else if (strcmp(type, "integrator") == 0)
+        b->kind = LHQ_BLK_INTEGRATOR;
+    else if (strcmp(type, "state_space") == 0)
+        b->kind = LHQ_BLK_STATE_SPACE;
+    else
+        return lhq_yr_fail(r, LHQ_EVALUE, sub, "expected sum, gain, lag, washout, integrator or "
+                           "state_space", lhq_yr_lookup(n, "type"));
+
+    b->k = 1.0;
+    b->a = 0.0;
+    int have_k = 0, have_a = 0;
+    if ((st = lhq_yr_get_number(r, n, field, "k", OPTIONAL, LHQ_Q_NONE, &b->k, &have_k)))
+        return st;
+    if ((st = lhq_yr_get_number(r, n, field, "a", OPTIONAL, LHQ_Q_NONE, &b->a, &have_a)))
+        return st;
+    if (b->kind == LHQ_BLK_LAG || b->kind == LHQ_BLK_WASHOUT) {
+        if (!have_a)
+            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.a: required for a %s (k/(s+a))",
+                                 r->file, field, type);
+        if (!(b->a > 0.0))
+            return lhq_error_set(r->err, LHQ_EVALUE,
+                                 "%s: %s.a: a %s k/(s+a) needs a positive pole a (got %g); use an "
+                                 "integrator for a = 0", r->file, field, type, b->a);
+    } else if (have_a && b->kind != LHQ_BLK_STATE_SPACE) {
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.a: a %s has no pole", r->file, field,
+                             type);
+    }
+    b->when = -1;
+    struct fy_node *w = lhq_yr_lookup(n, "when");
+    if (w) {
+        snprintf(sub, sizeof sub, "%s.when", field);
+        if ((st = read_when(r, f, w, sub, &b->when)))
+            return st;
+    }
+    struct fy_node *in = lhq_yr_lookup(n, "in");
+    snprintf(sub, sizeof sub, "%s.in", field);
+    if (!in)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing", r->file,
+                             sub);
+    if ((st = read_terms(r, f, in, sub, b)))
+        return st;
+    if (b->nterms == 0)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a block needs at least one input",
+                             r->file, sub);
+
+    int has_ss = lhq_yr_lookup(n, "A") || lhq_yr_lookup(n, "B") || lhq_yr_lookup(n, "C") ||
+                 lhq_yr_lookup(n, "D");
+    if (b->kind == LHQ_BLK_STATE_SPACE) {
+        struct fy_node *A = lhq_yr_lookup(n, "A");
+        if (!A || !fy_node_is_sequence(A))
+            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.A: required (a square matrix)",
+                                 r->file, field);
+        b->ns = fy_node_sequence_item_count(A);
+        if (b->ns < 1 || b->ns > LHQ_FCS_MAX_SS)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.A: 1 to %d states (got %d)", r->file,
+                                 field, LHQ_FCS_MAX_SS, b->ns);
+        snprintf(sub, sizeof sub, "%s.A", field);
+        if ((st = read_matrix(r, A, sub, b->ns, b->ns, b->ssA)))
+            return st;
+        snprintf(sub, sizeof sub, "%s.B", field);
+        if ((st = read_matrix(r, lhq_yr_lookup(n, "B"), sub, b->ns, b->nterms, b->ssB)))
+            return st;
+        snprintf(sub, sizeof sub, "%s.C", field);
+        if ((st = read_matrix(r, lhq_yr_lookup(n, "C"), sub, 1, b->ns, b->ssC)))
+            return st;
+        struct fy_node *D = lhq_yr_lookup(n, "D");
+        snprintf(sub, sizeof sub, "%s.D", field);
+        if (D && (st = read_matrix(r, D, sub, 1, b->nterms, b->ssD)))
+            return st;
+        if (have_k || have_a)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a state_space block takes A, B, "
+                                 "C, D, not k or a", r->file, field);
+    } else if (has_ss) {
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: A, B, C, D belong to state_space "
+                             "blocks only", r->file, field);
+    }
+    return LHQ_OK;
+}
+
+static lhq_status resolve(rd *r, lhq_fcs *f)
+{
+    for (int i = 0; i < f->nblocks; i++) {
+        lhq_fcs_block *b = &f->blocks[i];
+        for (int t = 0; t < b->nterms; t++) {
+            const char *s = b->terms[t].signal;
+            int ok = is_aircraft_signal(s);
+            for (int j = 0; !ok && j < f->ninputs; j++)
+                ok = strcmp(f->inputs[j].name, s) == 0;
+            for (int j = 0; !ok && j < f->nsensors; j++)
+                ok = strcmp(f->sensors[j].name, s) == 0;
+            for (int j = 0; !ok && j < f->nblocks; j++)
+                ok = strcmp(f->blocks[j].name, s) == 0;
+            if (!ok)
+                return lhq_error_set(r->err, LHQ_EVALUE,
+                                     "%s: flight_control.blocks.%s.in.%s: undefined signal '%s' "
+                                     "(not an aircraft signal, pilot input, sensor or block)",
+                                     r->file, b->name, s, s);
+        }
+    }
+    int surfaces = 0;
+    for (int i = 0; i < f->nblocks; i++)
+        surfaces += strcmp(f->blocks[i].name, "delta_e") == 0 ||
+                    strcmp(f->blocks[i].name, "delta_r") == 0 ||
+                    strcmp(f->blocks[i].name, "delta_a") == 0;
+    if (!surfaces)
+        return lhq_error_set(r->err, LHQ_EMISSING,
+                             "%s: flight_control.blocks: no block named delta_e, delta_r or "
+                             "delta_a commands a surface", r->file);
+    return LHQ_OK;
+}
+
+lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    memset(f, 0, sizeof *f);
+    if (!sec)
+        return LHQ_OK;
+    f->present = 1;
+    static const char *const keys[] = {"notes", "inputs", "switches", "configurations",
+                                       "schedules", "sensors", "blocks", NULL};
+    lhq_status st = lhq_yr_check_keys(r, sec, "flight_control", keys);
+    if (st)
+        return st;
+
+    /* inputs: name: unit */
+    struct fy_node *in;
+    if ((st = lhq_yr_get_section(r, sec, "inputs", REQUIRED, &in)))
+        return lhq_error_set(r->err, st, "%s: flight_control.inputs: %s", r->file,
+                             st == LHQ_EMISSING ? "required mapping of pilot input: unit is "
+                                                  "missing" : "expected a mapping of name: unit");
+    void *it = NULL;
+    struct fy_node_pair *p;
+    while ((p = fy_node_mapping_iterate(in, &it)) != NULL) {
+        if (f->ninputs >= LHQ_FCS_MAX_INPUTS)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.inputs: at most %d",
+                                 r->file, LHQ_FCS_MAX_INPUTS);
+        lhq_fcs_input *pi = &f->inputs[f->ninputs];
+        if ((st = name_of(r, fy_node_pair_key(p), "flight_control.inputs (key)", pi->name)))
+            return st;
+        if (is_aircraft_signal(pi->name))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.inputs.%s: the name is "
+                                 "an aircraft signal", r->file, pi->name);
+        char uf[64];
+        snprintf(uf, sizeof uf, "flight_control.inputs.%s", pi->name);
+        if (scalar_text(fy_node_pair_value(p), pi->unit, sizeof pi->unit))
+            return lhq_yr_fail(r, LHQ_ETYPE, uf, "expected a unit name such as lb",
+                               fy_node_pair_value(p));
+        for (int j = 0; j < f->ninputs; j++)
+            if (strcmp(f->inputs[j].name, pi->name) == 0)
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: declared twice", r->file, uf);
+        f->ninputs++;
+    }
+    if (f->ninputs == 0)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: flight_control.inputs: declare at least "
+                             "one pilot input", r->file);
+
+    /* switches */
+    struct fy_node *sw = lhq_yr_lookup(sec, "switches");
+    if (sw) {
+        if (!fy_node_is_sequence(sw))
+            return lhq_yr_fail(r, LHQ_ETYPE, "flight_control.switches", "expected a list of names",
+                               sw);
+        int cnt = fy_node_sequence_item_count(sw);
+        if (cnt > LHQ_FCS_MAX_SWITCHES)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.switches: at most %d",
+                                 r->file, LHQ_FCS_MAX_SWITCHES);
+        for (int i = 0; i < cnt; i++) {
+            char sf[64];
+            snprintf(sf, sizeof sf, "flight_control.switches[%d]", i);
+            if ((st = name_of(r, fy_node_sequence_get_by_index(sw, i), sf, f->switches[i])))
+                return st;
+            for (int j = 0; j < i; j++)
+                if (strcmp(f->switches[j], f->switches[i]) == 0)
+                    return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: '%s' declared twice",
+                                         r->file, sf, f->switches[i]);
+        }
+        f->nswitches = cnt;
+    }
+
+    /* configurations: name: [switches on] */
+    struct fy_node *cf;
+    if ((st = lhq_yr_get_section(r, sec, "configurations", REQUIRED, &cf)))
+        return st;
+    it = NULL;
+    while ((p = fy_node_mapping_iterate(cf, &it)) != NULL) {
+        if (f->nconfigs >= LHQ_FCS_MAX_CONFIGS)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.configurations: at most "
+                                 "%d", r->file, LHQ_FCS_MAX_CONFIGS);
+        lhq_fcs_config *c = &f->configs[f->nconfigs];
+        if ((st = name_of(r, fy_node_pair_key(p), "flight_control.configurations (key)", c->name)))
+            return st;
+        char cfld[96];
+        snprintf(cfld, sizeof cfld, "flight_control.configurations.%s", c->name);
+        if (strcmp(c->name, "basic") == 0)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: 'basic' is reserved for the "
+                                 "aircraft without flight control system", r->file, cfld);
+        if (lhq_fcs_config_index(f, c->name) >= 0)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: declared twice", r->file, cfld);
+        struct fy_node *v = fy_node_pair_value(p);
+        if (!v || !fy_node_is_sequence(v))
+            return lhq_yr_fail(r, LHQ_ETYPE, cfld, "expected a list of switches (may be [])", v);
+        c->switches = 0;
+        for (int i = 0; i < fy_node_sequence_item_count(v); i++) {
+            char sf[128];
+            snprintf(sf, sizeof sf, "%s[%d]", cfld, i);
+            int si;
+            if ((st = read_when(r, f, fy_node_sequence_get_by_index(v, i), sf, &si)))
+                return st;
+            c->switches |= 1u << si;
+        }
+        f->nconfigs++;
+    }
+    if (f->nconfigs == 0)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: flight_control.configurations: declare at "
+                             "least one", r->file);
+
+    /* schedules: name: {by: n | delta_e_trim_deg, at: [...], values: [...]} */
+    struct fy_node *sc;
+    if ((st = lhq_yr_get_section(r, sec, "schedules", OPTIONAL, &sc)))
+        return st;
+    it = NULL;
+    while (sc && (p = fy_node_mapping_iterate(sc, &it)) != NULL) {
+        if (f->nschedules >= LHQ_FCS_MAX_SCHEDULES)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.schedules: at most %d",
+                                 r->file, LHQ_FCS_MAX_SCHEDULES);
+        lhq_fcs_schedule *s = &f->schedules[f->nschedules];
+        if ((st = name_of(r, fy_node_pair_key(p), "flight_control.schedules (key)", s->name)))
+            return st;
+        char sfld[96];
+        snprintf(sfld, sizeof sfld, "flight_control.schedules.%s", s->name);
+        struct fy_node *v = fy_node_pair_value(p);
+        if (!v || !fy_node_is_mapping(v))
+            return lhq_yr_fail(r, LHQ_ETYPE, sfld, "expected a mapping {by, at, values}", v);
+        static const char *const sk[] = {"by", "at", "values", NULL};
+        if ((st = lhq_yr_check_keys(r, v, sfld, sk)))
+            return st;
+        char by[32];
+        if ((st = lhq_yr_get_string(r, v, sfld, "by", REQUIRED, by, sizeof by)))
+            return st;
+        double scale = 1.0;
+        if (strcmp(by, "n") == 0)
+            s->by = LHQ_SCHED_BY_N;
+        else if (strcmp(by, "delta_e_trim_deg") == 0) {
+            s->by = LHQ_SCHED_BY_DE_TRIM;
+            scale = LHQ_DEG;
+        } else
+            return lhq_yr_fail(r, LHQ_EVALUE, sfld, "by: expected n or delta_e_trim_deg",
+                               lhq_yr_lookup(v, "by"));
+        struct fy_node *at = lhq_yr_lookup(v, "at"), *vals = lhq_yr_lookup(v, "values");
+        if (!at || !vals)
+            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: needs both at and values",
+                                 r->file, sfld);
+        char af[128];
+        int na = 0, nv = 0;
+        snprintf(af, sizeof af, "%s.at", sfld);
+        if ((st = lhq_yr_get_vector(r, at, af, scale, s->x, &na)))
+            return st;
+        for (int i = 1; i < na; i++)
+            if (!(s->x[i] > s->x[i - 1]))
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s[%d]: must increase strictly",
+                                     r->file, af, i);
+        snprintf(af, sizeof af, "%s.values", sfld);
+        if ((st = lhq_yr_get_vector(r, vals, af, 1.0, s->y, &nv)))
+            return st;
+        if (na != nv)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: %d values for %d points", r->file,
+                                 sfld, nv, na);
+        s->n = na;
+        f->nschedules++;
+    }
+
+    /* sensors: name: {axis: y | z, x, y, z} (station in the file's length unit) */
+    struct fy_node *se;
+    if ((st = lhq_yr_get_section(r, sec, "sensors", OPTIONAL, &se)))
+        return st;
+    it = NULL;
+    while (se && (p = fy_node_mapping_iterate(se, &it)) != NULL) {
+        if (f->nsensors >= LHQ_FCS_MAX_SENSORS)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.sensors: at most %d",
+                                 r->file, LHQ_FCS_MAX_SENSORS);
+        lhq_fcs_sensor *s = &f->sensors[f->nsensors];
+        if ((st = name_of(r, fy_node_pair_key(p), "flight_control.sensors (key)", s->name)))
+            return st;
+        char sfld[96];
+        snprintf(sfld, sizeof sfld, "flight_control.sensors.%s", s->name);
+        if (is_aircraft_signal(s->name))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: the name is an aircraft signal",
+                                 r->file, sfld);
+        struct fy_node *v = fy_node_pair_value(p);
+        if (!v || !fy_node_is_mapping(v))
+            return lhq_yr_fail(r, LHQ_ETYPE, sfld, "expected a mapping {axis, x, y, z}", v);
+        static const char *const sk[] = {"axis", "x", "y", "z", NULL};
+        if ((st = lhq_yr_check_keys(r, v, sfld, sk)))
+            return st;
+        char ax[16];
+        if ((st = lhq_yr_get_string(r, v, sfld, "axis", REQUIRED, ax, sizeof ax)))
+            return st;
+        if (strcmp(ax, "y") == 0)
+            s->kind = LHQ_SENSOR_AY;
+        else if (strcmp(ax, "z") == 0)
+            s->kind = LHQ_SENSOR_AZ;
+        else
+            return lhq_yr_fail(r, LHQ_EVALUE, sfld, "axis: expected y (lateral) or z (normal)",
+                               lhq_yr_lookup(v, "axis"));
+        static const char *const xyz[3] = {"x", "y", "z"};
+        for (int k = 0; k < 3; k++) {
+            s->r[k] = 0.0;
+            if ((st = lhq_yr_get_number(r, v, sfld, xyz[k], OPTIONAL, LHQ_Q_LENGTH, &s->r[k], NULL)))
+                return st;
+        }
+        for (int j = 0; j < f->nsensors; j++)
+            if (strcmp(f->sensors[j].name, s->name) == 0)
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: declared twice", r->file, sfld);
+        f->nsensors++;
+    }
+
+    /* blocks, in file order (their states follow the aircraft's in this order) */
+    struct fy_node *bl = lhq_yr_lookup(sec, "blocks");
+    if (!bl)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: flight_control.blocks: required list is "
+                             "missing", r->file);
+    if (!fy_node_is_sequence(bl))
+        return lhq_yr_fail(r, LHQ_ETYPE, "flight_control.blocks", "expected a list of blocks", bl);
+    int nb = fy_node_sequence_item_count(bl);
+    if (nb > LHQ_FCS_MAX_BLOCKS)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.blocks: at most %d (got %d)",
+                             r->file, LHQ_FCS_MAX_BLOCKS, nb);
+    for (int i = 0; i < nb; i++) {
+        if ((st = read_block(r, f, fy_node_sequence_get_by_index(bl, i), i)))
+            return st;
+        f->nblocks = i + 1;
+    }
+    return resolve(r, f);
+}
