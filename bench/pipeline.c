@@ -43,7 +43,7 @@ int main(int argc, char **argv)
         double t0 = now();
         for (int i = 0; i < npts; i++) {
             lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + 2.0 * i / (npts > 1 ? npts - 1 : 1)};
-            if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, pt, &e) != LHQ_OK) {
+            if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, pt, &e) != LHQ_OK) {
                 fprintf(stderr, "bench_pipeline: %s\n", e.msg);
                 return 1;
             }

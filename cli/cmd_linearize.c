@@ -58,7 +58,7 @@ int cmd_linearize(int argc, char **argv)
     if (!ac || !pt || cli_load(&o, ac))
         goto out;
     lhq_error e;
-    if (lhq_point_model(ac, &o.cases[0], o.compat, pt, &e) != LHQ_OK) {
+    if (lhq_point_model(ac, &o.cases[0], o.compat, LHQ_FCS_BASIC, pt, &e) != LHQ_OK) {
         fprintf(stderr, "loadhq: %s\n", e.msg);
         goto out;
     }

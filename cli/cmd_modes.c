@@ -147,7 +147,7 @@ int cmd_modes(int argc, char **argv)
         goto out;
     for (int i = 0; i < o.ncases; i++) {
         lhq_error e;
-        if (lhq_point_run(ac, &o.cases[i], o.compat, &pts[i], &e) != LHQ_OK) {
+        if (lhq_point_run(ac, &o.cases[i], o.compat, LHQ_FCS_BASIC, &pts[i], &e) != LHQ_OK) {
             fprintf(stderr, "loadhq: %s\n", e.msg);
             goto out;
         }

@@ -79,3 +79,63 @@ derivatives:
   Cn_r: [-0.3042, -0.3213, -0.3469]
   Cn_dr: -0.0917
   Cn_da: [0.0123, 0.0137, 0.0117]
+
+flight_control:
+  notes: >
+    The A-7D pitch, roll and yaw paths of Appendix C and program lines 4370-5820
+    (Augmented AMAT BMAT/Ver 2), constants as reconciled in docs/a7d-data.md.  As in the
+    seed, every element of bandwidth 20 rad/s or more (the actuators, 20/(s+20)) is
+    omitted, and the limiters (CAS authority +-.084 rad, surface travel) and the second
+    gradient of the feel spring (2.909 lb/in beyond 0.25 in) are left out: the model
+    holds for small inputs only.  Gains connect signals in loadhq's units (rad, rad/s,
+    ft/s^2) and pilot forces in lb.
+  inputs:                    # eq 2.41: pilot inputs in pounds
+    delta_ep: lb             # elevator stick force
+    delta_rp: lb             # rudder pedal force
+    delta_ap: lb             # aileron stick force
+  switches: [yaw_stab, cas, ay_feedback]
+  configurations:            # the program's options (lines 4410-4520)
+    full: [yaw_stab, cas, ay_feedback]    # 1: CAS on, with a_y feedback
+    cas-no-ay: [yaw_stab, cas]            # 2: CAS on, a_y loop open (rudder pedal > .02 rad)
+    yaw-stab: [yaw_stab, ay_feedback]     # 3: yaw stabilization only, with a_y feedback
+    yaw-stab-no-ay: [yaw_stab]            # 4: yaw stabilization only, without a_y
+    mechanical: []                        # 5: mechanical paths only
+  schedules:
+    K_T:                     # eq C11: UHT trim constant, rad per in of cable, .05 at 4 deg
+      by: n                  # TEU to .1 at 8 deg TEU; the seed used .05, .075, .1 at 1, 2, 3 g
+      at: [1, 2, 3]
+      values: [0.05, 0.075, 0.1]
+  sensors:
+    a_y_fwd: {axis: y, x: 7}   # lateral accelerometer 7 ft ahead of the cg (eq C38)
+  blocks:
+    # pitch, mechanical: eq C4 / 2.31, feel spring K_fs = 32 lb/in (first 0.25 in) ->
+    # a = .5 K_fs; bob-weights 9.6 (prose; the code prints 9.8, 9.6 reproduces the short period)
+    - {name: delta_em2, type: lag, k: 0.5, a: 16, unit: in,
+       in: {delta_ep: 1, qdot: 9.6, a_z: -0.0855}}
+    # pitch CAS: eq 2.32, stick gain K_s .0054 rad/lb (.31 deg/lb, prose; the code has .0852)
+    - {name: delta_e2, type: lag, k: 1.8182, a: 1.8182, unit: rad,
+       in: {delta_ep: {gain: 0.0054, when: cas}, a_z: {gain: -0.00054, when: cas},
+            qdot: {gain: 0.003794, when: cas}}}
+    # roll, mechanical: feel spring eq C16 (2.34), feel-isolation servo eq C18 (1.238 fits
+    # the -36.2 dB static gain; eq 2.35 prints 1.233, the code 1.1)
+    - {name: delta_am2, type: lag, k: 2, a: 12.8, unit: rad, in: {delta_ap: 1}}
+    - {name: delta_am3, type: lag, k: 1.238, a: 12.5, unit: rad, in: {delta_am2: 1}}
+    # roll CAS: eqs C22, C24 (2.36)
+    - {name: delta_a2, type: lag, k: 0.063, a: 3, unit: rad,
+       in: {delta_ap: {gain: 1, when: cas}}}
+    - {name: delta_a3, type: lag, k: 10, a: 10, unit: rad, in: {delta_a2: 1}}
+    # yaw damper: eq C33 (yaw stabilization); eq 2.38 prints .001 for .011
+    - {name: delta_r3, type: lag, k: 1, a: 1, unit: rad,
+       in: {rdot: {gain: 0.25, when: yaw_stab}, pdot: {gain: -0.011, when: yaw_stab}}}
+    # lateral-acceleration loop: eq C38 (2 a_y + 14 rdot at 7 ft) and eq C41
+    - {name: delta_r6, type: lag, k: 2, a: 2, unit: ft/s^2,
+       in: {a_y_fwd: {gain: 1, when: ay_feedback}}}
+    - {name: delta_r8, type: integrator, k: 0.0009, unit: rad, in: {delta_r6: 1}}
+    # surfaces: eq C11 (2.30), eq C26 (2.33), eq C45
+    - {name: delta_e, type: sum,
+       in: {delta_em2: K_T, delta_e2: 1, q: {gain: 0.25, when: cas}}}
+    - {name: delta_a, type: sum,
+       in: {delta_am3: 1, delta_a3: 1, p: {gain: 0.1, when: cas}}}
+    - {name: delta_r, type: sum,
+       in: {delta_rp: 0.001, delta_a: {gain: 0.2, when: yaw_stab}, delta_r3: 1,
+            delta_r8: 1, delta_r6: 0.003}}

@@ -379,7 +379,7 @@ lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq
                 snprintf(s->name, sizeof s->name, "%s", bl->name);
             else
                 snprintf(s->name, sizeof s->name, "%.19s_%c", bl->name, '1' + a);
-            snprintf(s->unit, sizeof s->unit, "-");
+            snprintf(s->unit, sizeof s->unit, "%s", bl->unit);
             out->xscale[NX + w->xi0[b] + a] = 1.0;
         }
     }

@@ -184,7 +184,7 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     if (!n || !fy_node_is_mapping(n))
         return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a mapping", n);
     static const char *const keys[] = {"name", "type", "k", "a", "in", "when", "A", "B", "C",
-                                       "D", "note", NULL};
+                                       "D", "unit", "note", NULL};
     lhq_status st = lhq_yr_check_keys(r, n, field, keys);
     if (st)
         return st;
@@ -212,6 +212,10 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
         if (strcmp(f->sensors[i].name, b->name) == 0)
             return lhq_yr_fail(r, LHQ_EVALUE, field, "the name is a sensor", nm);
 
+    if ((st = lhq_yr_get_string(r, n, field, "unit", OPTIONAL, b->unit, sizeof b->unit)))
+        return st;
+    if (!b->unit[0])
+        snprintf(b->unit, sizeof b->unit, "-");
     char type[24];
     snprintf(sub, sizeof sub, "%s.type", field);
     if ((st = lhq_yr_get_string(r, n, field, "type", REQUIRED, type, sizeof type)))

@@ -13,6 +13,7 @@ const char *lhq_mode_name(lhq_mode_kind k)
     case LHQ_MODE_DUTCH_ROLL: return "dutch_roll";
     case LHQ_MODE_SPIRAL: return "spiral";
     case LHQ_MODE_ROLL: return "roll";
+    case LHQ_MODE_SPIRAL_FCS: return "spiral_fcs";
     default: return "other";
     }
 }
@@ -21,8 +22,9 @@ const char *lhq_mode_name(lhq_mode_kind k)
  * for the name to be given (else the root stays "other"). */
 #define NAME_THRESHOLD 0.25
 /* The spiral of a loaded turn trades bank for speed: at 3 g the A-7D's
- * spiral root is 80 % speed and only 16 % bank angle.  It is found as the
- * real root, after the roll, with the largest lateral participation. */
+ * spiral root is 81 % speed and only 16 % bank angle.  It is found as the
+ * real root, after the roll, with the largest participation of bank angle
+ * and speed. */
 #define SPIRAL_THRESHOLD 0.05
 
 static void fill_mode(lhq_mode *md, double re, double im)
@@ -67,8 +69,8 @@ static double class_score(lhq_mode_kind k, const lhq_mode *md)
     case LHQ_MODE_ROLL:
         return md->oscillatory ? 0.0 : p[LHQ_X_P];
     case LHQ_MODE_SPIRAL:
-        return md->oscillatory ? 0.0
-                               : p[LHQ_X_BETA] + p[LHQ_X_P] + p[LHQ_X_R] + p[LHQ_X_PHI];
+    case LHQ_MODE_SPIRAL_FCS:
+        return md->oscillatory ? 0.0 : p[LHQ_X_PHI] + p[LHQ_X_V];
     default:
         return 0.0;
     }
@@ -135,6 +137,10 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
         participation(m, j, pair, md->participation);
         for (int k = 0; k < ss->n_aircraft && k < n; k++)
             md->aircraft_participation += md->participation[k];
+        md->dominant_state = 0;
+        for (int k = 1; k < n; k++)
+            if (md->participation[k] > md->participation[md->dominant_state])
+                md->dominant_state = k;
         if (pair)
             j++; /* skip the conjugate */
     }
@@ -152,13 +158,33 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
             ;
         assign_best(tmp, cnt, taken, roll, 1, named, NAME_THRESHOLD);
         assign_best(tmp, cnt, taken, spiral, 1, named, SPIRAL_THRESHOLD);
+        if (ss->nx > ss->n_aircraft) {
+            static const lhq_mode_kind sf[1] = {LHQ_MODE_SPIRAL_FCS};
+            assign_best(tmp, cnt, taken, sf, 1, named, SPIRAL_THRESHOLD);
+            /* the spiral is the one the aircraft takes the larger part in */
+            int a = -1, b = -1;
+            for (int j = 0; j < cnt; j++) {
+                if (tmp[j].kind == LHQ_MODE_SPIRAL)
+                    a = j;
+                if (tmp[j].kind == LHQ_MODE_SPIRAL_FCS)
+                    b = j;
+            }
+            if (a >= 0 && b >= 0 &&
+                tmp[b].aircraft_participation > tmp[a].aircraft_participation) {
+                tmp[a].kind = LHQ_MODE_SPIRAL_FCS;
+                tmp[b].kind = LHQ_MODE_SPIRAL;
+            }
+        }
     }
 
-    /* order: named modes by kind, then the others by |lambda| */
+    /* order: named modes, then the others by |lambda| */
+    static const lhq_mode_kind order[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
+                                          LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL,
+                                          LHQ_MODE_SPIRAL_FCS, LHQ_MODE_ROLL};
     m->nmodes = 0;
-    for (int k = LHQ_MODE_PHUGOID; k <= LHQ_MODE_ROLL; k++)
+    for (size_t k = 0; k < sizeof order / sizeof order[0]; k++)
         for (int j = 0; j < cnt; j++)
-            if (tmp[j].kind == (lhq_mode_kind)k)
+            if (tmp[j].kind == order[k])
                 m->modes[m->nmodes++] = tmp[j];
     int used[LHQ_MAX_X] = {0};
     for (;;) {

@@ -1,24 +1,46 @@
 /* loadhq — one operating point (see include/loadhq/pipeline.h). */
 #include "loadhq/pipeline.h"
 
+#include <string.h>
+
+int lhq_point_config(const lhq_aircraft *ac, const char *name)
+{
+    if (strcmp(name, "basic") == 0)
+        return LHQ_FCS_BASIC;
+    int i = ac->fcs.present ? lhq_fcs_config_index(&ac->fcs, name) : -1;
+    return i >= 0 ? i : -2;
+}
+
 lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
-                           lhq_point *out, lhq_error *err)
+                           int config, lhq_point *out, lhq_error *err)
 {
     lhq_status st = lhq_trim_solve(ac, spec, compat, &out->trim, err);
     if (st)
         return st;
-    st = lhq_linearize(ac, &out->trim, compat, &out->model, err);
+    st = lhq_linearize(ac, &out->trim, compat, &out->basic, err);
     if (st)
         return st;
     if (compat & LHQ_COMPAT_ROUND5)
-        lhq_ss_round(&out->model, 5); /* the printed matrices fed Table 3-1 */
+        lhq_ss_round(&out->basic, 5); /* the printed matrices fed Table 3-1 */
+    if (config == LHQ_FCS_BASIC) {
+        out->model = out->basic;
+        return LHQ_OK;
+    }
+    lhq_accel_rows acc;
+    lhq_accel_rows_at(ac, &out->trim, &acc);
+    st = lhq_fcs_assemble(ac, &out->trim, &out->basic, &acc, config, compat, &out->work,
+                          &out->model, err);
+    if (st)
+        return st;
+    if (compat & LHQ_COMPAT_ROUND5)
+        lhq_ss_round(&out->model, 5);
     return LHQ_OK;
 }
 
 lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
-                         lhq_point *out, lhq_error *err)
+                         int config, lhq_point *out, lhq_error *err)
 {
-    lhq_status st = lhq_point_model(ac, spec, compat, out, err);
+    lhq_status st = lhq_point_model(ac, spec, compat, config, out, err);
     if (st)
         return st;
     return lhq_modes_analyze(&out->model, &out->modal, err);

@@ -89,7 +89,7 @@ static void test_mutations(void **state)
         }
         accepted++;
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + rnd(5) * 0.5};
-        st = lhq_point_run(ac, &s, (lhq_compat)rnd(8), pt, &e);
+        st = lhq_point_run(ac, &s, (lhq_compat)rnd(8), LHQ_FCS_BASIC, pt, &e);
         if (st != LHQ_OK && (e.msg[0] == '\0' || strchr(e.msg, '\n')))
             fail_msg("iteration %d: analysis failed without a one-line message", i);
     }

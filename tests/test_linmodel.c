@@ -20,7 +20,7 @@ static void model_at(const lhq_aircraft *a, double n, lhq_compat c, lhq_point *p
 {
     lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, n};
     lhq_error e;
-    if (lhq_point_model(a, &s, c, p, &e) != LHQ_OK)
+    if (lhq_point_model(a, &s, c, LHQ_FCS_BASIC, p, &e) != LHQ_OK)
         fail_msg("%s", e.msg);
 }
 

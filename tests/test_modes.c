@@ -81,8 +81,8 @@ static void test_table_3_1_basic(void **state)
     for (int g = 1; g <= 3; g++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
         lhq_error e;
-        if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, p, &e) ||
-            lhq_point_run(ac, &s, LHQ_COMPAT_NONE, d, &e))
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, LHQ_FCS_BASIC, p, &e) ||
+            lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, d, &e))
             fail_msg("%s", e.msg);
         for (int k = 0; k < 5; k++) {
             const lhq_mode *md = lhq_modes_find(&p->modal, mode_kinds[k]);
@@ -142,7 +142,7 @@ static void test_naming_other_aircraft(void **state)
     for (double n = 1.0; n <= 2.01; n += 0.5) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, n};
         lhq_error e;
-        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, p, &e))
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, p, &e))
             fail_msg("%s", e.msg);
         for (int k = 0; k < 5; k++)
             if (!lhq_modes_find(&p->modal, mode_kinds[k]))
@@ -173,10 +173,10 @@ static void test_compat_elements(void **state)
     for (int g = 2; g <= 3; g++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
         lhq_error e;
-        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, d, &e))
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, d, &e))
             fail_msg("%s", e.msg);
         for (int k = 0; k < 3; k++) {
-            if (lhq_point_run(ac, &s, el[k], p, &e))
+            if (lhq_point_run(ac, &s, el[k], LHQ_FCS_BASIC, p, &e))
                 fail_msg("%s", e.msg);
             printf("  %d g %-22s", g, lhq_compat_name(el[k]));
             for (int m = 0; m < 5; m++) {

@@ -52,6 +52,7 @@ typedef struct {
 
 typedef struct {
     char name[LHQ_FCS_NAME];
+    char unit[LHQ_FCS_NAME];  /* of the block's state(s), "-" when not given */
     lhq_block_kind kind;
     double k, a;
     int when;                 /* the whole block's switch, -1: always */

@@ -4,12 +4,14 @@
 
 #include "loadhq/error.h"
 #include "loadhq/units.h"
+#include "loadhq/fcs.h"
 #include "loadhq/table.h"
 #include "loadhq/compat.h"
 #include "loadhq/aircraft.h"
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
 #include "loadhq/modes.h"
+#include "loadhq/augment.h"
 #include "loadhq/pipeline.h"
 
 #define LOADHQ_VERSION "0.1.0"

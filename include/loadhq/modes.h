@@ -17,10 +17,13 @@ typedef enum {
     LHQ_MODE_DUTCH_ROLL,
     LHQ_MODE_SPIRAL,
     LHQ_MODE_ROLL,
+    LHQ_MODE_SPIRAL_FCS,   /* a second real root with spiral content in an
+                              augmented model (e.g. coupled with a yaw integrator) */
     LHQ_MODE_KIND_COUNT
 } lhq_mode_kind;
 
-/* "phugoid", "short_period", "dutch_roll", "spiral", "roll", "other". */
+/* "phugoid", "short_period", "dutch_roll", "spiral", "roll", "spiral_fcs",
+ * "other". */
 const char *lhq_mode_name(lhq_mode_kind k);
 
 typedef struct {
@@ -36,6 +39,7 @@ typedef struct {
     double t_double;         /* ln 2 / re when unstable, else NaN */
     double participation[LHQ_MAX_X]; /* normalized to sum 1 over all states */
     double aircraft_participation;    /* share of the aircraft states */
+    int dominant_state;               /* state with the largest participation */
 } lhq_mode;
 
 typedef struct {
@@ -51,8 +55,10 @@ typedef struct {
 } lhq_modal;
 
 /* Analyse ss.  Modes are ordered: the named aircraft modes in the order
- * phugoid, short period, dutch roll, spiral, roll, then the others by
- * increasing |lambda|. */
+ * phugoid, short period, dutch roll, spiral, spiral_fcs, roll, then the
+ * others by increasing |lambda|.  Of two real roots with spiral content
+ * (speed and bank angle, which trade in a turn) the one with the larger
+ * aircraft participation is the spiral. */
 lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *out, lhq_error *err);
 
 /* Mode of a given kind, or NULL. */

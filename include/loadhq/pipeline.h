@@ -9,19 +9,32 @@
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
 #include "loadhq/modes.h"
+#include "loadhq/augment.h"
+
+/* Configuration index meaning "no flight control system". */
+#define LHQ_FCS_BASIC (-1)
 
 typedef struct {
     lhq_trim trim;
-    lhq_ss model;      /* rounded to 5 decimals under riemer1984 */
+    lhq_ss basic;      /* the 8-state aircraft (inputs: surfaces) */
+    lhq_ss model;      /* the model analysed: basic, or aircraft + control system */
     lhq_modal modal;
+    lhq_fcs_work work; /* assembly workspace */
 } lhq_point;
 
-/* Trim and linearize (no modal analysis). */
-lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
-                           lhq_compat compat, lhq_point *out, lhq_error *err);
+/* Index of a configuration name: "basic" is LHQ_FCS_BASIC; -2 when the
+ * file defines no such configuration. */
+int lhq_point_config(const lhq_aircraft *ac, const char *name);
 
-/* Trim, linearize and analyse. */
+/* Trim, linearize and, for a configuration >= 0, close the control
+ * system's loop.  Under riemer1984:round the 8-state A and B are rounded to
+ * 5 decimals before assembly and the assembled matrices again after, as the
+ * seed's printed matrices were. */
+lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                           lhq_compat compat, int config, lhq_point *out, lhq_error *err);
+
+/* The same, then the modal analysis. */
 lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec,
-                         lhq_compat compat, lhq_point *out, lhq_error *err);
+                         lhq_compat compat, int config, lhq_point *out, lhq_error *err);
 
 #endif
