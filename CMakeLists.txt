@@ -56,6 +56,7 @@ add_executable(loadhq_cli
   cli/cmd_trim.c
   cli/cmd_linearize.c
   cli/cmd_modes.c
+  cli/cmd_gains.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

@@ -182,3 +182,36 @@ int cli_load(cli_opts *o, lhq_aircraft *ac)
         o->compat = ac->compat;
     return 0;
 }
+
+int cli_fcs_list(const char *verb, const cli_opts *o, const lhq_aircraft *ac, int *cfg,
+                 char names[][LHQ_FCS_NAME], int *n)
+{
+    char buf[256];
+    snprintf(buf, sizeof buf, "%s", o->fcs);
+    *n = 0;
+    for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {
+        if (*n >= CLI_MAX_FCS) {
+            cli_error(verb, "--fcs: at most %d configurations", CLI_MAX_FCS);
+            return -1;
+        }
+        int c = lhq_point_config(ac, tok);
+        if (c < LHQ_FCS_BASIC) {
+            char known[256] = "basic";
+            for (int i = 0; ac->fcs.present && i < ac->fcs.nconfigs; i++) {
+                strncat(known, ", ", sizeof known - strlen(known) - 1);
+                strncat(known, ac->fcs.configs[i].name, sizeof known - strlen(known) - 1);
+            }
+            cli_error(verb, "--fcs: configuration '%s' is not defined in %s (known: %s)", tok,
+                      o->file, known);
+            return -1;
+        }
+        cfg[*n] = c;
+        snprintf(names[*n], LHQ_FCS_NAME, "%s", tok);
+        (*n)++;
+    }
+    if (*n == 0) {
+        cli_error(verb, "--fcs: empty list");
+        return -1;
+    }
+    return 0;
+}

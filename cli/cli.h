@@ -29,6 +29,14 @@ typedef struct {
 int cli_parse(int argc, char **argv, int first, const char *verb, const char *const *allowed,
               cli_opts *o);
 
+#define CLI_MAX_FCS 8
+
+/* Resolve o->fcs (comma list) against the file: configuration indices
+ * (LHQ_FCS_BASIC for "basic") and names.  Prints a usage error and returns
+ * non-zero for an unknown name or too many. */
+int cli_fcs_list(const char *verb, const cli_opts *o, const lhq_aircraft *ac, int *cfg,
+                 char names[][LHQ_FCS_NAME], int *n);
+
 /* Load the aircraft named in o->file and resolve the profile (command line
  * wins over the file).  Prints the error and returns non-zero on failure. */
 int cli_load(cli_opts *o, lhq_aircraft *ac);
@@ -57,5 +65,6 @@ int j_emit(jdoc *d, struct fy_node *root, FILE *fp);
 int cmd_trim(int argc, char **argv);
 int cmd_linearize(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
+int cmd_gains(int argc, char **argv);
 
 #endif

@@ -5,17 +5,19 @@
 #include <string.h>
 
 static const char *const lin_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--format",
-                                       "--json", "--csv", NULL};
+                                       "--json", "--csv", "--fcs", NULL};
 
 static void lin_help(void)
 {
-    puts("usage: loadhq linearize FILE [--n N | --bank DEG | --turn-rate DEG_S]\n"
-         "                        [--compat none|riemer1984] [--format text|json|csv|m]\n"
+    puts("usage: loadhq linearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
+         "                        [--compat PROFILE] [--format text|json|csv|m]\n"
          "\n"
          "Coupled body-axis linear model xdot = A x + B u at a steady level turn\n"
          "(eqs 2.22-2.29).  States V (ft/s), alpha (rad), q (rad/s), theta (rad),\n"
          "beta (rad), p (rad/s), r (rad/s), phi (rad); inputs delta_e, delta_r,\n"
-         "delta_a (rad).  Under riemer1984 the matrices are rounded to 5 decimals\n"
+         "delta_a (rad); with --fcs a configuration of the file's flight control\n"
+         "system, the control-system states follow and the inputs are the pilot's.\n"
+         "Under riemer1984 the matrices are rounded to 5 decimals\n"
          "as printed in the seed.  --format m writes an Octave/MATLAB script.");
 }
 
@@ -58,7 +60,18 @@ int cmd_linearize(int argc, char **argv)
     if (!ac || !pt || cli_load(&o, ac))
         goto out;
     lhq_error e;
-    if (lhq_point_model(ac, &o.cases[0], o.compat, LHQ_FCS_BASIC, pt, &e) != LHQ_OK) {
+    int cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    if (cli_fcs_list("linearize", &o, ac, cfg, fnames, &nf)) {
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    if (nf != 1) {
+        cli_error("linearize", "--fcs: give a single configuration (got %d)", nf);
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    if (lhq_point_model(ac, &o.cases[0], o.compat, cfg[0], pt, &e) != LHQ_OK) {
         fprintf(stderr, "loadhq: %s\n", e.msg);
         goto out;
     }
@@ -70,6 +83,7 @@ int cmd_linearize(int argc, char **argv)
         j_put(jd, root, "file", j_str(jd, o.file));
         j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
         j_put(jd, root, "n", j_num(jd, pt->trim.n));
+        j_put(jd, root, "fcs", j_str(jd, fnames[0]));
         j_put(jd, root, "alpha_deg", j_num(jd, pt->trim.alpha / LHQ_DEG));
         struct fy_node *xs = j_seq(jd), *us = j_seq(jd), *A = j_seq(jd), *B = j_seq(jd);
         for (int i = 0; i < ss->nx; i++) {
@@ -118,8 +132,8 @@ int cmd_linearize(int argc, char **argv)
             putchar('\n');
         }
     } else if (strcmp(o.format, "m") == 0) {
-        printf("%% %s, n = %g, compat %s (loadhq %s)\n", ac->name, pt->trim.n,
-               lhq_compat_name(o.compat), LOADHQ_VERSION);
+        printf("%% %s, n = %g, fcs %s, compat %s (loadhq %s)\n", ac->name, pt->trim.n,
+               fnames[0], lhq_compat_name(o.compat), LOADHQ_VERSION);
         printf("%% states:");
         for (int i = 0; i < ss->nx; i++)
             printf(" %s[%s]", ss->x[i].name, ss->x[i].unit);
@@ -140,8 +154,8 @@ int cmd_linearize(int argc, char **argv)
         }
         printf("];\n");
     } else {
-        printf("%s — basic A and B matrices at n = %g g (compat: %s)\n", ac->name, pt->trim.n,
-               lhq_compat_name(o.compat));
+        printf("%s — A and B matrices at n = %g g, fcs %s (compat: %s)\n", ac->name,
+               pt->trim.n, fnames[0], lhq_compat_name(o.compat));
         printf("trim: alpha %.3f deg, theta %.3f deg, phi %.3f deg, beta %.3f deg\n\n",
                pt->trim.alpha / LHQ_DEG, pt->trim.theta / LHQ_DEG, pt->trim.phi / LHQ_DEG,
                pt->trim.beta / LHQ_DEG);

@@ -13,6 +13,7 @@ static void usage(FILE *fp)
           "  trim       steady level turn trim (Tables 2-2, 2-4)\n"
           "  linearize  coupled 8-state body-axis A and B (Tables 2-6..2-8)\n"
           "  modes      eigenvalues and named modes (Table 3-1)\n"
+          "  gains      static pilot-input-to-surface gains of the flight control system\n"
           "\n"
           "loadhq <verb> --help shows the options of a verb; loadhq --version the version.\n"
           "Example: loadhq modes data/a7d.yaml --n 1,2,3\n",
@@ -40,6 +41,8 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "gains") == 0)
+        return cmd_gains(argc, argv);
     fprintf(stderr, "loadhq: unknown verb '%s'\n", verb);
     usage(stderr);
     return CLI_EUSAGE;

@@ -34,7 +34,9 @@ expect 2 "'abc' is not a number" trim "$a7d" --n abc
 expect 2 "--n: empty list" trim "$a7d" --n ,
 expect 2 "start:stop:step" trim "$a7d" --n 3:1:0.5
 expect 2 "unknown option '--bogus'" trim "$a7d" --bogus
-expect 2 "not available" modes "$a7d" --fcs full
+expect 2 "configuration 'bogus' is not defined" modes "$a7d" --fcs basic,bogus
+expect 2 "give a single configuration" linearize "$a7d" --fcs basic,full
+expect 2 "give one configuration of the file" gains "$a7d" --fcs basic
 expect 2 "single operating point" linearize "$a7d" --n 1,2
 expect 2 "unknown profile 'riemer'" modes "$a7d" --compat riemer
 expect 2 "--format: expected" linearize "$a7d" --format xml
