@@ -4,6 +4,7 @@
  * load with the field that says so. */
 #include "fcs_read.h"
 
+#include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -305,6 +306,58 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     return LHQ_OK;
 }
 
+/* The blocks' own direct-feedthrough network must be solvable in every
+ * configuration: I - Mb nonsingular, Mb[b][c] the gain from block c's output
+ * straight into block b's (sums, washouts, state-space D).  Loops through
+ * the aircraft are checked when the model is assembled. */
+static lhq_status check_static_loops(rd *r, const lhq_fcs *f)
+{
+    const int nb = f->nblocks;
+    for (int c = 0; c < f->nconfigs; c++)
+        for (int pass = 0; pass < 2; pass++) { /* schedules at their first and last point */
+            double M[LHQ_FCS_MAX_BLOCKS * LHQ_FCS_MAX_BLOCKS] = {0};
+            int any = 0;
+            for (int b = 0; b < nb; b++) {
+                const lhq_fcs_block *bl = &f->blocks[b];
+                if (bl->kind == LHQ_BLK_LAG || bl->kind == LHQ_BLK_INTEGRATOR)
+                    continue;
+                if (bl->when >= 0 && !(f->configs[c].switches & (1u << bl->when)))
+                    continue;
+                for (int t = 0; t < bl->nterms; t++) {
+                    const lhq_fcs_term *tm = &bl->terms[t];
+                    if (tm->when >= 0 && !(f->configs[c].switches & (1u << tm->when)))
+                        continue;
+                    int src = -1;
+                    for (int j = 0; j < nb; j++)
+                        if (strcmp(f->blocks[j].name, tm->signal) == 0)
+                            src = j;
+                    if (src < 0)
+                        continue;
+                    double g = tm->schedule >= 0
+                                   ? f->schedules[tm->schedule].y[pass ? f->schedules[tm->schedule].n - 1 : 0]
+                                   : tm->gain;
+                    double ft = bl->kind == LHQ_BLK_SUM       ? 1.0
+                                : bl->kind == LHQ_BLK_WASHOUT ? bl->k
+                                                              : bl->ssD[t];
+                    M[src * nb + b] -= ft * g; /* column-major I - Mb */
+                    any |= ft * g != 0.0;
+                }
+            }
+            if (!any)
+                continue;
+            for (int b = 0; b < nb; b++)
+                M[b * nb + b] += 1.0;
+            lapack_int ipiv[LHQ_FCS_MAX_BLOCKS];
+            double rhs[LHQ_FCS_MAX_BLOCKS] = {0};
+            if (LAPACKE_dgesv_work(LAPACK_COL_MAJOR, nb, 1, M, nb, ipiv, rhs, nb) != 0)
+                return lhq_error_set(r->err, LHQ_ESINGULAR,
+                                     "%s: flight_control.blocks: in configuration '%s' a loop "
+                                     "of blocks without dynamics has loop gain 1 and cannot be "
+                                     "solved", r->file, f->configs[c].name);
+        }
+    return LHQ_OK;
+}
+
 static lhq_status resolve(rd *r, lhq_fcs *f)
 {
     for (int i = 0; i < f->nblocks; i++) {
@@ -334,7 +387,7 @@ static lhq_status resolve(rd *r, lhq_fcs *f)
         return lhq_error_set(r->err, LHQ_EMISSING,
                              "%s: flight_control.blocks: no block named delta_e, delta_r or "
                              "delta_a commands a surface", r->file);
-    return LHQ_OK;
+    return check_static_loops(r, f);
 }
 
 lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
