@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes; do
+for v in trim linearize modes gains; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -16,6 +16,9 @@ pyjson() { python3 -c "import json,sys; d=json.load(sys.stdin); $1"; }
 check "trim --json fields" "\"$bin\" trim \"$a7d\" --n 1,2,3 --json | pyjson \"c=d['cases']; assert len(c)==3; [c[0][k] for k in ['n','alpha_deg','beta_deg','phi_deg','phi_stab_deg','n_body','p_deg_s','q_deg_s','r_deg_s','delta_e_deg','delta_r_deg','delta_a_deg']]; assert abs(c[1]['alpha_deg']-7.47)<1e-3\""
 check "modes --json fields" "\"$bin\" modes \"$a7d\" --n 1,2,3 --compat riemer1984 --json | pyjson \"c=d['cases']; assert [x['compat'] for x in c]==['riemer1984']*3; m=c[2]['modes']; names=[x['name'] for x in m]; assert sorted(names[:5])==sorted(['phugoid','short_period','dutch_roll','spiral','roll']), names; [m[0][k] for k in ['eigenvalue','omega_n','zeta','period_s','time_constant_s']]; assert c[0]['fcs']=='basic'\""
 check "linearize --format json" "\"$bin\" linearize \"$a7d\" --n 2 --format json | pyjson \"assert len(d['A'])==8 and len(d['A'][0])==8 and len(d['B'][0])==3; assert d['states'][0]=={'name':'V','unit':'ft/s'}; assert d['inputs'][2]['name']=='delta_a'\""
+check "gains --json fields" "\"$bin\" gains \"$a7d\" --n 1,2 --fcs mechanical --json | pyjson \"g=d['cases'][0]['gains']; assert len(g)==9; e=[x for x in g if x['input']=='delta_ep' and x['output']=='delta_e'][0]; assert abs(e['db']+56.12)<0.01 and abs(e['rad_per_lb']-0.0015625)<1e-9; assert d['fcs']=='mechanical'\""
+check "modes --fcs JSON cases and 17 states" "\"$bin\" modes \"$a7d\" --n 1,2 --fcs basic,full --json | pyjson \"c=d['cases']; assert [(x['n'],x['fcs'],x['states']) for x in c]==[(1,'basic',8),(1,'full',17),(2,'basic',8),(2,'full',17)]; names=[m['name'] for m in c[1]['modes']]; assert 'spiral_fcs' in names; o=[m for m in c[1]['modes'] if m['name']=='other']; assert all('dominant_state' in m for m in o)\""
+check "linearize --fcs full 17 states" "\"$bin\" linearize \"$a7d\" --n 3 --fcs full --format json | pyjson \"assert len(d['A'])==17 and [s['name'] for s in d['states']][8:]==['delta_em2','delta_e2','delta_am2','delta_am3','delta_a2','delta_a3','delta_r3','delta_r6','delta_r8']; assert [u['name'] for u in d['inputs']]==['delta_ep','delta_rp','delta_ap'] and d['inputs'][0]['unit']=='lb'\""
 check "linearize --format csv" "\"$bin\" linearize \"$a7d\" --n 2 --format csv | head -1 | grep -qx 'matrix,row,V,alpha,q,theta,beta,p,r,phi'"
 check "linearize --format m" "\"$bin\" linearize \"$a7d\" --n 2 --format m | grep -q '^A = \\['"
 check "trim --csv header" "\"$bin\" trim \"$a7d\" --n 1:3:0.5 --csv | head -1 | grep -q '^n,alpha_deg,beta_deg'"
