@@ -38,7 +38,8 @@ int main(int argc, char **argv)
         return 1;
     }
     const int reps = 5;
-    double best_pipe = 1e30, best_eig = 1e30, sink = 0.0;
+    double best_pipe = 1e30, best_eig = 1e30, best_full = 1e30, sink = 0.0;
+    int full = ac->fcs.present ? lhq_point_config(ac, "full") : -2;
     for (int rep = 0; rep < reps; rep++) {
         double t0 = now();
         for (int i = 0; i < npts; i++) {
@@ -61,6 +62,17 @@ int main(int argc, char **argv)
             sink += wr[0];
         }
         double t2 = now();
+        for (int i = 0; full >= 0 && i < npts; i++) {
+            lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + 2.0 * i / (npts > 1 ? npts - 1 : 1)};
+            if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, full, pt, &e) != LHQ_OK) {
+                fprintf(stderr, "bench_pipeline: %s\n", e.msg);
+                return 1;
+            }
+            sink += pt->modal.modes[0].re;
+        }
+        double t3 = now();
+        if (t3 - t2 < best_full)
+            best_full = t3 - t2;
         if (t1 - t0 < best_pipe)
             best_pipe = t1 - t0;
         if (t2 - t1 < best_eig)
@@ -77,6 +89,9 @@ int main(int argc, char **argv)
            per_pipe / per_eig);
     printf("  operating points per second:                                      %9.0f\n",
            1e6 / per_pipe);
+    if (full >= 0)
+        printf("  with the 'full' flight control system (17 states, assembly):     %9.2f us\n",
+               best_full / npts * 1e6);
     if (sink == 12345.678)
         puts("");
     free(ac);

@@ -89,7 +89,8 @@ static void test_mutations(void **state)
         }
         accepted++;
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + rnd(5) * 0.5};
-        st = lhq_point_run(ac, &s, (lhq_compat)rnd(8), LHQ_FCS_BASIC, pt, &e);
+        int cfg = ac->fcs.present ? (int)rnd((unsigned)ac->fcs.nconfigs + 1) - 1 : LHQ_FCS_BASIC;
+        st = lhq_point_run(ac, &s, (lhq_compat)rnd(16), cfg, pt, &e);
         if (st != LHQ_OK && (e.msg[0] == '\0' || strchr(e.msg, '\n')))
             fail_msg("iteration %d: analysis failed without a one-line message", i);
     }

@@ -26,7 +26,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     for (int k = 0; k < 3; k++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + k};
-        if (lhq_point_run(&ac, &s, (lhq_compat)(k * 3), LHQ_FCS_BASIC, &pt, &e) != LHQ_OK &&
+        int cfg = ac.fcs.present ? k % (ac.fcs.nconfigs + 1) - 1 : LHQ_FCS_BASIC;
+        if (lhq_point_run(&ac, &s, (lhq_compat)(k * 5), cfg, &pt, &e) != LHQ_OK &&
             (e.msg[0] == '\0' || strchr(e.msg, '\n')))
             abort();
     }
