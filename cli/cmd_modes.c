@@ -221,7 +221,7 @@ int cmd_modes(int argc, char **argv)
                 j_put(jd, c, "fcs", j_str(jd, fnames[k]));
                 j_put(jd, c, "compat", j_str(jd, lhq_compat_name(o.compat)));
                 j_put(jd, c, "alpha_deg", j_num(jd, p->trim.alpha / LHQ_DEG));
-                j_put(jd, c, "states", j_int(jd, p->model.nx));
+                j_put(jd, c, "n_states", j_int(jd, p->model.nx));
                 for (int q = 0; q < p->modal.nmodes; q++) {
                     const lhq_mode *md = &p->modal.modes[q];
                     struct fy_node *m = j_map(jd);
