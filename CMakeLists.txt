@@ -44,6 +44,7 @@ add_library(loadhq
   src/trim.c
   src/linmodel.c
   src/modes.c
+  src/eigvec.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -57,6 +58,7 @@ add_executable(loadhq_cli
   cli/cmd_linearize.c
   cli/cmd_modes.c
   cli/cmd_gains.c
+  cli/cmd_eigvec.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

@@ -66,5 +66,6 @@ int cmd_trim(int argc, char **argv);
 int cmd_linearize(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_gains(int argc, char **argv);
+int cmd_eigvec(int argc, char **argv);
 
 #endif

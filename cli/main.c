@@ -13,6 +13,7 @@ static void usage(FILE *fp)
           "  trim       steady level turn trim (Tables 2-2, 2-4)\n"
           "  linearize  coupled 8-state body-axis A and B (Tables 2-6..2-8)\n"
           "  modes      eigenvalues and named modes (Table 3-1)\n"
+          "  eigvec     mode eigenvectors (Tables 3-2..3-6)\n"
           "  gains      static pilot-input-to-surface gains of the flight control system\n"
           "\n"
           "loadhq <verb> --help shows the options of a verb; loadhq --version the version.\n"
@@ -41,6 +42,8 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "eigvec") == 0)
+        return cmd_eigvec(argc, argv);
     if (strcmp(verb, "gains") == 0)
         return cmd_gains(argc, argv);
     fprintf(stderr, "loadhq: unknown verb '%s'\n", verb);

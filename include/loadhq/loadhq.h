@@ -11,6 +11,7 @@
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
 #include "loadhq/modes.h"
+#include "loadhq/eigvec.h"
 #include "loadhq/augment.h"
 #include "loadhq/pipeline.h"
 

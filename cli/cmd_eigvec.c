@@ -1,0 +1,134 @@
+/* loadhq eigvec — mode eigenvectors as the seed's Tables 3-2..3-6. */
+#include "cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const ev_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
+                                      "--json", NULL};
+
+static void ev_help(void)
+{
+    puts("usage: loadhq eigvec FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json]\n"
+         "\n"
+         "Right eigenvector of each aircraft mode (seed Tables 3-2..3-6): dimensional\n"
+         "components (reference state = 1) and non-dimensional magnitude / phase\n"
+         "(V/Ve, q c/2Ve, p b/2Ve, r b/2Ve, angles in rad; eqs 3.1-3.4), normalized by\n"
+         "theta (phugoid), alpha (short period) or phi (dutch roll, roll, spiral).\n"
+         "Phases in deg counter-clockwise, relative to the reference component.");
+}
+
+int cmd_eigvec(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "eigvec", ev_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        ev_help();
+        return CLI_OK;
+    }
+    int json = strcmp(o.format, "json") == 0;
+    if (!json && strcmp(o.format, "text") != 0) {
+        cli_error("eigvec", "--csv is not available; use --json");
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *pts = NULL;
+    int rc = CLI_EDATA, nf = 0, cfg[CLI_MAX_FCS];
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    if (!ac || cli_load(&o, ac))
+        goto out;
+    if (cli_fcs_list("eigvec", &o, ac, cfg, fnames, &nf)) {
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    pts = malloc(sizeof *pts * (size_t)(o.ncases * nf));
+    if (!pts)
+        goto out;
+    for (int i = 0; i < o.ncases * nf; i++) {
+        lhq_error e;
+        if (lhq_point_run(ac, &o.cases[i / nf], o.compat, cfg[i % nf], &pts[i], &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+    }
+    static const lhq_mode_kind kinds[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
+                                          LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL,
+                                          LHQ_MODE_SPIRAL_FCS, LHQ_MODE_ROLL};
+    jdoc *jd = json ? j_new() : NULL;
+    struct fy_node *root = NULL, *cases = NULL;
+    if (json) {
+        root = j_map(jd);
+        cases = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "file", j_str(jd, o.file));
+    } else {
+        printf("%s — mode eigenvectors (compat: %s)\n", ac->name, lhq_compat_name(o.compat));
+    }
+    for (int i = 0; i < o.ncases * nf; i++) {
+        const lhq_point *p = &pts[i];
+        struct fy_node *c = NULL, *ms = NULL;
+        if (json) {
+            c = j_map(jd);
+            ms = j_seq(jd);
+            j_put(jd, c, "n", j_num(jd, p->trim.n));
+            j_put(jd, c, "fcs", j_str(jd, fnames[i % nf]));
+            j_put(jd, c, "compat", j_str(jd, lhq_compat_name(o.compat)));
+        }
+        for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+            const lhq_mode *md = lhq_modes_find(&p->modal, kinds[k]);
+            if (!md)
+                continue;
+            lhq_eigvec ev;
+            lhq_error e;
+            if (lhq_eigvec_of(&p->model, &p->modal, md, &ev, &e) != LHQ_OK) {
+                fprintf(stderr, "loadhq: %s\n", e.msg);
+                if (jd)
+                    fy_document_destroy(jd);
+                goto out;
+            }
+            if (json) {
+                struct fy_node *m = j_map(jd), *comps = j_seq(jd);
+                j_put(jd, m, "name", j_str(jd, lhq_mode_name(md->kind)));
+                j_put(jd, m, "eigenvalue", j_pair(jd, md->re, md->im));
+                j_put(jd, m, "reference", j_str(jd, p->model.x[ev.ref].name));
+                for (int s = 0; s < LHQ_NX_AIRCRAFT; s++) {
+                    struct fy_node *cc = j_map(jd);
+                    j_put(jd, cc, "state", j_str(jd, p->model.x[s].name));
+                    j_put(jd, cc, "dimensional", j_pair(jd, ev.re[s], ev.im[s]));
+                    j_put(jd, cc, "magnitude", j_num(jd, ev.mag[s]));
+                    j_put(jd, cc, "phase_deg", j_num(jd, ev.phase_deg[s]));
+                    j_push(comps, cc);
+                }
+                j_put(jd, m, "components", comps);
+                j_push(ms, m);
+            } else {
+                printf("\n%s, n = %g g, fcs %s: lambda = %.4f %+.4fi, normalized by %s\n",
+                       lhq_mode_name(md->kind), p->trim.n, fnames[i % nf], md->re, md->im,
+                       p->model.x[ev.ref].name);
+                printf("  %-7s %-28s %-12s %s\n", "STATE", "DIMENSIONAL (UNIT/REF UNIT)",
+                       "MAGNITUDE", "PHASE (DEG)");
+                for (int s = 0; s < LHQ_NX_AIRCRAFT; s++) {
+                    char dim[40];
+                    snprintf(dim, sizeof dim, "%.4g %+.4gi", cli_nz(ev.re[s]), cli_nz(ev.im[s]));
+                    printf("  %-7s %-28s %-12.4f %05.1f\n", p->model.x[s].name, dim, ev.mag[s],
+                           ev.phase_deg[s]);
+                }
+            }
+        }
+        if (json) {
+            j_put(jd, c, "modes", ms);
+            j_push(cases, c);
+        }
+    }
+    if (json) {
+        j_put(jd, root, "cases", cases);
+        j_emit(jd, root, stdout);
+    }
+    rc = CLI_OK;
+out:
+    free(ac);
+    free(pts);
+    return rc;
+}
