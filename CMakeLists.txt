@@ -45,6 +45,7 @@ add_library(loadhq
   src/linmodel.c
   src/modes.c
   src/eigvec.c
+  src/tf.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

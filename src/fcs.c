@@ -316,7 +316,8 @@ static lhq_status solve_signals(const lhq_aircraft *ac, work *w, lhq_error *err)
 
 lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
                             const lhq_accel_rows *acc, int config, lhq_compat compat,
-                            lhq_fcs_work *w, lhq_ss *out, lhq_error *err)
+                            lhq_fcs_work *w, lhq_ss *out, lhq_surfaces *sf,
+                            lhq_error *err)
 {
     const lhq_fcs *f = &ac->fcs;
     if (!f->present || config < 0 || config >= f->nconfigs)
@@ -363,6 +364,16 @@ lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq
             else
                 out->B[(NX + i) * nu + (c - n)] = v;
         }
+    }
+    if (sf) {
+        memset(sf, 0, sizeof *sf);
+        for (int j = 0; j < NU; j++)
+            for (int c = 0; surf[j] >= 0 && c < w->ncol; c++) {
+                if (c < n)
+                    sf->c[j][c] = WCOL(w, surf[j], c);
+                else
+                    sf->d[j][c - n] = WCOL(w, surf[j], c);
+            }
     }
     for (int i = 0; i < NX; i++) {
         out->x[i] = basic->x[i];

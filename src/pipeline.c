@@ -24,12 +24,15 @@ lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lh
         lhq_ss_round(&out->basic, 5); /* the printed matrices fed Table 3-1 */
     if (config == LHQ_FCS_BASIC) {
         out->model = out->basic;
+        memset(&out->surf, 0, sizeof out->surf);
+        for (int j = 0; j < LHQ_NU_AIRCRAFT; j++)
+            out->surf.d[j][j] = 1.0; /* the inputs are the surfaces */
         return LHQ_OK;
     }
     lhq_accel_rows acc;
     lhq_accel_rows_at(ac, &out->trim, &acc);
     st = lhq_fcs_assemble(ac, &out->trim, &out->basic, &acc, config, compat, &out->work,
-                          &out->model, err);
+                          &out->model, &out->surf, err);
     if (st)
         return st;
     if (compat & LHQ_COMPAT_ROUND5)

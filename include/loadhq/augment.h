@@ -40,13 +40,21 @@ typedef struct {
     int ipiv[LHQ_FCS_MAXW];
 } lhq_fcs_work;
 
+/* The surface deflections as outputs of a model: delta = C x + D u, in the
+ * order delta_e, delta_r, delta_a. */
+typedef struct {
+    double c[LHQ_NU_AIRCRAFT][LHQ_MAX_X];
+    double d[LHQ_NU_AIRCRAFT][LHQ_MAX_U];
+} lhq_surfaces;
+
 /* Close the loop of configuration `config` (an index into ac->fcs.configs)
  * around the basic model `basic` (8 states, inputs delta_e, delta_r,
  * delta_a).  Under the riemer1984:sensor element a sensor off the cg
  * senses only the angular-acceleration lever arm, as the seed's eq C38. */
 lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
                             const lhq_accel_rows *acc, int config, lhq_compat compat,
-                            lhq_fcs_work *work, lhq_ss *out, lhq_error *err);
+                            lhq_fcs_work *work, lhq_ss *out, lhq_surfaces *surf,
+                            lhq_error *err);
 
 /* Static gain (s -> 0) from each pilot input to each surface of the
  * control system alone, the aircraft signals held at zero: the quantity of

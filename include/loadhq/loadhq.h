@@ -14,6 +14,7 @@
 #include "loadhq/eigvec.h"
 #include "loadhq/augment.h"
 #include "loadhq/pipeline.h"
+#include "loadhq/tf.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

@@ -19,6 +19,7 @@ typedef struct {
     lhq_ss basic;      /* the 8-state aircraft (inputs: surfaces) */
     lhq_ss model;      /* the model analysed: basic, or aircraft + control system */
     lhq_modal modal;
+    lhq_surfaces surf; /* surface deflections as outputs of `model` */
     lhq_fcs_work work; /* assembly workspace */
 } lhq_point;
 

@@ -1,0 +1,70 @@
+/* loadhq — single-input single-output transfer functions and frequency
+ * response of a state-space model.
+ *
+ * Outputs are rows y = c x + d u built from an operating point: any state,
+ * n_z (normal load factor, at the cg or at a station x ft ahead of it:
+ * "n_z@7"), a_y (lateral specific force, ft/s^2, likewise "a_y@7"), gamma
+ * (flight-path angle), the surfaces delta_e, delta_r, delta_a; inputs are
+ * the model's inputs.  Zeros are the finite generalized eigenvalues of the
+ * system pencil [[A b][c d]] - s [[I 0][0 0]] (LAPACK dggev); zeros that
+ * coincide with poles are reported as cancelled. */
+#ifndef LOADHQ_TF_H
+#define LOADHQ_TF_H
+
+#include "loadhq/pipeline.h"
+
+typedef struct {
+    char name[LHQ_NAME_MAX];
+    char unit[LHQ_NAME_MAX];
+    double c[LHQ_MAX_X];
+    double d[LHQ_MAX_U];
+} lhq_output;
+
+/* Output row `name` of the point's model; LHQ_EVALUE for an unknown name. */
+lhq_status lhq_output_row(const lhq_aircraft *ac, const lhq_point *p, const char *name,
+                          lhq_output *out, lhq_error *err);
+
+/* Index of the model input `name`, or -1. */
+int lhq_input_index(const lhq_ss *ss, const char *name);
+
+typedef struct {
+    int npoles, nzeros, ncancel;
+    double pole_re[LHQ_MAX_X], pole_im[LHQ_MAX_X];
+    double zero_re[LHQ_MAX_X + 1], zero_im[LHQ_MAX_X + 1];
+    int zero_cancels[LHQ_MAX_X + 1];  /* 1: this zero coincides with a pole */
+    double gain;          /* root-locus form K: G = K prod(s - z) / prod(s - p) */
+    double bode_gain;     /* Bode form: G = K_b s^k prod(1 - s/z) / prod(1 - s/p) over nonzero roots */
+    int origin_order;     /* k: zeros minus poles at the origin */
+    double static_gain;   /* G(0); NaN when a pole sits at the origin (k < 0) */
+    int identically_zero; /* no path from the input to the output */
+} lhq_tf;
+
+/* Poles, zeros and gains of output row `y` against model input `in`. */
+lhq_status lhq_tf_compute(const lhq_ss *ss, const lhq_output *y, int in, lhq_tf *out,
+                          lhq_error *err);
+
+/* Frequency response by one Hessenberg reduction of A (LAPACK dgehrd) and a
+ * banded solve per frequency (zgbsv, kl = 1): workspace owned by the caller. */
+typedef struct {
+    int n;
+    double h[LHQ_MAX_X * LHQ_MAX_X];  /* Hessenberg form, column-major */
+    double b[LHQ_MAX_X], c[LHQ_MAX_X], d;
+    double ab[2 * (LHQ_MAX_X + 2) * LHQ_MAX_X]; /* complex band storage */
+    double rhs[2 * LHQ_MAX_X];
+    int ipiv[LHQ_MAX_X];
+    double tau[LHQ_MAX_X], work[64 * LHQ_MAX_X];
+} lhq_freq_work;
+
+lhq_status lhq_freq_prepare(const lhq_ss *ss, const lhq_output *y, int in, lhq_freq_work *w,
+                            lhq_error *err);
+
+/* G(j omega) as (re, im). */
+lhq_status lhq_freq_eval(lhq_freq_work *w, double omega, double *re, double *im);
+
+/* Magnitude (dB) and phase (deg) at omega, the phase on the branch given by
+ * the poles and zeros (continuous except where a pole or zero lies on the
+ * j omega axis), not by the sampled curve. */
+lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
+                          double *phase_deg);
+
+#endif

@@ -1,0 +1,326 @@
+/* loadhq — transfer functions and frequency response (see include/loadhq/tf.h). */
+#include "loadhq/tf.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int lhq_input_index(const lhq_ss *ss, const char *name)
+{
+    for (int j = 0; j < ss->nu; j++)
+        if (strcmp(ss->u[j].name, name) == 0)
+            return j;
+    return -1;
+}
+
+/* specific-force row along body z (k = 2) or y (k = 1) at station x ahead of the cg */
+static void accel_row(const lhq_aircraft *ac, const lhq_point *p, int k, double x,
+                      double *c, double *d)
+{
+    const lhq_ss *m = &p->model;
+    const int n = m->nx, nu = m->nu;
+    lhq_accel_rows acc;
+    lhq_accel_rows_at(ac, &p->trim, &acc);
+    const double *ax = k == 2 ? acc.az_x : acc.ay_x, *au = k == 2 ? acc.az_u : acc.ay_u;
+    for (int j = 0; j < n; j++)
+        c[j] = j < LHQ_NX_AIRCRAFT ? ax[j] : 0.0;
+    for (int j = 0; j < nu; j++)
+        d[j] = 0.0;
+    /* surfaces as outputs of the model */
+    for (int s = 0; s < LHQ_NU_AIRCRAFT; s++) {
+        for (int j = 0; j < n; j++)
+            c[j] += au[s] * p->surf.c[s][j];
+        for (int j = 0; j < nu; j++)
+            d[j] += au[s] * p->surf.d[s][j];
+    }
+    /* Z_alphadot alphadot, and the lever arm: z: -x qdot, y: +x rdot */
+    const int rate[3] = {LHQ_X_ALPHA, LHQ_X_Q, LHQ_X_R};
+    const double g[3] = {k == 2 ? acc.az_alphadot : 0.0, k == 2 ? -x : 0.0, k == 1 ? x : 0.0};
+    for (int i = 0; i < 3; i++) {
+        if (g[i] == 0.0)
+            continue;
+        for (int j = 0; j < n; j++)
+            c[j] += g[i] * LHQ_A(m, rate[i], j);
+        for (int j = 0; j < nu; j++)
+            d[j] += g[i] * LHQ_B(m, rate[i], j);
+    }
+}
+
+lhq_status lhq_output_row(const lhq_aircraft *ac, const lhq_point *p, const char *name,
+                          lhq_output *o, lhq_error *err)
+{
+    const lhq_ss *m = &p->model;
+    memset(o, 0, sizeof *o);
+    snprintf(o->name, sizeof o->name, "%s", name);
+    for (int i = 0; i < m->nx; i++)
+        if (strcmp(m->x[i].name, name) == 0) {
+            o->c[i] = 1.0;
+            snprintf(o->unit, sizeof o->unit, "%s", m->x[i].unit);
+            return LHQ_OK;
+        }
+    static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
+    for (int s = 0; s < 3; s++)
+        if (strcmp(name, surf[s]) == 0) {
+            memcpy(o->c, p->surf.c[s], sizeof(double) * (size_t)m->nx);
+            memcpy(o->d, p->surf.d[s], sizeof(double) * (size_t)m->nu);
+            snprintf(o->unit, sizeof o->unit, "rad");
+            return LHQ_OK;
+        }
+    if (strncmp(name, "n_z", 3) == 0 || strncmp(name, "a_y", 3) == 0) {
+        double x = 0.0;
+        if (name[3] == '@') {
+            char *end;
+            x = strtod(name + 4, &end);
+            if (end == name + 4 || *end || !isfinite(x))
+                return lhq_error_set(err, LHQ_EVALUE, "output '%s': expected %.3s@X with X the "
+                                     "station in ft ahead of the cg", name, name);
+        } else if (name[3]) {
+            goto unknown;
+        }
+        int k = name[0] == 'n' ? 2 : 1;
+        accel_row(ac, p, k, x, o->c, o->d);
+        if (k == 2) { /* n_z = -a_z / g, positive for a pull-up */
+            for (int j = 0; j < m->nx; j++)
+                o->c[j] *= -1.0 / ac->g;
+            for (int j = 0; j < m->nu; j++)
+                o->d[j] *= -1.0 / ac->g;
+            snprintf(o->unit, sizeof o->unit, "g");
+        } else {
+            snprintf(o->unit, sizeof o->unit, "ft/s^2");
+        }
+        return LHQ_OK;
+    }
+    if (strcmp(name, "gamma") == 0) {
+        /* sin(gamma) = ca cb st - (sb sf + sa cb cf) ct, linearized at the trim (gamma_e = 0) */
+        const lhq_trim *t = &p->trim;
+        double ca = cos(t->alpha), sa = sin(t->alpha), cb = cos(t->beta), sb = sin(t->beta);
+        double ct = cos(t->theta), st = sin(t->theta), cf = cos(t->phi), sf = sin(t->phi);
+        o->c[LHQ_X_ALPHA] = -sa * cb * st - ca * cb * cf * ct;
+        o->c[LHQ_X_BETA] = -ca * sb * st - (cb * sf - sa * sb * cf) * ct;
+        o->c[LHQ_X_THETA] = ca * cb * ct + (sb * sf + sa * cb * cf) * st;
+        o->c[LHQ_X_PHI] = -(sb * cf - sa * cb * sf) * ct;
+        snprintf(o->unit, sizeof o->unit, "rad");
+        return LHQ_OK;
+    }
+unknown:
+    return lhq_error_set(err, LHQ_EVALUE,
+                         "output '%s' is not a state, n_z, n_z@X, a_y, a_y@X, gamma, delta_e, "
+                         "delta_r or delta_a", name);
+}
+
+static double complex g_at(const lhq_ss *ss, const lhq_output *y, int in, double complex s,
+                           int *ok)
+{
+    /* direct complex solve (s I - A) x = b; for gains at one point only */
+    const int n = ss->nx;
+    lapack_complex_double M[LHQ_MAX_X * LHQ_MAX_X], r[LHQ_MAX_X];
+    lapack_int ip[LHQ_MAX_X];
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++)
+            M[j * n + i] = (i == j ? s : 0.0) - LHQ_A(ss, i, j);
+        r[i] = LHQ_B(ss, i, in);
+    }
+    *ok = LAPACKE_zgesv_work(LAPACK_COL_MAJOR, n, 1, M, n, ip, r, n) == 0;
+    double complex g = y->d[in];
+    for (int i = 0; *ok && i < n; i++)
+        g += y->c[i] * r[i];
+    return g;
+}
+
+lhq_status lhq_tf_compute(const lhq_ss *ss, const lhq_output *y, int in, lhq_tf *t,
+                          lhq_error *err)
+{
+    const int n = ss->nx, N = n + 1;
+    memset(t, 0, sizeof *t);
+    if (in < 0 || in >= ss->nu)
+        return lhq_error_set(err, LHQ_EINVAL, "tf: no input %d", in);
+    /* poles */
+    double a[LHQ_MAX_X * LHQ_MAX_X], wr[LHQ_MAX_X], wi[LHQ_MAX_X], work[64 * (LHQ_MAX_X + 1)];
+    double anorm = 0.0;
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < n; j++) {
+            a[j * n + i] = LHQ_A(ss, i, j);
+            anorm = fmax(anorm, fabs(LHQ_A(ss, i, j)));
+        }
+    lapack_int lw = (lapack_int)(sizeof work / sizeof work[0]);
+    if (LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'N', 'N', n, a, n, wr, wi, NULL, 1, NULL, 1, work,
+                           lw) != 0)
+        return lhq_error_set(err, LHQ_ELAPACK, "tf: dgeev failed");
+    t->npoles = n;
+    for (int i = 0; i < n; i++) {
+        t->pole_re[i] = wr[i];
+        t->pole_im[i] = wi[i];
+    }
+    /* zeros: generalized eigenvalues of the system pencil */
+    double P[(LHQ_MAX_X + 1) * (LHQ_MAX_X + 1)] = {0}, Q[(LHQ_MAX_X + 1) * (LHQ_MAX_X + 1)] = {0};
+    double ar[LHQ_MAX_X + 1], ai[LHQ_MAX_X + 1], be[LHQ_MAX_X + 1];
+    double bmax = 0.0, cmax = fabs(y->d[in]);
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++)
+            P[j * N + i] = LHQ_A(ss, i, j);
+        P[n * N + i] = LHQ_B(ss, i, in);
+        P[i * N + n] = y->c[i];
+        Q[i * N + i] = 1.0;
+        bmax = fmax(bmax, fabs(LHQ_B(ss, i, in)));
+        cmax = fmax(cmax, fabs(y->c[i]));
+    }
+    P[n * N + n] = y->d[in];
+    if (bmax == 0.0 || cmax == 0.0) {
+        t->identically_zero = 1;
+        t->static_gain = 0.0;
+        return LHQ_OK;
+    }
+    if (LAPACKE_dggev_work(LAPACK_COL_MAJOR, 'N', 'N', N, P, N, Q, N, ar, ai, be, NULL, 1, NULL,
+                           1, work, lw) != 0)
+        return lhq_error_set(err, LHQ_ELAPACK, "tf: dggev failed on the system pencil");
+    const double big = 1e8 * (1.0 + anorm);
+    for (int i = 0; i < N; i++) {
+        if (be[i] == 0.0 || hypot(ar[i], ai[i]) > big * fabs(be[i]))
+            continue; /* an infinite zero */
+        t->zero_re[t->nzeros] = ar[i] / be[i];
+        t->zero_im[t->nzeros] = ai[i] / be[i];
+        t->nzeros++;
+    }
+    /* cancelled zeros: within 1e-6 (relative) of a pole */
+    int used[LHQ_MAX_X] = {0};
+    for (int z = 0; z < t->nzeros; z++) {
+        double zr = t->zero_re[z], zi = t->zero_im[z];
+        for (int p = 0; p < n; p++) {
+            double d = hypot(zr - wr[p], zi - wi[p]);
+            if (!used[p] && d <= 1e-6 * (1.0 + hypot(wr[p], wi[p]))) {
+                used[p] = 1;
+                t->zero_cancels[z] = 1;
+                t->ncancel++;
+                break;
+            }
+        }
+    }
+    /* root-locus gain from G at a point away from every root */
+    double rho = 1.0;
+    for (int i = 0; i < n; i++)
+        rho = fmax(rho, hypot(wr[i], wi[i]));
+    for (int i = 0; i < t->nzeros; i++)
+        rho = fmax(rho, hypot(t->zero_re[i], t->zero_im[i]));
+    double complex s0 = 1.7 * rho * cexp(I * 1.1), ratio = 1.0;
+    int ok;
+    double complex g0 = g_at(ss, y, in, s0, &ok);
+    if (!ok)
+        return lhq_error_set(err, LHQ_ESINGULAR, "tf: singular at the gain test point");
+    for (int i = 0; i < n; i++)
+        ratio *= (s0 - (wr[i] + I * wi[i]));
+    for (int i = 0; i < t->nzeros; i++)
+        ratio /= (s0 - (t->zero_re[i] + I * t->zero_im[i]));
+    t->gain = creal(g0 * ratio);
+    t->identically_zero = cabs(g0) == 0.0;
+    /* Bode form and the static gain */
+    const double tiny = 1e-9 * (1.0 + anorm);
+    double complex kb = t->gain;
+    int k = 0;
+    for (int i = 0; i < t->nzeros; i++) {
+        double complex z = t->zero_re[i] + I * t->zero_im[i];
+        if (cabs(z) <= tiny)
+            k++;
+        else
+            kb *= -z;
+    }
+    for (int i = 0; i < n; i++) {
+        double complex p = wr[i] + I * wi[i];
+        if (cabs(p) <= tiny)
+            k--;
+        else
+            kb /= -p;
+    }
+    t->bode_gain = creal(kb);
+    t->origin_order = k;
+    t->static_gain = k > 0 ? 0.0 : k < 0 ? NAN : t->bode_gain;
+    return LHQ_OK;
+}
+
+lhq_status lhq_freq_prepare(const lhq_ss *ss, const lhq_output *y, int in, lhq_freq_work *w,
+                            lhq_error *err)
+{
+    const int n = ss->nx;
+    if (in < 0 || in >= ss->nu)
+        return lhq_error_set(err, LHQ_EINVAL, "bode: no input %d", in);
+    w->n = n;
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++)
+            w->h[j * n + i] = LHQ_A(ss, i, j);
+        w->b[i] = LHQ_B(ss, i, in);
+    }
+    w->d = y->d[in];
+    lapack_int lw = (lapack_int)(sizeof w->work / sizeof w->work[0]);
+    /* H = Q^T A Q; b~ = Q^T b, c~ = c Q */
+    if (LAPACKE_dgehrd_work(LAPACK_COL_MAJOR, n, 1, n, w->h, n, w->tau, w->work, lw) != 0)
+        return lhq_error_set(err, LHQ_ELAPACK, "bode: dgehrd failed");
+    double q[LHQ_MAX_X * LHQ_MAX_X];
+    memcpy(q, w->h, sizeof(double) * (size_t)(n * n));
+    if (LAPACKE_dorghr_work(LAPACK_COL_MAJOR, n, 1, n, q, n, w->tau, w->work, lw) != 0)
+        return lhq_error_set(err, LHQ_ELAPACK, "bode: dorghr failed");
+    for (int j = 0; j < n; j++)
+        for (int i = j + 2; i < n; i++)
+            w->h[j * n + i] = 0.0; /* below the subdiagonal: reflectors, not H */
+    double bt[LHQ_MAX_X], ct[LHQ_MAX_X];
+    for (int i = 0; i < n; i++) {
+        bt[i] = 0.0;
+        ct[i] = 0.0;
+        for (int k = 0; k < n; k++) {
+            bt[i] += q[i * n + k] * w->b[k]; /* (Q^T b)_i = sum_k Q_ki b_k */
+            ct[i] += y->c[k] * q[i * n + k]; /* (c Q)_i = sum_k c_k Q_ki */
+        }
+    }
+    memcpy(w->b, bt, sizeof(double) * (size_t)n);
+    memcpy(w->c, ct, sizeof(double) * (size_t)n);
+    return LHQ_OK;
+}
+
+lhq_status lhq_freq_eval(lhq_freq_work *w, double omega, double *re, double *im)
+{
+    const int n = w->n, kl = 1, ku = n > 1 ? n - 1 : 0, ldab = 2 * kl + ku + 1;
+    lapack_complex_double *ab = (lapack_complex_double *)w->ab;
+    lapack_complex_double *r = (lapack_complex_double *)w->rhs;
+    /* band storage of j omega I - H: AB(kl + ku + i - j, j) = M(i, j), 0-based */
+    for (int j = 0; j < n; j++) {
+        for (int k = 0; k < ldab; k++)
+            ab[j * ldab + k] = 0.0;
+        int i0 = j - ku < 0 ? 0 : j - ku, i1 = j + kl > n - 1 ? n - 1 : j + kl;
+        for (int i = i0; i <= i1; i++)
+            ab[j * ldab + kl + ku + i - j] = (i == j ? I * omega : 0.0) - w->h[j * n + i];
+        r[j] = w->b[j];
+    }
+    if (n == 0) {
+        *re = w->d;
+        *im = 0.0;
+        return LHQ_OK;
+    }
+    if (LAPACKE_zgbsv_work(LAPACK_COL_MAJOR, n, kl, ku, 1, ab, ldab, (lapack_int *)w->ipiv, r, n) != 0)
+        return LHQ_ESINGULAR; /* omega is a pole on the j omega axis */
+    double complex g = w->d;
+    for (int i = 0; i < n; i++)
+        g += w->c[i] * r[i];
+    *re = creal(g);
+    *im = cimag(g);
+    return LHQ_OK;
+}
+
+lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
+                          double *phase_deg)
+{
+    double re, im;
+    lhq_status st = lhq_freq_eval(w, omega, &re, &im);
+    if (st)
+        return st;
+    *mag_db = 20.0 * log10(hypot(re, im));
+    /* branch from the factors: arg K + sum arg(jw - z) - sum arg(jw - p) */
+    double ph = tf->gain < 0 ? LHQ_PI : 0.0;
+    for (int i = 0; i < tf->nzeros; i++)
+        ph += atan2(omega - tf->zero_im[i], -tf->zero_re[i]);
+    for (int i = 0; i < tf->npoles; i++)
+        ph -= atan2(omega - tf->pole_im[i], -tf->pole_re[i]);
+    double meas = atan2(im, re), dlt = remainder(meas - ph, 2.0 * LHQ_PI);
+    *phase_deg = (ph + dlt) / LHQ_DEG;
+    return LHQ_OK;
+}

@@ -1,0 +1,300 @@
+/* Transfer functions and frequency response: zeros of hand-written systems,
+ * the exact 1 g pole-zero cancellations the seed describes, Hessenberg
+ * against a direct complex solve, phase unwrapping, and |phi/beta| of the
+ * 1 g fully augmented dutch roll (eqs 3.5-3.7). */
+#include "ref.h"
+
+#include <complex.h>
+#include <lapacke.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* companion form of a monic denominator, numerator coefficients in c */
+static void companion(lhq_ss *ss, lhq_output *y, int n, const double *den, const double *num,
+                      double d)
+{
+    memset(ss, 0, sizeof *ss);
+    memset(y, 0, sizeof *y);
+    ss->nx = n;
+    ss->nu = 1;
+    for (int i = 0; i + 1 < n; i++)
+        LHQ_A(ss, i, i + 1) = 1.0;
+    for (int j = 0; j < n; j++)
+        LHQ_A(ss, n - 1, j) = -den[j]; /* s^n + den[n-1] s^(n-1) + ... + den[0] */
+    LHQ_B(ss, n - 1, 0) = 1.0;
+    for (int j = 0; j < n; j++)
+        y->c[j] = num[j];
+    y->d[0] = d;
+}
+
+static int has_root(const double *re, const double *im, int n, double complex r, double tol)
+{
+    for (int i = 0; i < n; i++)
+        if (cabs(re[i] + I * im[i] - r) <= tol)
+            return 1;
+    return 0;
+}
+
+static void test_known_zeros(void **state)
+{
+    (void)state;
+    lhq_ss *ss = malloc(sizeof *ss);
+    lhq_output y;
+    lhq_tf t;
+    lhq_error e;
+    /* (s + 2) / ((s + 1)(s + 3)) */
+    companion(ss, &y, 2, (double[]){3, 4}, (double[]){2, 1}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(t.nzeros, 1);
+    check_close("zero -2", t.zero_re[0], -2.0, 1e-10);
+    check_close("K", t.gain, 1.0, 1e-10);
+    check_close("static gain 2/3", t.static_gain, 2.0 / 3.0, 1e-10);
+    check_close("Bode gain 2/3", t.bode_gain, 2.0 / 3.0, 1e-10);
+    assert_int_equal(t.ncancel, 0);
+    /* (s + 1) / ((s + 1)(s + 3)): the zero cancels the pole at -1 */
+    companion(ss, &y, 2, (double[]){3, 4}, (double[]){1, 1}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(t.nzeros, 1);
+    check_close("cancelling zero -1", t.zero_re[0], -1.0, 1e-10);
+    assert_int_equal(t.ncancel, 1);
+    assert_int_equal(t.zero_cancels[0], 1);
+    check_close("static gain 1/3", t.static_gain, 1.0 / 3.0, 1e-10);
+    /* 1 / ((s + 1)(s + 2)(s + 3)): no finite zeros */
+    companion(ss, &y, 3, (double[]){6, 11, 6}, (double[]){1, 0, 0}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(t.nzeros, 0);
+    check_close("K", t.gain, 1.0, 1e-10);
+    /* (s^2 + 2 s + 5) / ((s + 1)(s + 2)(s + 3)): zeros -1 +- 2i */
+    companion(ss, &y, 3, (double[]){6, 11, 6}, (double[]){5, 2, 1}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(t.nzeros, 2);
+    assert_true(has_root(t.zero_re, t.zero_im, 2, -1.0 + 2.0 * I, 1e-10));
+    assert_true(has_root(t.zero_re, t.zero_im, 2, -1.0 - 2.0 * I, 1e-10));
+    check_close("static gain 5/6", t.static_gain, 5.0 / 6.0, 1e-10);
+    /* feedthrough: 2 + 1/(s + 1) = (2 s + 3)/(s + 1) */
+    companion(ss, &y, 1, (double[]){1}, (double[]){1}, 2);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(t.nzeros, 1);
+    check_close("zero -1.5", t.zero_re[0], -1.5, 1e-10);
+    check_close("K = d", t.gain, 2.0, 1e-10);
+    /* integrator: 1/s has no static gain, its Bode form has k = -1 */
+    companion(ss, &y, 1, (double[]){0}, (double[]){1}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(t.origin_order, -1);
+    assert_true(isnan(t.static_gain));
+    free(ss);
+}
+
+/* The seed (Chapter III): at 1 g the lateral modes cancel exactly in
+ * alpha/delta_e of the basic aircraft and alpha/delta_ep of the mechanical
+ * one. */
+static void test_one_g_cancellation(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    load_a7d(ac);
+    static const struct { const char *fcs, *in; } cs[2] = {{"basic", "delta_e"},
+                                                           {"mechanical", "delta_ep"}};
+    for (int c = 0; c < 2; c++) {
+        lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0};
+        lhq_error e;
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, lhq_point_config(ac, cs[c].fcs), p, &e))
+            fail_msg("%s", e.msg);
+        lhq_output y;
+        lhq_tf t;
+        assert_int_equal(lhq_output_row(ac, p, "alpha", &y, &e), LHQ_OK);
+        assert_int_equal(lhq_tf_compute(&p->model, &y, lhq_input_index(&p->model, cs[c].in), &t,
+                                        &e), LHQ_OK);
+        static const lhq_mode_kind lat[3] = {LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL, LHQ_MODE_ROLL};
+        for (int k = 0; k < 3; k++) {
+            const lhq_mode *md = lhq_modes_find(&p->modal, lat[k]);
+            assert_non_null(md);
+            double best = 1e300;
+            for (int z = 0; z < t.nzeros; z++)
+                best = fmin(best, cabs(t.zero_re[z] + I * t.zero_im[z] - (md->re + I * md->im)));
+            printf("  1 g %s alpha/%s: %s pole %.5f%+.5fi, nearest zero at distance %.2e\n",
+                   cs[c].fcs, cs[c].in, lhq_mode_name(lat[k]), md->re, md->im, best);
+            if (!(best <= 1e-8 * md->omega_n))
+                fail_msg("%s: the %s does not cancel (distance %g)", cs[c].fcs,
+                         lhq_mode_name(lat[k]), best);
+        }
+    }
+    free(ac);
+    free(p);
+}
+
+static void test_hessenberg_vs_direct(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    lhq_freq_work *w = malloc(sizeof *w);
+    load_a7d(ac);
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 3.0};
+    lhq_error e;
+    if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, lhq_point_config(ac, "full"), p, &e))
+        fail_msg("%s", e.msg);
+    static const char *const outs[4] = {"alpha", "phi", "n_z", "a_y@7"};
+    for (int o = 0; o < 4; o++) {
+        lhq_output y;
+        assert_int_equal(lhq_output_row(ac, p, outs[o], &y, &e), LHQ_OK);
+        for (int in = 0; in < 3; in++) {
+            assert_int_equal(lhq_freq_prepare(&p->model, &y, in, w, &e), LHQ_OK);
+            const int n = p->model.nx;
+            for (int k = 0; k <= 200; k++) {
+                double om = pow(10.0, -2.0 + 4.0 * k / 200.0), re, im;
+                assert_int_equal(lhq_freq_eval(w, om, &re, &im), LHQ_OK);
+                lapack_complex_double M[LHQ_MAX_X * LHQ_MAX_X], r[LHQ_MAX_X];
+                lapack_int ip[LHQ_MAX_X];
+                for (int i = 0; i < n; i++) {
+                    for (int j = 0; j < n; j++)
+                        M[j * n + i] = (i == j ? I * om : 0.0) - LHQ_A(&p->model, i, j);
+                    r[i] = LHQ_B(&p->model, i, in);
+                }
+                assert_int_equal(LAPACKE_zgesv(LAPACK_COL_MAJOR, n, 1, M, n, ip, r, n), 0);
+                double complex g = y.d[in];
+                for (int i = 0; i < n; i++)
+                    g += y.c[i] * r[i];
+                char wlab[96];
+                snprintf(wlab, sizeof wlab, "%s/input %d at %g rad/s", outs[o], in, om);
+                double cn = 0.0, bn = 0.0; /* a floor for structurally zero responses */
+                for (int i = 0; i < n; i++) {
+                    cn += fabs(y.c[i]);
+                    bn += fabs(LHQ_B(&p->model, i, in));
+                }
+                check_close(wlab, cabs((re + I * im) - g), 0.0,
+                            1e-10 * cabs(g) + 1e-15 * cn * bn / (1.0 + om));
+            }
+        }
+    }
+    /* static gain against -c A^-1 b + d on the basic aircraft */
+    if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, p, &e))
+        fail_msg("%s", e.msg);
+    lhq_output y;
+    lhq_tf t;
+    assert_int_equal(lhq_output_row(ac, p, "n_z", &y, &e), LHQ_OK);
+    assert_int_equal(lhq_tf_compute(&p->model, &y, 0, &t, &e), LHQ_OK);
+    double A[64], b[8];
+    lapack_int ip[8];
+    for (int i = 0; i < 8; i++) {
+        for (int j = 0; j < 8; j++)
+            A[j * 8 + i] = LHQ_A(&p->model, i, j);
+        b[i] = LHQ_B(&p->model, i, 0);
+    }
+    assert_int_equal(LAPACKE_dgesv(LAPACK_COL_MAJOR, 8, 1, A, 8, ip, b, 8), 0);
+    double sg = y.d[0];
+    for (int i = 0; i < 8; i++)
+        sg -= y.c[i] * b[i];
+    check_close("static gain n_z/delta_e at 3 g = -c A^-1 b + d", t.static_gain, sg,
+                1e-7 * fabs(sg));
+    free(ac);
+    free(p);
+    free(w);
+}
+
+static void test_phase_unwrapping(void **state)
+{
+    (void)state;
+    lhq_ss *ss = malloc(sizeof *ss);
+    lhq_freq_work *w = malloc(sizeof *w);
+    lhq_output y;
+    lhq_tf t;
+    lhq_error e;
+    /* 1/s^3: -270 deg at every frequency (not +90) */
+    companion(ss, &y, 3, (double[]){0, 0, 0}, (double[]){1, 0, 0}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(lhq_freq_prepare(ss, &y, 0, w, &e), LHQ_OK);
+    for (double om = 0.01; om < 100; om *= 1.7) {
+        double mag, ph;
+        assert_int_equal(lhq_bode_point(w, &t, om, &mag, &ph), LHQ_OK);
+        check_close("1/s^3 phase", ph, -270.0, 1e-8);
+        check_close("1/s^3 magnitude", mag, -60.0 * log10(om), 1e-8);
+    }
+    /* lightly damped pair wn = 1, zeta = .01: 0 -> -180 deg through -90 at wn, monotonic */
+    companion(ss, &y, 2, (double[]){1, 0.02}, (double[]){1, 0}, 0);
+    assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
+    assert_int_equal(lhq_freq_prepare(ss, &y, 0, w, &e), LHQ_OK);
+    double last = 1.0, mag, ph;
+    for (int k = 0; k <= 2000; k++) {
+        double om = pow(10.0, -2.0 + 4.0 * k / 2000.0);
+        assert_int_equal(lhq_bode_point(w, &t, om, &mag, &ph), LHQ_OK);
+        assert_true(ph <= last + 1e-9 && ph > -180.0 && ph < 1e-9);
+        last = ph;
+    }
+    assert_int_equal(lhq_bode_point(w, &t, 1.0, &mag, &ph), LHQ_OK);
+    check_close("phase at wn", ph, -90.0, 1e-8);
+    check_close("resonance 1/(2 zeta)", mag, 20 * log10(50.0), 1e-8);
+    free(ss);
+    free(w);
+}
+
+/* eqs 3.5-3.7: 1 g full augmentation dutch roll.  |phi/beta| = 1/.34 = 2.94
+ * from the eigenvector (held to 5 %).  The seed's Bode estimate, 3.16 (10 dB),
+ * comes from |phi/delta_rp| = -46 dB and |beta/delta_rp| = -56 dB read off its
+ * plots "at omega_d"; loadhq's curves give exactly those readings (within the
+ * 0.5 dB of a plot) at 1.541 rad/s, the damped frequency Table 3-1 prints, and
+ * 2.74 at the true damped frequency 1.99 rad/s (docs/validation.md). */
+static void test_phi_beta(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    lhq_freq_work *w = malloc(sizeof *w);
+    load_a7d(ac);
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0};
+    lhq_error e;
+    if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, lhq_point_config(ac, "full"), p, &e))
+        fail_msg("%s", e.msg);
+    const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
+    lhq_eigvec ev;
+    assert_int_equal(lhq_eigvec_of(&p->model, &p->modal, dr, &ev, &e), LHQ_OK);
+    double eig = 1.0 / hypot(ev.re[LHQ_X_BETA], ev.im[LHQ_X_BETA]);
+    struct fy_node *r = ref_at(NULL, "/other_published_numbers/0");
+    check_close("|phi/beta| eigenvector", eig, ref_num(r, "/eigenvector_estimate"),
+                0.05 * ref_num(r, "/eigenvector_estimate"));
+    struct fy_document *bd = fy_document_build_from_file(NULL, LHQ_TEST_REFDIR "/chapter3_bode.json");
+    assert_non_null(bd);
+    struct fy_node *br = fy_document_root(bd);
+    const double om_printed = ref_num(br, "/omega_d_printed_rad_s");
+    const double want[2] = {ref_num(br, "/phi_over_delta_rp_db"), ref_num(br, "/beta_over_delta_rp_db")};
+    const double prec = ref_num(br, "/reading_precision_db");
+    double at_printed[2], at_true[2];
+    static const char *const o2[2] = {"phi", "beta"};
+    for (int k = 0; k < 2; k++) {
+        lhq_output y;
+        lhq_tf t;
+        double ph;
+        assert_int_equal(lhq_output_row(ac, p, o2[k], &y, &e), LHQ_OK);
+        int in = lhq_input_index(&p->model, "delta_rp");
+        assert_int_equal(lhq_tf_compute(&p->model, &y, in, &t, &e), LHQ_OK);
+        assert_int_equal(lhq_freq_prepare(&p->model, &y, in, w, &e), LHQ_OK);
+        assert_int_equal(lhq_bode_point(w, &t, om_printed, &at_printed[k], &ph), LHQ_OK);
+        assert_int_equal(lhq_bode_point(w, &t, dr->im, &at_true[k], &ph), LHQ_OK);
+        char lab[96];
+        snprintf(lab, sizeof lab, "|%s/delta_rp| at %.3f rad/s (dB)", o2[k], om_printed);
+        check_close(lab, at_printed[k], want[k], prec);
+    }
+    printf("  1 g full aug |phi/beta|: eigenvector %.3f (seed %.2f); Bode at %.3f rad/s %.3f "
+           "(%.2f, %.2f dB; seed %.2f from %.0f, %.0f dB), at the true omega_d %.3f rad/s "
+           "%.3f\n", eig, ref_num(r, "/eigenvector_estimate"), om_printed,
+           pow(10.0, (at_printed[0] - at_printed[1]) / 20.0), at_printed[0], at_printed[1],
+           ref_num(r, "/bode_estimate"), want[0], want[1], dr->im,
+           pow(10.0, (at_true[0] - at_true[1]) / 20.0));
+    fy_document_destroy(bd);
+    free(ac);
+    free(p);
+    free(w);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_known_zeros),       cmocka_unit_test(test_one_g_cancellation),
+        cmocka_unit_test(test_hessenberg_vs_direct), cmocka_unit_test(test_phase_unwrapping),
+        cmocka_unit_test(test_phi_beta),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
