@@ -31,6 +31,7 @@ pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
 add_library(loadhq
   src/error.c
@@ -46,10 +47,11 @@ add_library(loadhq
   src/modes.c
   src/eigvec.c
   src/tf.c
+  src/plot.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(loadhq PUBLIC PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+target_link_libraries(loadhq PUBLIC PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::PLPLOT m)
 
 add_executable(loadhq_cli
   cli/main.c
@@ -60,9 +62,12 @@ add_executable(loadhq_cli
   cli/cmd_modes.c
   cli/cmd_gains.c
   cli/cmd_eigvec.c
+  cli/cmd_tf.c
+  cli/cmd_bode.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)
+target_compile_definitions(loadhq_cli PRIVATE LOADHQ_DATADIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 add_executable(bench_pipeline bench/pipeline.c)
 target_link_libraries(bench_pipeline PRIVATE loadhq)

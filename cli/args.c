@@ -154,11 +154,23 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->format = v;
         } else if (strcmp(a, "--fcs") == 0) {
             o->fcs = v;
+        } else if (strcmp(a, "--out") == 0) {
+            o->out = v;
+        } else if (strcmp(a, "--in") == 0) {
+            o->in = v;
+        } else if (strcmp(a, "--w") == 0) {
+            o->w = v;
+        } else if (strcmp(a, "--plot") == 0) {
+            o->plot = v;
+        } else if (strcmp(a, "--seed-figure") == 0) {
+            o->seed_figure = v;
         } else {
             cli_error(verb, "option '%s' is not handled", a);
             return -1;
         }
     }
+    if (!o->file && o->seed_figure)
+        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
     if (!o->file) {
         cli_error(verb, "missing aircraft file (e.g. loadhq %s data/a7d.yaml)", verb);
         return -1;

@@ -21,6 +21,10 @@ typedef struct {
     int compat_given;
     const char *format;   /* text | json | csv | m */
     const char *fcs;      /* comma list */
+    const char *out, *in; /* transfer-function output and input names */
+    const char *w;        /* frequency range lo:hi:count, rad/s */
+    const char *plot;     /* figure file (.svg, .png, .pdf) */
+    const char *seed_figure;
     int help;
 } cli_opts;
 
@@ -67,5 +71,7 @@ int cmd_linearize(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_gains(int argc, char **argv);
 int cmd_eigvec(int argc, char **argv);
+int cmd_tf(int argc, char **argv);
+int cmd_bode(int argc, char **argv);
 
 #endif

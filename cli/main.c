@@ -14,6 +14,8 @@ static void usage(FILE *fp)
           "  linearize  coupled 8-state body-axis A and B (Tables 2-6..2-8)\n"
           "  modes      eigenvalues and named modes (Table 3-1)\n"
           "  eigvec     mode eigenvectors (Tables 3-2..3-6)\n"
+          "  tf         poles, zeros and gains of a transfer function\n"
+          "  bode       frequency response, table, CSV or figure (seed Figures F1-F46)\n"
           "  gains      static pilot-input-to-surface gains of the flight control system\n"
           "\n"
           "loadhq <verb> --help shows the options of a verb; loadhq --version the version.\n"
@@ -42,6 +44,10 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "bode") == 0)
+        return cmd_bode(argc, argv);
+    if (strcmp(verb, "tf") == 0)
+        return cmd_tf(argc, argv);
     if (strcmp(verb, "eigvec") == 0)
         return cmd_eigvec(argc, argv);
     if (strcmp(verb, "gains") == 0)

@@ -3,7 +3,7 @@
 # only what is missing is installed; needs root or sudo when something is).
 set -euo pipefail
 pkgs=(gcc make cmake pkg-config liblapacke-dev libopenblas-dev libgsl-dev libfyaml-dev
-      libcmocka-dev python3)
+      libcmocka-dev libplplot-dev plplot-driver-cairo python3)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -15,6 +15,7 @@
 #include "loadhq/augment.h"
 #include "loadhq/pipeline.h"
 #include "loadhq/tf.h"
+#include "loadhq/plot.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

@@ -1,0 +1,54 @@
+/* loadhq — figures with PLplot (cairo driver): SVG, PNG or PDF chosen by the
+ * file name's extension.  Every figure has a title and units on its axes. */
+#ifndef LOADHQ_PLOT_H
+#define LOADHQ_PLOT_H
+
+#include "loadhq/error.h"
+
+typedef enum { LHQ_FIG_SVG = 0, LHQ_FIG_PNG, LHQ_FIG_PDF } lhq_fig_format;
+
+/* From ".svg", ".png", ".pdf" (LHQ_EVALUE otherwise). */
+lhq_status lhq_fig_format_of(const char *path, lhq_fig_format *f, lhq_error *err);
+
+#define LHQ_PLOT_MAX_SERIES 8
+
+/* Bode plot: magnitude (dB) above phase (deg) against frequency (rad/s, log
+ * axis), one curve per series (labels in a legend). */
+lhq_status lhq_plot_bode(const char *path, const char *title, int nseries,
+                         const char *const *labels, int npts, const double *omega,
+                         const double *const *mag_db, const double *const *phase_deg,
+                         lhq_error *err);
+
+/* Pole map: the roots of each series (a configuration) at each load factor,
+ * joined in order of load factor to show the migration. re/im are
+ * [series][case][root], nroots[series][case]. */
+#define LHQ_PLOT_MAX_CASES 64
+#define LHQ_PLOT_MAX_ROOTS 32
+typedef struct {
+    int nseries, ncases;
+    const char *labels[LHQ_PLOT_MAX_SERIES];
+    double n[LHQ_PLOT_MAX_CASES];
+    int nroots[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES];
+    double re[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES][LHQ_PLOT_MAX_ROOTS];
+    double im[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES][LHQ_PLOT_MAX_ROOTS];
+} lhq_polemap;
+
+lhq_status lhq_plot_polemap(const char *path, const char *title, const lhq_polemap *pm,
+                            double re_min, lhq_error *err);
+
+/* Argand diagrams: a grid of panels (rows x cols), each the components of
+ * one eigenvector as arrows from the origin (magnitude and phase), labelled
+ * by state. */
+#define LHQ_PLOT_MAX_PANELS 12
+typedef struct {
+    int rows, cols;
+    char title[LHQ_PLOT_MAX_PANELS][64];
+    int ncomp[LHQ_PLOT_MAX_PANELS];
+    char names[LHQ_PLOT_MAX_PANELS][8][12];
+    double mag[LHQ_PLOT_MAX_PANELS][8], phase_deg[LHQ_PLOT_MAX_PANELS][8];
+} lhq_argand;
+
+lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand *ag,
+                           lhq_error *err);
+
+#endif

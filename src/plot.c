@@ -1,0 +1,249 @@
+/* loadhq — figures with PLplot's cairo driver (see include/loadhq/plot.h). */
+#include "loadhq/plot.h"
+#include "loadhq/units.h"
+
+#include <math.h>
+#include <plplot/plplot.h>
+#include <stdio.h>
+#include <string.h>
+
+lhq_status lhq_fig_format_of(const char *path, lhq_fig_format *f, lhq_error *err)
+{
+    const char *dot = strrchr(path, '.');
+    if (dot && strcmp(dot, ".svg") == 0)
+        *f = LHQ_FIG_SVG;
+    else if (dot && strcmp(dot, ".png") == 0)
+        *f = LHQ_FIG_PNG;
+    else if (dot && strcmp(dot, ".pdf") == 0)
+        *f = LHQ_FIG_PDF;
+    else
+        return lhq_error_set(err, LHQ_EVALUE, "plot: '%s': the file name must end in .svg, "
+                             ".png or .pdf", path);
+    return LHQ_OK;
+}
+
+static void quiet_abort(PLCHAR_VECTOR msg)
+{
+    (void)msg; /* PLplot's own warnings are not the user's business */
+}
+
+/* Start a figure; the file must be writable (PLplot would exit on failure). */
+static lhq_status begin(const char *path, int w, int h, lhq_error *err)
+{
+    lhq_fig_format f;
+    lhq_status st = lhq_fig_format_of(path, &f, err);
+    if (st)
+        return st;
+    FILE *fp = fopen(path, "wb");
+    if (!fp)
+        return lhq_error_set(err, LHQ_EIO, "plot: cannot write '%s'", path);
+    fclose(fp);
+    static const char *const dev[3] = {"svgcairo", "pngcairo", "pdfcairo"};
+    plsabort(quiet_abort);
+    plsdev(dev[f]);
+    plsfnam(path);
+    plspage(0.0, 0.0, w, h, 0, 0);
+    plscolbg(255, 255, 255);
+    plscol0(0, 255, 255, 255);  /* background */
+    plscol0(1, 0, 0, 0);        /* axes and text */
+    plscol0(2, 31, 119, 180);   /* series colours */
+    plscol0(3, 214, 39, 40);
+    plscol0(4, 44, 160, 44);
+    plscol0(5, 148, 103, 189);
+    plscol0(6, 255, 127, 14);
+    plscol0(7, 140, 86, 75);
+    plscol0(8, 227, 119, 194);
+    plscol0(9, 127, 127, 127);
+    plscol0(10, 188, 189, 34);
+    plinit();
+    plfontld(1);
+    return LHQ_OK;
+}
+
+static void legend(int n, const char *const *labels, double x0, double y0, double dy)
+{
+    /* in the current window's normalized viewport coordinates */
+    for (int i = 0; i < n; i++) {
+        plcol0(2 + i % 9);
+        PLFLT xs[2] = {x0, x0 + 0.05}, ys[2] = {y0 - i * dy, y0 - i * dy};
+        plwind(0, 1, 0, 1);
+        plwidth(2.0);
+        plline(2, xs, ys);
+        plwidth(1.0);
+        plcol0(1);
+        plptex(x0 + 0.06, y0 - i * dy, 1, 0, 0, labels[i]);
+    }
+}
+
+lhq_status lhq_plot_bode(const char *path, const char *title, int ns, const char *const *labels,
+                         int npts, const double *omega, const double *const *mag,
+                         const double *const *phase, lhq_error *err)
+{
+    if (ns < 1 || ns > LHQ_PLOT_MAX_SERIES || npts < 2)
+        return lhq_error_set(err, LHQ_EINVAL, "plot: 1 to %d series of 2 or more points",
+                             LHQ_PLOT_MAX_SERIES);
+    double lo = log10(omega[0]), hi = log10(omega[npts - 1]);
+    double mmin = 1e300, mmax = -1e300, pmin = 1e300, pmax = -1e300;
+    for (int s = 0; s < ns; s++)
+        for (int i = 0; i < npts; i++) {
+            if (isfinite(mag[s][i])) {
+                mmin = fmin(mmin, mag[s][i]);
+                mmax = fmax(mmax, mag[s][i]);
+            }
+            if (isfinite(phase[s][i])) {
+                pmin = fmin(pmin, phase[s][i]);
+                pmax = fmax(pmax, phase[s][i]);
+            }
+        }
+    if (!(mmax >= mmin) || !(pmax >= pmin))
+        return lhq_error_set(err, LHQ_EVALUE, "plot: no finite points to draw");
+    mmin = 10 * floor(mmin / 10 - 0.05);
+    mmax = 10 * ceil(mmax / 10 + 0.05);
+    pmin = 45 * floor(pmin / 45 - 0.05);
+    pmax = 45 * ceil(pmax / 45 + 0.05);
+    lhq_status st = begin(path, 900, 800, err);
+    if (st)
+        return st;
+    PLFLT x[4096], y[4096];
+    int n = npts > 4096 ? 4096 : npts;
+    pladv(0);
+    for (int panel = 0; panel < 2; panel++) {
+        plvpor(0.12, 0.95, panel ? 0.08 : 0.55, panel ? 0.45 : 0.90);
+        plwind(lo, hi, panel ? pmin : mmin, panel ? pmax : mmax);
+        plcol0(9);
+        plbox("g", 0, 0, "g", 0, 0);
+        plcol0(1);
+        plbox("bclnst", 0, 0, "bcnstv", panel ? 45 : 0, 0);
+        pllab(panel ? "frequency #gw (rad/s)" : "", panel ? "phase (deg)" : "magnitude (dB)",
+              panel ? "" : title);
+        for (int s = 0; s < ns; s++) {
+            for (int i = 0; i < n; i++) {
+                x[i] = log10(omega[i]);
+                y[i] = panel ? phase[s][i] : mag[s][i];
+            }
+            plcol0(2 + s % 9);
+            plwidth(2.0);
+            plline(n, x, y);
+            plwidth(1.0);
+        }
+        if (panel == 0 && ns > 1)
+            legend(ns, labels, 0.72, 0.92, 0.07);
+        else if (panel == 0)
+            legend(1, labels, 0.72, 0.92, 0.07);
+    }
+    plend();
+    return LHQ_OK;
+}
+
+lhq_status lhq_plot_polemap(const char *path, const char *title, const lhq_polemap *pm,
+                            double re_min, lhq_error *err)
+{
+    double xmin = 0, xmax = 0, ymax = 0;
+    for (int s = 0; s < pm->nseries; s++)
+        for (int c = 0; c < pm->ncases; c++)
+            for (int r = 0; r < pm->nroots[s][c]; r++) {
+                if (pm->re[s][c][r] < re_min)
+                    continue;
+                xmin = fmin(xmin, pm->re[s][c][r]);
+                xmax = fmax(xmax, pm->re[s][c][r]);
+                ymax = fmax(ymax, fabs(pm->im[s][c][r]));
+            }
+    double pad = 0.08 * fmax(xmax - xmin, ymax) + 0.05;
+    lhq_status st = begin(path, 900, 750, err);
+    if (st)
+        return st;
+    pladv(0);
+    plvpor(0.1, 0.95, 0.1, 0.9);
+    plwind(xmin - pad, xmax + pad, -ymax - pad, ymax + pad);
+    plcol0(9);
+    plbox("g", 0, 0, "g", 0, 0);
+    plcol0(1);
+    plbox("bcnst", 0, 0, "bcnstv", 0, 0);
+    pllab("real part (1/s)", "imaginary part (rad/s)", title);
+    static const PLINT sym[8] = {2, 5, 4, 6, 7, 11, 13, 3};
+    for (int s = 0; s < pm->nseries; s++) {
+        plcol0(2 + s % 9);
+        for (int c = 0; c < pm->ncases; c++)
+            for (int r = 0; r < pm->nroots[s][c]; r++) {
+                if (pm->re[s][c][r] < re_min)
+                    continue;
+                PLFLT x = pm->re[s][c][r], y = pm->im[s][c][r];
+                plssym(0, 0.6 + 0.3 * c);
+                plpoin(1, &x, &y, sym[s % 8]);
+            }
+        /* migration: join each case's roots to the nearest of the next case */
+        for (int c = 0; c + 1 < pm->ncases; c++)
+            for (int r = 0; r < pm->nroots[s][c]; r++) {
+                int best = -1;
+                double bd = 1e300;
+                for (int q = 0; q < pm->nroots[s][c + 1]; q++) {
+                    double d = hypot(pm->re[s][c][r] - pm->re[s][c + 1][q],
+                                     pm->im[s][c][r] - pm->im[s][c + 1][q]);
+                    if (d < bd) {
+                        bd = d;
+                        best = q;
+                    }
+                }
+                if (best < 0 || pm->re[s][c][r] < re_min)
+                    continue;
+                PLFLT xs[2] = {pm->re[s][c][r], pm->re[s][c + 1][best]};
+                PLFLT ys[2] = {pm->im[s][c][r], pm->im[s][c + 1][best]};
+                plline(2, xs, ys);
+            }
+    }
+    plssym(0, 1.0);
+    char note[64];
+    snprintf(note, sizeof note, "markers grow with n: %g to %g g", pm->n[0],
+             pm->n[pm->ncases - 1]);
+    plcol0(1);
+    plmtex("b", 3.2, 1.0, 1.0, note);
+    legend(pm->nseries, pm->labels, 0.05, 0.95, 0.05);
+    plend();
+    return LHQ_OK;
+}
+
+lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand *ag,
+                           lhq_error *err)
+{
+    if (ag->rows < 1 || ag->cols < 1 || ag->rows * ag->cols > LHQ_PLOT_MAX_PANELS)
+        return lhq_error_set(err, LHQ_EINVAL, "plot: 1 to %d Argand panels", LHQ_PLOT_MAX_PANELS);
+    lhq_status st = begin(path, 300 * ag->cols + 60, 300 * ag->rows + 80, err);
+    if (st)
+        return st;
+    pladv(0);
+    plvpor(0, 1, 0, 1);
+    plwind(0, 1, 0, 1);
+    plcol0(1);
+    plschr(0, 1.1);
+    plptex(0.5, 0.975, 1, 0, 0.5, title);
+    plschr(0, 0.8);
+    for (int k = 0; k < ag->rows * ag->cols; k++) {
+        int row = k / ag->cols, col = k % ag->cols;
+        double x0 = 0.04 + col * 0.96 / ag->cols, x1 = x0 + 0.96 / ag->cols - 0.04;
+        double y1 = 0.93 - row * 0.92 / ag->rows, y0 = y1 - 0.92 / ag->rows + 0.06;
+        plvpor(x0, x1, y0, y1);
+        plwind(-1.15, 1.15, -1.15, 1.15);
+        plcol0(9);
+        plbox("bcg", 0.5, 0, "bcg", 0.5, 0);
+        plcol0(1);
+        plmtex("t", 0.8, 0.5, 0.5, ag->title[k]);
+        plmtex("b", 1.6, 0.5, 0.5, "real (magnitude / reference)");
+        for (int c = 0; c < ag->ncomp[k]; c++) {
+            double m = ag->mag[k][c];
+            if (!(m >= 0.005))
+                continue; /* too small to draw, as the seed's diagrams */
+            double ph = ag->phase_deg[k][c] * LHQ_DEG;
+            double len = fmin(m, 1.1);
+            PLFLT xs[2] = {0, len * cos(ph)}, ys[2] = {0, len * sin(ph)};
+            plcol0(2 + c % 9);
+            plwidth(2.0);
+            plline(2, xs, ys);
+            plwidth(1.0);
+            char lab[40];
+            snprintf(lab, sizeof lab, "%s %.3g", ag->names[k][c], m);
+            plptex(xs[1] * 1.02, ys[1] * 1.02, cos(ph), sin(ph), 0.0, lab);
+        }
+    }
+    plend();
+    return LHQ_OK;
+}
