@@ -162,6 +162,8 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->w = v;
         } else if (strcmp(a, "--plot") == 0) {
             o->plot = v;
+        } else if (strcmp(a, "--mode") == 0) {
+            o->mode = v;
         } else if (strcmp(a, "--seed-figure") == 0) {
             o->seed_figure = v;
         } else {

@@ -25,6 +25,7 @@ typedef struct {
     const char *w;        /* frequency range lo:hi:count, rad/s */
     const char *plot;     /* figure file (.svg, .png, .pdf) */
     const char *seed_figure;
+    const char *mode;     /* a mode name (eigvec --plot) */
     int help;
 } cli_opts;
 

@@ -6,7 +6,7 @@
 #include <string.h>
 
 static const char *const ev_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--json", NULL};
+                                      "--json", "--plot", "--mode", NULL};
 
 static void ev_help(void)
 {
@@ -16,7 +16,10 @@ static void ev_help(void)
          "components (reference state = 1) and non-dimensional magnitude / phase\n"
          "(V/Ve, q c/2Ve, p b/2Ve, r b/2Ve, angles in rad; eqs 3.1-3.4), normalized by\n"
          "theta (phugoid), alpha (short period) or phi (dutch roll, roll, spiral).\n"
-         "Phases in deg counter-clockwise, relative to the reference component.");
+         "Phases in deg counter-clockwise, relative to the reference component.\n"
+         "  --plot FILE --mode NAME   Argand diagrams of one mode (phugoid, short_period,\n"
+         "                            dutch_roll, spiral, roll), configurations down and\n"
+         "                            load factors across as the seed's Figures 3-2..3-4");
 }
 
 int cmd_eigvec(int argc, char **argv)
@@ -52,6 +55,64 @@ int cmd_eigvec(int argc, char **argv)
             fprintf(stderr, "loadhq: %s\n", e.msg);
             goto out;
         }
+    }
+    if (o.plot) {
+        lhq_mode_kind want = LHQ_MODE_KIND_COUNT;
+        for (int k = 0; k < LHQ_MODE_KIND_COUNT; k++)
+            if (o.mode && strcmp(o.mode, lhq_mode_name((lhq_mode_kind)k)) == 0)
+                want = (lhq_mode_kind)k;
+        if (want == LHQ_MODE_KIND_COUNT || want == LHQ_MODE_OTHER) {
+            cli_error("eigvec", "--plot needs --mode phugoid, short_period, dutch_roll, spiral or "
+                      "roll");
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        if (o.ncases * nf > LHQ_PLOT_MAX_PANELS) {
+            cli_error("eigvec", "--plot: at most %d panels (load factors x configurations)",
+                      LHQ_PLOT_MAX_PANELS);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        lhq_argand *ag = calloc(1, sizeof *ag);
+        if (!ag)
+            goto out;
+        ag->rows = nf;
+        ag->cols = o.ncases;
+        for (int i = 0; i < o.ncases; i++)
+            for (int k = 0; k < nf; k++) {
+                const lhq_point *p = &pts[i * nf + k];
+                int panel = k * o.ncases + i;
+                const lhq_mode *md = lhq_modes_find(&p->modal, want);
+                snprintf(ag->title[panel], sizeof ag->title[panel], "%.23s, n = %g g", fnames[k],
+                         p->trim.n);
+                if (!md)
+                    continue;
+                lhq_eigvec ev;
+                lhq_error e;
+                if (lhq_eigvec_of(&p->model, &p->modal, md, &ev, &e) != LHQ_OK)
+                    continue;
+                ag->ncomp[panel] = LHQ_NX_AIRCRAFT;
+                for (int s = 0; s < LHQ_NX_AIRCRAFT; s++) {
+                    snprintf(ag->names[panel][s], sizeof ag->names[panel][s], "%s",
+                             p->model.x[s].name);
+                    ag->mag[panel][s] = ev.mag[s];
+                    ag->phase_deg[panel][s] = ev.phase_deg[s];
+                }
+            }
+        char title[220];
+        snprintf(title, sizeof title, "%.60s: %.20s eigenvectors, non-dimensional, magnitude / |%s|", ac->name,
+                 o.mode, lhq_eigvec_reference(want) == LHQ_X_ALPHA   ? "alpha"
+                         : lhq_eigvec_reference(want) == LHQ_X_THETA ? "theta"
+                                                                     : "phi");
+        lhq_error pe;
+        lhq_status pst = lhq_plot_argand(o.plot, title, ag, &pe);
+        free(ag);
+        if (pst) {
+            fprintf(stderr, "loadhq: %s\n", pe.msg);
+            goto out;
+        }
+        rc = CLI_OK;
+        goto out;
     }
     static const lhq_mode_kind kinds[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
                                           LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL,

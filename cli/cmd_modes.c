@@ -6,7 +6,7 @@
 #include <string.h>
 
 static const char *const modes_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                         "--json", "--format", NULL};
+                                         "--json", "--format", "--plot", NULL};
 
 static void modes_help(void)
 {
@@ -19,6 +19,8 @@ static void modes_help(void)
          "                    configurations the file defines (A-7D: mechanical, full,\n"
          "                    cas-no-ay, yaw-stab, yaw-stab-no-ay)\n"
          "  --compat P        riemer1984 reproduces the thesis's numbers (docs/compat.md)\n"
+         "  --plot FILE       pole map (seed Figure 3-1): the aircraft modes of every\n"
+         "                    configuration at each load factor (.svg, .png or .pdf)\n"
          "Columns: eigenvalue (1/s), natural frequency (rad/s), damping ratio, damped\n"
          "period 2 pi/omega_d (s), time constant -1/lambda of real roots (s), time to\n"
          "half (stable) or double (unstable) amplitude (s).  In augmented models a second\n"
@@ -208,6 +210,43 @@ int cmd_modes(int argc, char **argv)
                 goto out;
             }
         }
+    if (o.plot) {
+        lhq_polemap *pm = calloc(1, sizeof *pm);
+        if (!pm)
+            goto out;
+        pm->nseries = nf;
+        pm->ncases = o.ncases > LHQ_PLOT_MAX_CASES ? LHQ_PLOT_MAX_CASES : o.ncases;
+        for (int k = 0; k < nf && k < LHQ_PLOT_MAX_SERIES; k++)
+            pm->labels[k] = fnames[k];
+        for (int i = 0; i < pm->ncases; i++) {
+            pm->n[i] = pts[i * nf].trim.n;
+            for (int k = 0; k < nf && k < LHQ_PLOT_MAX_SERIES; k++) {
+                const lhq_modal *md = &pts[i * nf + k].modal;
+                int c = 0;
+                for (int j = 0; j < md->nmodes && c < LHQ_PLOT_MAX_ROOTS - 1; j++) {
+                    if (md->modes[j].kind == LHQ_MODE_OTHER)
+                        continue; /* the aircraft modes, as Figure 3-1 */
+                    pm->re[k][i][c] = md->modes[j].re;
+                    pm->im[k][i][c++] = md->modes[j].im;
+                    if (md->modes[j].oscillatory) {
+                        pm->re[k][i][c] = md->modes[j].re;
+                        pm->im[k][i][c++] = -md->modes[j].im;
+                    }
+                }
+                pm->nroots[k][i] = c;
+            }
+        }
+        char title[200];
+        snprintf(title, sizeof title, "%.120s: aircraft modes, n = %g to %g g", ac->name, pm->n[0],
+                 pm->n[pm->ncases - 1]);
+        lhq_error pe;
+        lhq_status pst = lhq_plot_polemap(o.plot, title, pm, -1e300, &pe);
+        free(pm);
+        if (pst) {
+            fprintf(stderr, "loadhq: %s\n", pe.msg);
+            goto out;
+        }
+    }
     if (json) {
         jdoc *jd = j_new();
         struct fy_node *root = j_map(jd), *cases = j_seq(jd);
@@ -244,7 +283,7 @@ int cmd_modes(int argc, char **argv)
             }
         j_put(jd, root, "cases", cases);
         j_emit(jd, root, stdout);
-    } else {
+    } else if (!o.plot) {
         print_table(ac, &o, pts, nf, fnames);
     }
     rc = CLI_OK;

@@ -193,10 +193,10 @@ lhq_status lhq_plot_polemap(const char *path, const char *title, const lhq_polem
     }
     plssym(0, 1.0);
     char note[64];
-    snprintf(note, sizeof note, "markers grow with n: %g to %g g", pm->n[0],
+    snprintf(note, sizeof note, "markers grow with n (%g to %g g)", pm->n[0],
              pm->n[pm->ncases - 1]);
     plcol0(1);
-    plmtex("b", 3.2, 1.0, 1.0, note);
+    plmtex("t", -1.5, 0.97, 1.0, note);
     legend(pm->nseries, pm->labels, 0.05, 0.95, 0.05);
     plend();
     return LHQ_OK;
@@ -207,41 +207,51 @@ lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand
 {
     if (ag->rows < 1 || ag->cols < 1 || ag->rows * ag->cols > LHQ_PLOT_MAX_PANELS)
         return lhq_error_set(err, LHQ_EINVAL, "plot: 1 to %d Argand panels", LHQ_PLOT_MAX_PANELS);
-    lhq_status st = begin(path, 300 * ag->cols + 60, 300 * ag->rows + 80, err);
+    lhq_status st = begin(path, 320 * ag->cols + 40, 320 * ag->rows + 90, err);
     if (st)
         return st;
     pladv(0);
     plvpor(0, 1, 0, 1);
     plwind(0, 1, 0, 1);
     plcol0(1);
-    plschr(0, 1.1);
-    plptex(0.5, 0.975, 1, 0, 0.5, title);
-    plschr(0, 0.8);
+    plschr(0, 0.6);
+    plptex(0.5, 1.0 - 0.035 * 4.0 / (ag->rows + 3), 1, 0, 0.5, title);
+    plschr(0, 0.62);
+    const double top = 1.0 - 0.09 * 4.0 / (ag->rows + 3);
     for (int k = 0; k < ag->rows * ag->cols; k++) {
         int row = k / ag->cols, col = k % ag->cols;
-        double x0 = 0.04 + col * 0.96 / ag->cols, x1 = x0 + 0.96 / ag->cols - 0.04;
-        double y1 = 0.93 - row * 0.92 / ag->rows, y0 = y1 - 0.92 / ag->rows + 0.06;
+        double x0 = 0.02 + col * 0.96 / ag->cols, x1 = x0 + 0.96 / ag->cols - 0.03;
+        double y1 = top - row * (top - 0.02) / ag->rows, y0 = y1 - (top - 0.02) / ag->rows + 0.05;
         plvpor(x0, x1, y0, y1);
-        plwind(-1.15, 1.15, -1.15, 1.15);
+        plwind(-1.45, 1.45, -1.45, 1.45);
         plcol0(9);
         plbox("bcg", 0.5, 0, "bcg", 0.5, 0);
         plcol0(1);
-        plmtex("t", 0.8, 0.5, 0.5, ag->title[k]);
-        plmtex("b", 1.6, 0.5, 0.5, "real (magnitude / reference)");
+        plmtex("t", 0.6, 0.5, 0.5, ag->title[k]);
         for (int c = 0; c < ag->ncomp[k]; c++) {
             double m = ag->mag[k][c];
             if (!(m >= 0.005))
                 continue; /* too small to draw, as the seed's diagrams */
             double ph = ag->phase_deg[k][c] * LHQ_DEG;
-            double len = fmin(m, 1.1);
+            double len = fmin(m, 1.0);
             PLFLT xs[2] = {0, len * cos(ph)}, ys[2] = {0, len * sin(ph)};
             plcol0(2 + c % 9);
             plwidth(2.0);
             plline(2, xs, ys);
             plwidth(1.0);
-            char lab[40];
-            snprintf(lab, sizeof lab, "%s %.3g", ag->names[k][c], m);
-            plptex(xs[1] * 1.02, ys[1] * 1.02, cos(ph), sin(ph), 0.0, lab);
+        }
+        /* the components as a key in the panel's corner: colour, state,
+         * magnitude and phase (small arrows crowd the origin) */
+        int line = 0;
+        for (int c = 0; c < ag->ncomp[k]; c++) {
+            double m = ag->mag[k][c];
+            if (!(m >= 0.005))
+                continue;
+            char lab[48];
+            snprintf(lab, sizeof lab, "%s %.3g, %03.0f deg", ag->names[k][c], m,
+                     ag->phase_deg[k][c]);
+            plcol0(2 + c % 9);
+            plptex(-1.38, 1.3 - 0.2 * line++, 1, 0, 0.0, lab);
         }
     }
     plend();

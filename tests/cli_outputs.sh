@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes gains; do
+for v in trim linearize modes gains eigvec tf bode; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -24,6 +24,21 @@ check "linearize --format m" "\"$bin\" linearize \"$a7d\" --n 2 --format m | gre
 check "trim --csv header" "\"$bin\" trim \"$a7d\" --n 1:3:0.5 --csv | head -1 | grep -q '^n,alpha_deg,beta_deg'"
 check "trim --csv rows" "[ \$(\"$bin\" trim \"$a7d\" --n 1:3:0.5 --csv | wc -l) -eq 6 ]"
 check "modes text names five modes" "[ \$(\"$bin\" modes \"$a7d\" --n 1,2,3 | grep -cE '^(PHUGOID|SHORT PERIOD|DUTCH ROLL|SPIRAL|ROLL)\$') -eq 5 ] && ! \"$bin\" modes \"$a7d\" --n 1,2,3 | grep -q 'not found'"
+
+# figures: each kind once, as SVG (parsed) and PNG (signature), non-empty
+tmp=$(mktemp -d)
+svgok() { python3 -c "import sys,xml.etree.ElementTree as E; r=E.parse(sys.argv[1]).getroot(); assert r.tag.endswith('svg') and len(list(r.iter()))>20" "$1"; }
+pngok() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ]; }
+check "bode --plot svg" "\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out p --in delta_ap --plot $tmp/b.svg && svgok $tmp/b.svg"
+check "bode --seed-figure png" "\"$bin\" bode --seed-figure F19 --plot $tmp/f19.png && pngok $tmp/f19.png"
+check "pole map svg" "\"$bin\" modes \"$a7d\" --n 1,2,3 --fcs basic,mechanical,full --plot $tmp/pm.svg && svgok $tmp/pm.svg"
+check "argand png" "\"$bin\" eigvec \"$a7d\" --n 1,2,3 --fcs basic,full --mode dutch_roll --plot $tmp/ag.png && pngok $tmp/ag.png"
+check "argand svg" "\"$bin\" eigvec \"$a7d\" --n 1,3 --mode short_period --plot $tmp/ag.svg && svgok $tmp/ag.svg"
+check "bode pdf" "\"$bin\" bode \"$a7d\" --n 2 --out alpha --in delta_e --plot $tmp/b.pdf && [ \"\$(head -c 4 $tmp/b.pdf)\" = '%PDF' ]"
+check "bode csv header and rows" "[ \"\$(\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out alpha --in delta_ep --w 0.1:10:50 --csv | head -2 | tail -1 | cut -d, -f1)\" = 1/mechanical ] && [ \$(\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out alpha --in delta_ep --w 0.1:10:50 --csv | wc -l) -eq 101 ]"
+check "tf --json fields" "\"$bin\" tf \"$a7d\" --n 3 --fcs full --out alpha --in delta_ep --json | pyjson \"assert len(d['poles'])==17 and all(len(z)==2 for z in d['zeros']); assert isinstance(d['gain'], float); assert 'static_gain' in d\""
+check "tf static gain: trailing-edge-down elevator pushes the nose down" "\"$bin\" tf \"$a7d\" --n 2 --out n_z --in delta_e --json | pyjson \"assert d['static_gain'] < 0 and d['output_unit']=='g'\""
+rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]
