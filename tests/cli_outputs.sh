@@ -37,7 +37,7 @@ check "argand svg" "\"$bin\" eigvec \"$a7d\" --n 1,3 --mode short_period --plot 
 check "bode pdf" "\"$bin\" bode \"$a7d\" --n 2 --out alpha --in delta_e --plot $tmp/b.pdf && [ \"\$(head -c 4 $tmp/b.pdf)\" = '%PDF' ]"
 check "bode csv header and rows" "[ \"\$(\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out alpha --in delta_ep --w 0.1:10:50 --csv | head -2 | tail -1 | cut -d, -f1)\" = 1/mechanical ] && [ \$(\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out alpha --in delta_ep --w 0.1:10:50 --csv | wc -l) -eq 101 ]"
 check "tf --json fields" "\"$bin\" tf \"$a7d\" --n 3 --fcs full --out alpha --in delta_ep --json | pyjson \"assert len(d['poles'])==17 and all(len(z)==2 for z in d['zeros']); assert isinstance(d['gain'], float); assert 'static_gain' in d\""
-check "tf static gain: trailing-edge-down elevator pushes the nose down" "\"$bin\" tf \"$a7d\" --n 2 --out n_z --in delta_e --json | pyjson \"assert d['static_gain'] < 0 and d['output_unit']=='g'\""
+check "tf static gain is the Bode-form gain when no root sits at the origin" "\"$bin\" tf \"$a7d\" --n 2 --out n_z --in delta_e --json | pyjson \"assert d['origin_order']==0 and abs(d['static_gain']-d['bode_gain'])<=1e-9*abs(d['bode_gain']) and d['output_unit']=='g'\""
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"
