@@ -48,6 +48,7 @@ add_library(loadhq
   src/eigvec.c
   src/tf.c
   src/plot.c
+  src/hqparams.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -64,6 +65,7 @@ add_executable(loadhq_cli
   cli/cmd_eigvec.c
   cli/cmd_tf.c
   cli/cmd_bode.c
+  cli/cmd_hqparams.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

@@ -74,5 +74,6 @@ int cmd_gains(int argc, char **argv);
 int cmd_eigvec(int argc, char **argv);
 int cmd_tf(int argc, char **argv);
 int cmd_bode(int argc, char **argv);
+int cmd_hqparams(int argc, char **argv);
 
 #endif

@@ -15,6 +15,7 @@ static void usage(FILE *fp)
           "  modes      eigenvalues and named modes (Table 3-1)\n"
           "  eigvec     mode eigenvectors (Tables 3-2..3-6)\n"
           "  tf         poles, zeros and gains of a transfer function\n"
+          "  hqparams   n/alpha, CAP, |phi/beta|, omega_phi/omega_d for MIL-F-8785C\n"
           "  bode       frequency response, table, CSV or figure (seed Figures F1-F46)\n"
           "  gains      static pilot-input-to-surface gains of the flight control system\n"
           "\n"
@@ -44,6 +45,8 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "hqparams") == 0)
+        return cmd_hqparams(argc, argv);
     if (strcmp(verb, "bode") == 0)
         return cmd_bode(argc, argv);
     if (strcmp(verb, "tf") == 0)

@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes gains eigvec tf bode; do
+for v in trim linearize modes gains eigvec tf bode hqparams; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -38,6 +38,7 @@ check "bode pdf" "\"$bin\" bode \"$a7d\" --n 2 --out alpha --in delta_e --plot $
 check "bode csv header and rows" "[ \"\$(\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out alpha --in delta_ep --w 0.1:10:50 --csv | head -2 | tail -1 | cut -d, -f1)\" = 1/mechanical ] && [ \$(\"$bin\" bode \"$a7d\" --n 1 --fcs mechanical,full --out alpha --in delta_ep --w 0.1:10:50 --csv | wc -l) -eq 101 ]"
 check "tf --json fields" "\"$bin\" tf \"$a7d\" --n 3 --fcs full --out alpha --in delta_ep --json | pyjson \"assert len(d['poles'])==17 and all(len(z)==2 for z in d['zeros']); assert isinstance(d['gain'], float); assert 'static_gain' in d\""
 check "tf static gain is the Bode-form gain when no root sits at the origin" "\"$bin\" tf \"$a7d\" --n 2 --out n_z --in delta_e --json | pyjson \"assert d['origin_order']==0 and abs(d['static_gain']-d['bode_gain'])<=1e-9*abs(d['bode_gain']) and d['output_unit']=='g'\""
+check "hqparams --json fields" "\"$bin\" hqparams \"$a7d\" --n 1,3 --fcs full --json | pyjson \"c=d['cases']; [c[0][k] for k in ['n','fcs','n_alpha_g_rad','n_alpha_tf_g_rad','cap','phi_beta_eigvec','phi_beta_bode','omega_phi_over_omega_d']]; assert c[1]['n_alpha_g_rad'] > c[0]['n_alpha_g_rad']\""
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"

@@ -289,12 +289,53 @@ static void test_phi_beta(void **state)
     free(w);
 }
 
+/* hqparams: 1/T_theta2 against the two-degree-of-freedom numerator zero
+ * written from A and B (independent), CAP by definition, n/alpha by eq 5.3. */
+static void test_hqparams(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    load_a7d(ac);
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0};
+    lhq_error e;
+    if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, p, &e))
+        fail_msg("%s", e.msg);
+    lhq_hqparams h;
+    assert_int_equal(lhq_hqparams_compute(ac, p, LHQ_FCS_BASIC, &h, &e), LHQ_OK);
+    const lhq_ss *m = &p->model;
+    double Aaa = LHQ_A(m, 1, 1), Aqa = LHQ_A(m, 2, 1), Ba = LHQ_B(m, 1, 0), Bq = LHQ_B(m, 2, 0);
+    double z2 = -(Aaa * Bq - Aqa * Ba) / Bq; /* q/delta_e = (Bq s + Aqa Ba - Aaa Bq)/den */
+    check_close("1/T_theta2 against the 2-DOF zero", h.inv_t_theta2, z2, 0.01 * z2);
+    check_close("n/alpha = (V/g)/T_theta2 (eq 5.3)", h.n_alpha, ac->V / ac->g * h.inv_t_theta2,
+                1e-12 * h.n_alpha);
+    check_close("n/alpha from the constant-speed model", h.n_alpha_tf, h.n_alpha,
+                0.02 * h.n_alpha);
+    const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
+    check_close("CAP", h.cap, sp->omega_n * sp->omega_n / h.n_alpha, 1e-12);
+    assert_int_equal(h.pitch_in, 0);
+    assert_int_equal(h.rudder_in, 1);
+    assert_int_equal(h.aileron_in, 2);
+    /* the full A-7D control system: the pilot inputs are found by what they move */
+    if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, lhq_point_config(ac, "full"), p, &e))
+        fail_msg("%s", e.msg);
+    assert_int_equal(lhq_hqparams_compute(ac, p, lhq_point_config(ac, "full"), &h, &e), LHQ_OK);
+    assert_string_equal(p->model.u[h.pitch_in].name, "delta_ep");
+    assert_string_equal(p->model.u[h.rudder_in].name, "delta_rp");
+    assert_string_equal(p->model.u[h.aileron_in].name, "delta_ap");
+    double want = ref_num(NULL, "/other_published_numbers/0/eigenvector_estimate");
+    check_close("|phi/beta| eigenvector, 1 g full (eqs 3.5-3.7)", h.phi_beta_eigvec, want,
+                0.05 * want);
+    free(ac);
+    free(p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_known_zeros),       cmocka_unit_test(test_one_g_cancellation),
         cmocka_unit_test(test_hessenberg_vs_direct), cmocka_unit_test(test_phase_unwrapping),
-        cmocka_unit_test(test_phi_beta),
+        cmocka_unit_test(test_phi_beta),          cmocka_unit_test(test_hqparams),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -16,6 +16,7 @@
 #include "loadhq/pipeline.h"
 #include "loadhq/tf.h"
 #include "loadhq/plot.h"
+#include "loadhq/hqparams.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

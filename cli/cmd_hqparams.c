@@ -1,0 +1,108 @@
+/* loadhq hqparams — handling-qualities parameters from the linear model. */
+#include "cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const hq_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
+                                      "--json", NULL};
+
+static void hq_help(void)
+{
+    puts("usage: loadhq hqparams FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json]\n"
+         "\n"
+         "Handling-qualities parameters for MIL-F-8785C:\n"
+         "  n/alpha        (V/g)/T_theta2 (eq 5.3), g/rad, 1/T_theta2 the short-period zero\n"
+         "                 of theta/pitch input\n"
+         "  n/alpha (tf)   n_z/alpha of the constant-speed short-period model (alpha, q and\n"
+         "                 the control-system states), g/rad\n"
+         "  CAP            omega_sp^2/(n/alpha), 1/(s^2 g)\n"
+         "  |phi/beta|     of the dutch roll: eigenvector, and Bode magnitudes at omega_d\n"
+         "                 (eqs 3.5-3.7)\n"
+         "  omega_phi/omega_d  the phi/aileron zero pair over the dutch-roll frequency");
+}
+
+int cmd_hqparams(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "hqparams", hq_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        hq_help();
+        return CLI_OK;
+    }
+    int json = strcmp(o.format, "json") == 0;
+    if (!json && strcmp(o.format, "text") != 0) {
+        cli_error("hqparams", "--csv is not available; use --json");
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    lhq_hqparams *hs = NULL;
+    double *ns = NULL;
+    if (!ac || !p || cli_load(&o, ac))
+        goto out;
+    if (cli_fcs_list("hqparams", &o, ac, cfg, fnames, &nf)) {
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    hs = malloc(sizeof *hs * (size_t)(o.ncases * nf));
+    ns = malloc(sizeof *ns * (size_t)(o.ncases * nf));
+    if (!hs || !ns)
+        goto out;
+    for (int i = 0; i < o.ncases * nf; i++) {
+        lhq_error e;
+        if (lhq_point_run(ac, &o.cases[i / nf], o.compat, cfg[i % nf], p, &e) != LHQ_OK ||
+            lhq_hqparams_compute(ac, p, cfg[i % nf], &hs[i], &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+        ns[i] = p->trim.n;
+    }
+    if (json) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd), *cs = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "file", j_str(jd, o.file));
+        for (int i = 0; i < o.ncases * nf; i++) {
+            const lhq_hqparams *h = &hs[i];
+            struct fy_node *c = j_map(jd);
+            j_put(jd, c, "n", j_num(jd, ns[i]));
+            j_put(jd, c, "fcs", j_str(jd, fnames[i % nf]));
+            j_put(jd, c, "compat", j_str(jd, lhq_compat_name(o.compat)));
+            j_put(jd, c, "inv_t_theta2", j_num(jd, h->inv_t_theta2));
+            j_put(jd, c, "n_alpha_g_rad", j_num(jd, h->n_alpha));
+            j_put(jd, c, "n_alpha_tf_g_rad", j_num(jd, h->n_alpha_tf));
+            j_put(jd, c, "cap", j_num(jd, h->cap));
+            j_put(jd, c, "phi_beta_eigvec", j_num(jd, h->phi_beta_eigvec));
+            j_put(jd, c, "phi_beta_bode", j_num(jd, h->phi_beta_bode));
+            j_put(jd, c, "omega_phi_over_omega_d", j_num(jd, h->omega_phi_over_omega_d));
+            j_push(cs, c);
+        }
+        j_put(jd, root, "cases", cs);
+        j_emit(jd, root, stdout);
+    } else {
+        printf("%s — handling-qualities parameters (compat: %s)\n", ac->name,
+               lhq_compat_name(o.compat));
+        printf("  %-6s %-12s %-10s %-10s %-12s %-12s %-10s %-10s %-10s\n", "N (G)", "FCS",
+               "1/TTH2", "N/A", "N/A TF", "CAP", "PHI/BETA", "PHI/BETA", "WPHI/WD");
+        printf("  %-6s %-12s %-10s %-10s %-12s %-12s %-10s %-10s %-10s\n", "", "", "(1/S)",
+               "(G/RAD)", "(G/RAD)", "(1/S2/G)", "EIGVEC", "BODE", "");
+        for (int i = 0; i < o.ncases * nf; i++) {
+            const lhq_hqparams *h = &hs[i];
+            printf("  %-6.3g %-12s %-10.4f %-10.2f %-12.2f %-12.4f %-10.3f %-10.3f %-10.3f\n",
+                   ns[i], fnames[i % nf], h->inv_t_theta2, h->n_alpha, h->n_alpha_tf, h->cap,
+                   h->phi_beta_eigvec, h->phi_beta_bode, h->omega_phi_over_omega_d);
+        }
+    }
+    rc = CLI_OK;
+out:
+    free(ac);
+    free(p);
+    free(hs);
+    free(ns);
+    return rc;
+}

@@ -1,0 +1,24 @@
+/* loadhq — handling-qualities parameters from the linear model, for the
+ * MIL-F-8785C evaluation: n/alpha, CAP, |phi/beta| and omega_phi/omega_d. */
+#ifndef LOADHQ_HQPARAMS_H
+#define LOADHQ_HQPARAMS_H
+
+#include "loadhq/tf.h"
+
+typedef struct {
+    double n_alpha;          /* (V/g)/T_theta2, g/rad (eq 5.3) */
+    double inv_t_theta2;     /* 1/T_theta2, 1/s: the short-period zero of theta/pitch input */
+    double n_alpha_tf;       /* n_z/alpha of the constant-speed short-period model, g/rad */
+    double cap;              /* omega_sp^2 / (n/alpha), 1/(s^2 g) */
+    double phi_beta_eigvec;  /* |phi|/|beta| of the dutch-roll eigenvector */
+    double phi_beta_bode;    /* |phi/rudder| / |beta/rudder| at the dutch-roll omega_d (eqs 3.5-3.7) */
+    double omega_phi_over_omega_d; /* |zero pair of phi/aileron| / omega_n of the dutch roll */
+    int pitch_in, rudder_in, aileron_in; /* model inputs used */
+} lhq_hqparams;
+
+/* Parameters at an analysed point (lhq_point_run); NaN where a quantity
+ * does not exist (no real short-period zero, no complex phi zero pair...). */
+lhq_status lhq_hqparams_compute(const lhq_aircraft *ac, const lhq_point *p, int config,
+                                lhq_hqparams *out, lhq_error *err);
+
+#endif
