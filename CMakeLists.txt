@@ -73,6 +73,8 @@ target_compile_definitions(loadhq_cli PRIVATE LOADHQ_DATADIR="${CMAKE_CURRENT_SO
 
 add_executable(bench_pipeline bench/pipeline.c)
 target_link_libraries(bench_pipeline PRIVATE loadhq)
+add_executable(bench_freqresp bench/freqresp.c)
+target_link_libraries(bench_freqresp PRIVATE loadhq)
 
 if(LOADHQ_FUZZ)
   add_executable(fuzz_aircraft tests/fuzz/fuzz_aircraft.c)
