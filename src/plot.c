@@ -168,7 +168,7 @@ lhq_status lhq_plot_polemap(const char *path, const char *title, const lhq_polem
                 if (pm->re[s][c][r] < re_min)
                     continue;
                 PLFLT x = pm->re[s][c][r], y = pm->im[s][c][r];
-                plssym(0, 0.6 + 0.3 * c);
+                plssym(0, 0.6 + 1.0 * c / (pm->ncases > 1 ? pm->ncases - 1 : 1));
                 plpoin(1, &x, &y, sym[s % 8]);
             }
         /* migration: join each case's roots to the nearest of the next case */
