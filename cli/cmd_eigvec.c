@@ -93,7 +93,7 @@ int cmd_eigvec(int argc, char **argv)
                     continue;
                 ag->ncomp[panel] = LHQ_NX_AIRCRAFT;
                 for (int s = 0; s < LHQ_NX_AIRCRAFT; s++) {
-                    snprintf(ag->names[panel][s], sizeof ag->names[panel][s], "%s",
+                    snprintf(ag->names[panel][s], sizeof ag->names[panel][s], "%.11s",
                              p->model.x[s].name);
                     ag->mag[panel][s] = ev.mag[s];
                     ag->phase_deg[panel][s] = ev.phase_deg[s];
