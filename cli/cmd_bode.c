@@ -161,9 +161,9 @@ int cmd_bode(int argc, char **argv)
         snprintf(labels[c], sizeof labels[c], "%g/%s", p->trim.n, fnames[c % nf]);
     }
     if (o.plot) {
-        char title[160];
-        snprintf(title, sizeof title, "%s%s/%s at %s, (%s)/(%s)", title_fig, o.out, o.in,
-                 ac->name, unit_out, unit_in);
+        char title[400];
+        snprintf(title, sizeof title, "%s%.30s/%.30s at %.60s, (%s)/(%s)", title_fig, o.out,
+                 o.in, ac->name, unit_out, unit_in);
         const char *lp[LHQ_PLOT_MAX_SERIES];
         const double *mp[LHQ_PLOT_MAX_SERIES], *pp[LHQ_PLOT_MAX_SERIES];
         for (int c = 0; c < ncurve; c++) {
