@@ -229,3 +229,22 @@ int cli_fcs_list(const char *verb, const cli_opts *o, const lhq_aircraft *ac, in
     }
     return 0;
 }
+
+int cli_run_points(const cli_opts *o, const lhq_aircraft *ac, const int *cfg, int nf,
+                   lhq_point **out)
+{
+    lhq_point *pts = malloc(sizeof *pts * (size_t)(o->ncases * nf));
+    *out = pts;
+    if (!pts) {
+        fprintf(stderr, "loadhq: out of memory\n");
+        return -1;
+    }
+    for (int i = 0; i < o->ncases * nf; i++) {
+        lhq_error e;
+        if (lhq_point_run(ac, &o->cases[i / nf], o->compat, cfg[i % nf], &pts[i], &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            return -1;
+        }
+    }
+    return 0;
+}

@@ -42,6 +42,11 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
 int cli_fcs_list(const char *verb, const cli_opts *o, const lhq_aircraft *ac, int *cfg,
                  char names[][LHQ_FCS_NAME], int *n);
 
+/* Analyse every load factor x configuration case into a new array
+ * (*out)[i * nf + k]; prints the error and returns non-zero on failure. */
+int cli_run_points(const cli_opts *o, const lhq_aircraft *ac, const int *cfg, int nf,
+                   lhq_point **out);
+
 /* Load the aircraft named in o->file and resolve the profile (command line
  * wins over the file).  Prints the error and returns non-zero on failure. */
 int cli_load(cli_opts *o, lhq_aircraft *ac);

@@ -46,16 +46,8 @@ int cmd_eigvec(int argc, char **argv)
         rc = CLI_EUSAGE;
         goto out;
     }
-    pts = malloc(sizeof *pts * (size_t)(o.ncases * nf));
-    if (!pts)
+    if (cli_run_points(&o, ac, cfg, nf, &pts))
         goto out;
-    for (int i = 0; i < o.ncases * nf; i++) {
-        lhq_error e;
-        if (lhq_point_run(ac, &o.cases[i / nf], o.compat, cfg[i % nf], &pts[i], &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-    }
     if (o.plot) {
         lhq_mode_kind want = LHQ_MODE_KIND_COUNT;
         for (int k = 0; k < LHQ_MODE_KIND_COUNT; k++)

@@ -199,17 +199,8 @@ int cmd_modes(int argc, char **argv)
         rc = CLI_EUSAGE;
         goto out;
     }
-    pts = malloc(sizeof *pts * (size_t)(o.ncases * nf));
-    if (!pts)
+    if (cli_run_points(&o, ac, cfg, nf, &pts))
         goto out;
-    for (int i = 0; i < o.ncases; i++)
-        for (int k = 0; k < nf; k++) {
-            lhq_error e;
-            if (lhq_point_run(ac, &o.cases[i], o.compat, cfg[k], &pts[i * nf + k], &e) != LHQ_OK) {
-                fprintf(stderr, "loadhq: %s\n", e.msg);
-                goto out;
-            }
-        }
     if (o.plot) {
         lhq_polemap *pm = calloc(1, sizeof *pm);
         if (!pm)
