@@ -49,6 +49,7 @@ add_library(loadhq
   src/tf.c
   src/plot.c
   src/hqparams.c
+  src/expm.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -17,6 +17,7 @@
 #include "loadhq/tf.h"
 #include "loadhq/plot.h"
 #include "loadhq/hqparams.h"
+#include "loadhq/expm.h"
 
 #define LOADHQ_VERSION "0.1.0"
 
