@@ -50,6 +50,7 @@ add_library(loadhq
   src/plot.c
   src/hqparams.c
   src/expm.c
+  src/sim.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -67,6 +68,7 @@ add_executable(loadhq_cli
   cli/cmd_tf.c
   cli/cmd_bode.c
   cli/cmd_hqparams.c
+  cli/cmd_sim.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

@@ -98,6 +98,8 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
     memset(o, 0, sizeof *o);
     o->format = "text";
     o->fcs = "basic";
+    o->dt = 0.1;       /* the seed's step (Chapter III, Simulation) */
+    o->duration = 20.0;
     for (int i = first; i < argc; i++) {
         const char *a = argv[i];
         if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
@@ -164,6 +166,30 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->plot = v;
         } else if (strcmp(a, "--mode") == 0) {
             o->mode = v;
+        } else if (strcmp(a, "--input") == 0) {
+            o->input = v;
+        } else if (strcmp(a, "--on") == 0) {
+            o->on = v;
+        } else if (strcmp(a, "--preset") == 0) {
+            o->preset = v;
+        } else if (strcmp(a, "--magnitude") == 0 || strcmp(a, "--period") == 0 ||
+                   strcmp(a, "--dt") == 0 || strcmp(a, "--duration") == 0) {
+            double x;
+            if (parse_double(v, &x)) {
+                cli_error(verb, "%s: '%s' is not a number", a, v);
+                return -1;
+            }
+            if (a[2] == 'm') {
+                o->magnitude = x;
+                o->have_magnitude = 1;
+            } else if (a[2] == 'p') {
+                o->period = x;
+                o->have_period = 1;
+            } else if (a[3] == 't') {
+                o->dt = x;
+            } else {
+                o->duration = x;
+            }
         } else if (strcmp(a, "--seed-figure") == 0) {
             o->seed_figure = v;
         } else {

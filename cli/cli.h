@@ -26,6 +26,9 @@ typedef struct {
     const char *plot;     /* figure file (.svg, .png, .pdf) */
     const char *seed_figure;
     const char *mode;     /* a mode name (eigvec --plot) */
+    const char *input, *on, *preset; /* sim: excitation kind, input name, preset */
+    double magnitude, period, dt, duration;
+    int have_magnitude, have_period;
     int help;
 } cli_opts;
 
@@ -80,5 +83,6 @@ int cmd_eigvec(int argc, char **argv);
 int cmd_tf(int argc, char **argv);
 int cmd_bode(int argc, char **argv);
 int cmd_hqparams(int argc, char **argv);
+int cmd_sim(int argc, char **argv);
 
 #endif

@@ -44,5 +44,10 @@ expect 2 "missing aircraft file" modes
 expect 2 "--n needs a value" modes "$a7d" --n
 expect 2 "give one of --n, --bank, --turn-rate" trim "$a7d" --n 1 --bank 30
 
+expect 2 "--input doublet needs --period" sim "$a7d" --input doublet --on delta_e --magnitude 1
+expect 2 "is not an input of the basic model" sim "$a7d" --input step --on delta_ep --magnitude 1
+expect 2 "--preset: expected" sim "$a7d" --preset wiggle
+expect 1 "needs at least one sample" sim "$a7d" --input pulse --on delta_e --magnitude 1 --period 0.1
+
 echo "$((n-fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes gains eigvec tf bode hqparams; do
+for v in trim linearize modes gains eigvec tf bode hqparams sim; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -39,6 +39,12 @@ check "bode csv header and rows" "[ \"\$(\"$bin\" bode \"$a7d\" --n 1 --fcs mech
 check "tf --json fields" "\"$bin\" tf \"$a7d\" --n 3 --fcs full --out alpha --in delta_ep --json | pyjson \"assert len(d['poles'])==17 and all(len(z)==2 for z in d['zeros']); assert isinstance(d['gain'], float); assert 'static_gain' in d\""
 check "tf static gain is the Bode-form gain when no root sits at the origin" "\"$bin\" tf \"$a7d\" --n 2 --out n_z --in delta_e --json | pyjson \"assert d['origin_order']==0 and abs(d['static_gain']-d['bode_gain'])<=1e-9*abs(d['bode_gain']) and d['output_unit']=='g'\""
 check "hqparams --json fields" "\"$bin\" hqparams \"$a7d\" --n 1,3 --fcs full --json | pyjson \"c=d['cases']; [c[0][k] for k in ['n','fcs','n_alpha_g_rad','n_alpha_tf_g_rad','cap','phi_beta_eigvec','phi_beta_bode','omega_phi_over_omega_d']]; assert c[1]['n_alpha_g_rad'] > c[0]['n_alpha_g_rad']\""
+check "sim csv header" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset pitch-doublet --magnitude 5 | head -1 | grep -q '^t_s,V,alpha,q,theta,beta,p,r,phi,delta_em2,.*,delta_r8,n_z_g,a_y_ft_s2,delta_e_rad,delta_r_rad,delta_a_rad\$'"
+check "sim rows: duration / dt + 1" "[ \$(\"$bin\" sim \"$a7d\" --n 1 --input step --on delta_a --magnitude 1 --duration 5 --dt 0.05 | wc -l) -eq 102 ]"
+for pr in pitch-doublet rudder-doublet bank-20 step-aileron; do
+  check "sim --preset $pr (full)" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset $pr --json | pyjson \"assert d['columns'][0]=='t_s' and len(d['rows'])==201 and all(len(r)==len(d['columns']) for r in d['rows'])\""
+done
+check "sim bank-20 starts at 20 deg of bank" "\"$bin\" sim \"$a7d\" --n 1 --preset bank-20 --json | pyjson \"i=d['columns'].index('phi'); assert abs(d['rows'][0][i]-0.3490658503988659)<1e-12\""
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"

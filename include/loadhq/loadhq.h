@@ -18,6 +18,7 @@
 #include "loadhq/plot.h"
 #include "loadhq/hqparams.h"
 #include "loadhq/expm.h"
+#include "loadhq/sim.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

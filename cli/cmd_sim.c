@@ -1,0 +1,260 @@
+/* loadhq sim — linear time response (eqs D66-D68) to the seed's inputs. */
+#include "cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const sim_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
+                                       "--input", "--on", "--magnitude", "--period", "--dt",
+                                       "--duration", "--preset", "--csv", "--json", NULL};
+
+static void sim_help(void)
+{
+    puts("usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json]\n"
+         "         --input step|pulse|doublet|impulse --on INPUT --magnitude M [--period P]\n"
+         "         | --preset pitch-doublet|rudder-doublet|bank-20|step-aileron [--magnitude M]\n"
+         "         [--dt T] [--duration D]\n"
+         "\n"
+         "Time response by exact zero-order hold (one matrix exponential of [[A B][0 0]] T;\n"
+         "inputs held over each step).  M in the input's unit: lb for pilot forces, deg\n"
+         "for the surfaces delta_e, delta_r, delta_a of the basic aircraft.  A pulse is\n"
+         "floor(P/2T) samples at +M, a doublet as many at +M then at -M (the seed's\n"
+         "program).  Defaults: dt 0.1 s (the seed's), duration 20 s.\n"
+         "Presets (seed Table 3-7): pitch-doublet (elevator doublet at the short-period\n"
+         "period, 5 lb), rudder-doublet (at the dutch-roll period; with the a_y loop cut\n"
+         "while the pedal is in, i.e. cas-no-ay during the input and full after it, when\n"
+         "the file defines both), bank-20 (initial condition: the spiral eigenvector's real\n"
+         "part scaled to 20 deg of bank), step-aileron (10 lb).\n"
+         "CSV: t_s, every state (rad, rad/s, ft/s), n_z_g, a_y_ft_s2, delta_e_rad,\n"
+         "delta_r_rad, delta_a_rad.");
+}
+
+static int pilot_or_surface(const lhq_ss *ss, const char *name)
+{
+    return lhq_input_index(ss, name);
+}
+
+int cmd_sim(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "sim", sim_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        sim_help();
+        return CLI_OK;
+    }
+    if (o.ncases != 1) {
+        cli_error("sim", "give a single operating point");
+        return CLI_EUSAGE;
+    }
+    if (!(o.dt > 0) || !(o.duration > 0) || o.duration / o.dt > 1e6) {
+        cli_error("sim", "--dt and --duration must be positive, at most 1e6 steps");
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p), *p2 = NULL;
+    lhq_expm_work *w = malloc(sizeof *w);
+    double *xs = NULL, *ys = NULL;
+    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    lhq_error e;
+    if (!ac || !p || !w || cli_load(&o, ac))
+        goto out;
+    if (cli_fcs_list("sim", &o, ac, cfg, fnames, &nf) || nf != 1) {
+        if (nf > 1)
+            cli_error("sim", "--fcs: give a single configuration");
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    if (lhq_point_run(ac, &o.cases[0], o.compat, cfg[0], p, &e) != LHQ_OK)
+        goto fail;
+    const lhq_ss *ss = &p->model;
+    const int basic = cfg[0] == LHQ_FCS_BASIC;
+    lhq_excitation ex = {LHQ_EXC_NONE, -1, 0.0, 0.0};
+    double x0[LHQ_MAX_X] = {0};
+    int second = -1; /* rudder-doublet: configuration after the input */
+    if (o.preset) {
+        const char *pin = NULL;
+        if (strcmp(o.preset, "pitch-doublet") == 0) {
+            const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
+            ex.kind = LHQ_EXC_DOUBLET;
+            ex.period = o.have_period ? o.period : sp ? sp->period : 2.5;
+            ex.magnitude = o.have_magnitude ? o.magnitude : 5.0;
+            pin = basic ? "delta_e" : "delta_ep";
+        } else if (strcmp(o.preset, "rudder-doublet") == 0) {
+            const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
+            ex.kind = LHQ_EXC_DOUBLET;
+            ex.period = o.have_period ? o.period : dr ? dr->period : 3.0;
+            ex.magnitude = o.have_magnitude ? o.magnitude : 20.0;
+            pin = basic ? "delta_r" : "delta_rp";
+            int noay = lhq_point_config(ac, "cas-no-ay");
+            if (!basic && strcmp(fnames[0], "full") == 0 && noay >= 0) {
+                second = cfg[0]; /* the a_y loop closes again after the pedal input */
+                if (lhq_point_run(ac, &o.cases[0], o.compat, noay, p, &e) != LHQ_OK)
+                    goto fail;
+            }
+        } else if (strcmp(o.preset, "step-aileron") == 0) {
+            ex.kind = LHQ_EXC_STEP;
+            ex.magnitude = o.have_magnitude ? o.magnitude : 10.0;
+            pin = basic ? "delta_a" : "delta_ap";
+        } else if (strcmp(o.preset, "bank-20") == 0) {
+            const lhq_mode *sm = lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL);
+            lhq_eigvec ev;
+            if (!sm || lhq_eigvec_of(ss, &p->modal, sm, &ev, &e) != LHQ_OK) {
+                fprintf(stderr, "loadhq: %s: no spiral mode to start from\n", o.file);
+                goto out;
+            }
+            double bank = (o.have_magnitude ? o.magnitude : 20.0) * LHQ_DEG;
+            const int n = ss->nx, j = sm->index;
+            double ref = p->modal.vr[j * n + LHQ_X_PHI];
+            if (ref == 0.0) {
+                fprintf(stderr, "loadhq: %s: the spiral does not move the bank angle\n", o.file);
+                goto out;
+            }
+            for (int i = 0; i < n; i++)
+                x0[i] = p->modal.vr[j * n + i] / ref * bank;
+        } else {
+            cli_error("sim", "--preset: expected pitch-doublet, rudder-doublet, bank-20 or "
+                      "step-aileron (got '%s')", o.preset);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        if (pin && (ex.input = pilot_or_surface(&p->model, pin)) < 0) {
+            cli_error("sim", "--preset %s: the model has no input %s", o.preset, pin);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+    } else {
+        if (!o.input || !o.on || !o.have_magnitude) {
+            cli_error("sim", "give --input, --on and --magnitude, or --preset");
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        static const char *const kinds[] = {"none", "step", "pulse", "doublet", "impulse"};
+        int k;
+        for (k = 1; k < 5; k++)
+            if (strcmp(o.input, kinds[k]) == 0)
+                break;
+        if (k == 5) {
+            cli_error("sim", "--input: expected step, pulse, doublet or impulse (got '%s')",
+                      o.input);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        ex.kind = (lhq_exc_kind)k;
+        if ((ex.kind == LHQ_EXC_PULSE || ex.kind == LHQ_EXC_DOUBLET) && !o.have_period) {
+            cli_error("sim", "--input %s needs --period", o.input);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        ex.period = o.period;
+        ex.input = pilot_or_surface(ss, o.on);
+        if (ex.input < 0) {
+            cli_error("sim", "--on: '%s' is not an input of the %s model", o.on, fnames[0]);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        ex.magnitude = o.magnitude;
+    }
+    /* surfaces of the basic aircraft are given in degrees */
+    if (ex.input >= 0 && strcmp(p->model.u[ex.input].unit, "rad") == 0)
+        ex.magnitude *= LHQ_DEG;
+
+    /* outputs: every state, then n_z, a_y and the surfaces */
+    const int n = p->model.nx, nsteps = (int)floor(o.duration / o.dt + 1e-9);
+    static const char *const extra[5] = {"n_z", "a_y", "delta_e", "delta_r", "delta_a"};
+    static const char *const extra_col[5] = {"n_z_g", "a_y_ft_s2", "delta_e_rad", "delta_r_rad",
+                                             "delta_a_rad"};
+    const int nout = n + 5;
+    lhq_output *outs = calloc((size_t)nout, sizeof *outs);
+    xs = malloc(sizeof(double) * (size_t)(nsteps + 1) * (size_t)n);
+    ys = malloc(sizeof(double) * (size_t)(nsteps + 1) * (size_t)nout);
+    if (!outs || !xs || !ys) {
+        free(outs);
+        goto out;
+    }
+    for (int i = 0; i < nout; i++) {
+        const char *name = i < n ? p->model.x[i].name : extra[i - n];
+        if (lhq_output_row(ac, p, name, &outs[i], &e) != LHQ_OK) {
+            free(outs);
+            goto fail;
+        }
+    }
+    int k1 = nsteps;
+    if (second >= 0) /* first phase: while the pedal is in */
+        k1 = 2 * lhq_exc_samples(ex.period, o.dt) < nsteps ? 2 * lhq_exc_samples(ex.period, o.dt)
+                                                           : nsteps;
+    if (lhq_sim_run(&p->model, &ex, x0, o.dt, k1, outs, nout, xs, ys, w, &e) != LHQ_OK) {
+        free(outs);
+        goto fail;
+    }
+    if (second >= 0 && k1 < nsteps) {
+        p2 = malloc(sizeof *p2);
+        if (!p2 || lhq_point_run(ac, &o.cases[0], o.compat, second, p2, &e) != LHQ_OK) {
+            free(outs);
+            goto fail;
+        }
+        lhq_excitation none = {LHQ_EXC_NONE, -1, 0.0, 0.0};
+        for (int i = 0; i < nout; i++) {
+            const char *name = i < n ? p2->model.x[i].name : extra[i - n];
+            if (lhq_output_row(ac, p2, name, &outs[i], &e) != LHQ_OK) {
+                free(outs);
+                goto fail;
+            }
+        }
+        double xk[LHQ_MAX_X];
+        memcpy(xk, xs + (size_t)k1 * n, sizeof(double) * (size_t)n);
+        if (lhq_sim_run(&p2->model, &none, xk, o.dt, nsteps - k1, outs, nout,
+                        xs + (size_t)k1 * n, ys + (size_t)k1 * nout, w, &e) != LHQ_OK) {
+            free(outs);
+            goto fail;
+        }
+    }
+    free(outs);
+    if (strcmp(o.format, "json") == 0) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd), *cols = j_seq(jd), *rows = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "n", j_num(jd, p->trim.n));
+        j_put(jd, root, "fcs", j_str(jd, fnames[0]));
+        j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
+        j_put(jd, root, "dt_s", j_num(jd, o.dt));
+        j_push(cols, j_str(jd, "t_s"));
+        for (int i = 0; i < nout; i++)
+            j_push(cols, j_str(jd, i < n ? p->model.x[i].name : extra_col[i - n]));
+        for (int k = 0; k <= nsteps; k++) {
+            struct fy_node *r = j_seq(jd);
+            j_push(r, j_num(jd, k * o.dt));
+            for (int i = 0; i < nout; i++)
+                j_push(r, j_num(jd, ys[(size_t)k * nout + i]));
+            j_push(rows, r);
+        }
+        j_put(jd, root, "columns", cols);
+        j_put(jd, root, "rows", rows);
+        j_emit(jd, root, stdout);
+    } else {
+        printf("t_s");
+        for (int i = 0; i < nout; i++)
+            printf(",%s", i < n ? p->model.x[i].name : extra_col[i - n]);
+        putchar('\n');
+        for (int k = 0; k <= nsteps; k++) {
+            printf("%.10g", k * o.dt);
+            for (int i = 0; i < nout; i++)
+                printf(",%.10g", cli_nz(ys[(size_t)k * nout + i]));
+            putchar('\n');
+        }
+    }
+    rc = CLI_OK;
+    goto out;
+fail:
+    fprintf(stderr, "loadhq: %s\n", e.msg);
+out:
+    free(ac);
+    free(p);
+    free(p2);
+    free(w);
+    free(xs);
+    free(ys);
+    return rc;
+}

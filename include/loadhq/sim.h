@@ -1,0 +1,37 @@
+/* loadhq — linear time response by exact zero-order-hold discretization
+ * x[k+1] = Phi x[k] + Gamma u[k] (eqs D66-D68), inputs held over each step. */
+#ifndef LOADHQ_SIM_H
+#define LOADHQ_SIM_H
+
+#include "loadhq/expm.h"
+#include "loadhq/tf.h"
+
+typedef enum {
+    LHQ_EXC_NONE = 0,  /* initial condition only */
+    LHQ_EXC_STEP,      /* M from t = 0 */
+    LHQ_EXC_PULSE,     /* NI = floor(P / 2T) samples at +M (program lines 650-940) */
+    LHQ_EXC_DOUBLET,   /* NI samples at +M, then NI at -M */
+    LHQ_EXC_IMPULSE    /* an impulse of area M: x(0+) = x0 + B M */
+} lhq_exc_kind;
+
+typedef struct {
+    lhq_exc_kind kind;
+    int input;          /* model input index */
+    double magnitude;   /* in the input's unit */
+    double period;      /* s, for pulse and doublet */
+} lhq_excitation;
+
+/* Samples at +M of a pulse or doublet of period P at step T. */
+int lhq_exc_samples(double period, double T);
+
+/* The input held over [kT, (k+1)T). */
+double lhq_exc_value(const lhq_excitation *x, double T, int k);
+
+/* Simulate nsteps steps of dt from x0 (NULL: zero).  Writes the state at
+ * every sample to xs ((nsteps+1) x nx, may be NULL) and the outputs to ys
+ * ((nsteps+1) x nout, y = c x + d u[k]).  The workspace is the caller's. */
+lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double *x0, double dt,
+                       int nsteps, const lhq_output *outs, int nout, double *xs, double *ys,
+                       lhq_expm_work *w, lhq_error *err);
+
+#endif

@@ -1,0 +1,78 @@
+/* loadhq — linear time response (see include/loadhq/sim.h). */
+#include "loadhq/sim.h"
+
+#include <math.h>
+#include <string.h>
+
+int lhq_exc_samples(double period, double T)
+{
+    return (int)floor(period / (2.0 * T) + 1e-9);
+}
+
+double lhq_exc_value(const lhq_excitation *x, double T, int k)
+{
+    switch (x->kind) {
+    case LHQ_EXC_STEP:
+        return x->magnitude;
+    case LHQ_EXC_PULSE:
+        return k < lhq_exc_samples(x->period, T) ? x->magnitude : 0.0;
+    case LHQ_EXC_DOUBLET: {
+        int ni = lhq_exc_samples(x->period, T);
+        return k < ni ? x->magnitude : k < 2 * ni ? -x->magnitude : 0.0;
+    }
+    default:
+        return 0.0;
+    }
+}
+
+lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double *x0, double dt,
+                       int nsteps, const lhq_output *outs, int nout, double *xs, double *ys,
+                       lhq_expm_work *w, lhq_error *err)
+{
+    const int n = ss->nx, m = ss->nu;
+    if (nsteps < 0 || nsteps > 10000000)
+        return lhq_error_set(err, LHQ_EVALUE, "sim: %d steps", nsteps);
+    if (ex->kind != LHQ_EXC_NONE && (ex->input < 0 || ex->input >= m))
+        return lhq_error_set(err, LHQ_EINVAL, "sim: no input %d", ex->input);
+    if ((ex->kind == LHQ_EXC_PULSE || ex->kind == LHQ_EXC_DOUBLET) &&
+        lhq_exc_samples(ex->period, dt) < 1)
+        return lhq_error_set(err, LHQ_EVALUE,
+                             "sim: a %s of period %g s needs at least one sample of %g s at "
+                             "each sign (period >= 2 dt)",
+                             ex->kind == LHQ_EXC_PULSE ? "pulse" : "doublet", ex->period, dt);
+    double phi[LHQ_MAX_X * LHQ_MAX_X], gam[LHQ_MAX_X * LHQ_MAX_U];
+    lhq_status st = lhq_zoh(ss, dt, phi, gam, w, err);
+    if (st)
+        return st;
+    double x[LHQ_MAX_X], xn[LHQ_MAX_X];
+    for (int i = 0; i < n; i++)
+        x[i] = x0 ? x0[i] : 0.0;
+    if (ex->kind == LHQ_EXC_IMPULSE)
+        for (int i = 0; i < n; i++)
+            x[i] += LHQ_B(ss, i, ex->input) * ex->magnitude;
+    for (int k = 0; k <= nsteps; k++) {
+        double u = ex->kind == LHQ_EXC_NONE ? 0.0 : lhq_exc_value(ex, dt, k);
+        if (xs)
+            memcpy(xs + (size_t)k * n, x, sizeof(double) * (size_t)n);
+        for (int o = 0; ys && o < nout; o++) {
+            double y = ex->kind == LHQ_EXC_NONE ? 0.0 : outs[o].d[ex->input] * u;
+            for (int i = 0; i < n; i++)
+                y += outs[o].c[i] * x[i];
+            ys[(size_t)k * nout + o] = y;
+        }
+        if (k == nsteps)
+            break;
+        for (int i = 0; i < n; i++) {
+            double v = ex->kind == LHQ_EXC_NONE ? 0.0 : gam[i * m + ex->input] * u;
+            for (int j = 0; j < n; j++)
+                v += phi[i * n + j] * x[j];
+            xn[i] = v;
+        }
+        memcpy(x, xn, sizeof(double) * (size_t)n);
+        for (int i = 0; i < n; i++)
+            if (!isfinite(x[i]))
+                return lhq_error_set(err, LHQ_EVALUE, "sim: the response overflows at t = %g s",
+                                     (k + 1) * dt);
+    }
+    return LHQ_OK;
+}

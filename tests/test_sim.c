@@ -1,0 +1,115 @@
+/* Linear time response: input timing (sample indices), a step converging to
+ * the static gain, an impulse as an initial condition, and the seed's one
+ * numeric simulation result (Chapter V, Figure G6). */
+#include "ref.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static void test_timing(void **state)
+{
+    (void)state;
+    /* program lines 650-940: NI = floor(P / 2T) samples */
+    assert_int_equal(lhq_exc_samples(2.583, 0.1), 12);
+    assert_int_equal(lhq_exc_samples(1.0, 0.1), 5);
+    assert_int_equal(lhq_exc_samples(0.19, 0.1), 0);
+    lhq_excitation d = {LHQ_EXC_DOUBLET, 0, 2.0, 1.0};
+    for (int k = 0; k < 15; k++) {
+        double want = k < 5 ? 2.0 : k < 10 ? -2.0 : 0.0;
+        check_close("doublet sample", lhq_exc_value(&d, 0.1, k), want, 0);
+    }
+    lhq_excitation p = {LHQ_EXC_PULSE, 0, 3.0, 1.0};
+    for (int k = 0; k < 10; k++)
+        check_close("pulse sample", lhq_exc_value(&p, 0.1, k), k < 5 ? 3.0 : 0.0, 0);
+    lhq_excitation s = {LHQ_EXC_STEP, 0, -1.5, 0.0};
+    check_close("step", lhq_exc_value(&s, 0.1, 1000), -1.5, 0);
+}
+
+/* x1' = x2, x2' = -4 x1 - 2 x2 + u: step response -> -C A^-1 B u = (1/4, 0);
+ * the discrete response is exact at the samples: compare with the analytic
+ * solution too. */
+static void test_step_and_impulse(void **state)
+{
+    (void)state;
+    lhq_ss *ss = calloc(1, sizeof *ss);
+    lhq_expm_work *w = malloc(sizeof *w);
+    ss->nx = 2;
+    ss->nu = 1;
+    LHQ_A(ss, 0, 1) = 1.0;
+    LHQ_A(ss, 1, 0) = -4.0;
+    LHQ_A(ss, 1, 1) = -2.0;
+    LHQ_B(ss, 1, 0) = 1.0;
+    lhq_output y = {.c = {1.0, 0.0}};
+    lhq_excitation st = {LHQ_EXC_STEP, 0, 2.0, 0.0};
+    enum { N = 400 };
+    double ys[N + 1];
+    lhq_error e;
+    assert_int_equal(lhq_sim_run(ss, &st, NULL, 0.1, N, &y, 1, NULL, ys, w, &e), LHQ_OK);
+    check_close("step converges to the static gain 2/4", ys[N], 0.5, 1e-12);
+    /* analytic: wn = 2, zeta = .5, wd = sqrt 3 */
+    double wd = sqrt(3.0);
+    for (int k = 0; k <= 50; k++) {
+        double t = 0.1 * k;
+        double exact = 0.5 * (1 - exp(-t) * (cos(wd * t) + sin(wd * t) / wd));
+        check_close("step response at the samples (ZOH is exact for a step)", ys[k], exact, 1e-13);
+    }
+    /* impulse of area 2 = initial condition B * 2 */
+    lhq_excitation im = {LHQ_EXC_IMPULSE, 0, 2.0, 0.0}, none = {LHQ_EXC_NONE, -1, 0, 0};
+    double yi[51], yn[51], x0[2] = {0.0, 2.0};
+    assert_int_equal(lhq_sim_run(ss, &im, NULL, 0.1, 50, &y, 1, NULL, yi, w, &e), LHQ_OK);
+    assert_int_equal(lhq_sim_run(ss, &none, x0, 0.1, 50, &y, 1, NULL, yn, w, &e), LHQ_OK);
+    for (int k = 0; k <= 50; k++) {
+        double t = 0.1 * k, exact = 2.0 * exp(-t) * sin(wd * t) / wd;
+        check_close("impulse response", yi[k], exact, 1e-13);
+        check_close("impulse = initial condition B M", yi[k], yn[k], 1e-15);
+    }
+    /* a doublet shorter than two samples is refused */
+    lhq_excitation bad = {LHQ_EXC_DOUBLET, 0, 1.0, 0.15};
+    assert_int_equal(lhq_sim_run(ss, &bad, NULL, 0.1, 10, &y, 1, NULL, ys, w, &e), LHQ_EVALUE);
+    free(ss);
+    free(w);
+}
+
+/* Chapter V: 2 g full augmentation, 5 lb elevator doublet, peak roll rate from
+ * cross coupling about 1.7e-3 rad/s (Figure G6).  Doublet period: the short
+ * period's damped period (2.58 s at 2 g, 12 samples of 0.1 s at each sign). */
+static void test_seed_doublet(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    lhq_expm_work *w = malloc(sizeof *w);
+    load_a7d(ac);
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 2.0};
+    lhq_error e;
+    if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, lhq_point_config(ac, "full"), p, &e))
+        fail_msg("%s", e.msg);
+    const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
+    lhq_excitation d = {LHQ_EXC_DOUBLET, lhq_input_index(&p->model, "delta_ep"), 5.0, sp->period};
+    lhq_output y;
+    assert_int_equal(lhq_output_row(ac, p, "p", &y, &e), LHQ_OK);
+    enum { N = 200 };
+    double ys[N + 1], peak = 0;
+    assert_int_equal(lhq_sim_run(&p->model, &d, NULL, 0.1, N, &y, 1, NULL, ys, w, &e), LHQ_OK);
+    for (int k = 0; k <= N; k++)
+        peak = fmax(peak, fabs(ys[k]));
+    double want = ref_num(NULL, "/other_published_numbers/1/value_rad_s");
+    printf("  2 g full aug, 5 lb doublet of %.3f s (%d samples each way): peak |p| %.3e rad/s, "
+           "seed %.1e\n", sp->period, lhq_exc_samples(sp->period, 0.1), peak, want);
+    check_close("peak roll rate (seed: about 1.7e-3)", peak, want, 0.1 * want);
+    free(ac);
+    free(p);
+    free(w);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_timing),
+        cmocka_unit_test(test_step_and_impulse),
+        cmocka_unit_test(test_seed_doublet),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
