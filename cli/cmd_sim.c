@@ -7,7 +7,8 @@
 
 static const char *const sim_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                        "--input", "--on", "--magnitude", "--period", "--dt",
-                                       "--duration", "--preset", "--csv", "--json", NULL};
+                                       "--duration", "--preset", "--csv", "--json", "--plot",
+                                       NULL};
 
 static void sim_help(void)
 {
@@ -27,7 +28,8 @@ static void sim_help(void)
          "the file defines both), bank-20 (initial condition: the spiral eigenvector's real\n"
          "part scaled to 20 deg of bank), step-aileron (10 lb).\n"
          "CSV: t_s, every state (rad, rad/s, ft/s), n_z_g, a_y_ft_s2, delta_e_rad,\n"
-         "delta_r_rad, delta_a_rad.");
+         "delta_r_rad, delta_a_rad.  --plot FILE draws a strip chart (V, alpha, q, theta,\n"
+         "beta, p, r, phi, n_z; angles in deg) instead of printing the table.");
 }
 
 static int pilot_or_surface(const lhq_ss *ss, const char *name)
@@ -212,7 +214,40 @@ int cmd_sim(int argc, char **argv)
         }
     }
     free(outs);
-    if (strcmp(o.format, "json") == 0) {
+    if (o.plot) {
+        /* the aircraft states and n_z, angles and rates in degrees for reading */
+        const int np = LHQ_NX_AIRCRAFT + 1;
+        double *t = malloc(sizeof(double) * (size_t)(nsteps + 1));
+        double *cols = malloc(sizeof(double) * (size_t)(nsteps + 1) * np);
+        if (!t || !cols) {
+            free(t);
+            free(cols);
+            goto out;
+        }
+        const char *names[LHQ_NX_AIRCRAFT + 1], *units[LHQ_NX_AIRCRAFT + 1];
+        const double *ptr[LHQ_NX_AIRCRAFT + 1];
+        static const char *const du[LHQ_NX_AIRCRAFT] = {"ft/s", "deg", "deg/s", "deg", "deg",
+                                                        "deg/s", "deg/s", "deg"};
+        for (int j = 0; j < np; j++) {
+            int src = j < LHQ_NX_AIRCRAFT ? j : n; /* n_z follows the states */
+            double sc = (j == LHQ_X_V || j == LHQ_NX_AIRCRAFT) ? 1.0 : 1.0 / LHQ_DEG;
+            for (int k = 0; k <= nsteps; k++)
+                cols[(size_t)j * (nsteps + 1) + k] = ys[(size_t)k * nout + src] * sc;
+            names[j] = j < LHQ_NX_AIRCRAFT ? p->model.x[j].name : "n_z";
+            units[j] = j < LHQ_NX_AIRCRAFT ? du[j] : "g";
+            ptr[j] = cols + (size_t)j * (nsteps + 1);
+        }
+        for (int k = 0; k <= nsteps; k++)
+            t[k] = k * o.dt;
+        char title[200];
+        snprintf(title, sizeof title, "%.60s, n = %g g, fcs %s: %s", ac->name, p->trim.n,
+                 fnames[0], o.preset ? o.preset : o.input);
+        lhq_status pst = lhq_plot_strip(o.plot, title, np, names, units, nsteps + 1, t, ptr, &e);
+        free(t);
+        free(cols);
+        if (pst)
+            goto fail;
+    } else if (strcmp(o.format, "json") == 0) {
         jdoc *jd = j_new();
         struct fy_node *root = j_map(jd), *cols = j_seq(jd), *rows = j_seq(jd);
         j_put(jd, root, "aircraft", j_str(jd, ac->name));

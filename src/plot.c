@@ -257,3 +257,56 @@ lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand
     plend();
     return LHQ_OK;
 }
+
+lhq_status lhq_plot_strip(const char *path, const char *title, int np,
+                          const char *const *names, const char *const *units, int npts,
+                          const double *t, const double *const *y, lhq_error *err)
+{
+    if (np < 1 || np > LHQ_PLOT_MAX_STRIPS || npts < 2)
+        return lhq_error_set(err, LHQ_EINVAL, "plot: 1 to %d strips of 2 or more points",
+                             LHQ_PLOT_MAX_STRIPS);
+    lhq_status st = begin(path, 900, 150 * np + 110, err);
+    if (st)
+        return st;
+    pladv(0);
+    const double top = 0.93, bottom = 0.07, h = (top - bottom) / np;
+    PLFLT xs[8192], ys[8192];
+    int n = npts > 8192 ? 8192 : npts;
+    for (int k = 0; k < np; k++) {
+        double lo = 1e300, hi = -1e300;
+        for (int i = 0; i < n; i++)
+            if (isfinite(y[k][i])) {
+                lo = fmin(lo, y[k][i]);
+                hi = fmax(hi, y[k][i]);
+            }
+        if (!(hi >= lo))
+            lo = hi = 0.0;
+        double pad = 0.08 * (hi - lo) + 1e-12 * (fabs(hi) + 1e-300);
+        if (hi - lo < 1e-300)
+            pad = fabs(hi) * 0.1 + 1e-9;
+        plvpor(0.14, 0.96, top - (k + 1) * h + 0.012, top - k * h - 0.012);
+        plwind(t[0], t[n - 1], lo - pad, hi + pad);
+        plcol0(9);
+        plbox("g", 0, 0, "g", 0, 0);
+        plcol0(1);
+        plschr(0, 0.7);
+        plbox(k == np - 1 ? "bcnst" : "bcst", 0, 0, "bcnstv", 0, 0);
+        char lab[64];
+        snprintf(lab, sizeof lab, "%s (%s)", names[k], units[k]);
+        plmtex("l", 5.0, 0.5, 0.5, lab);
+        if (k == 0)
+            plmtex("t", 1.5, 0.5, 0.5, title);
+        if (k == np - 1)
+            plmtex("b", 3.0, 0.5, 0.5, "time (s)");
+        for (int i = 0; i < n; i++) {
+            xs[i] = t[i];
+            ys[i] = y[k][i];
+        }
+        plcol0(2 + k % 9);
+        plwidth(2.0);
+        plline(n, xs, ys);
+        plwidth(1.0);
+    }
+    plend();
+    return LHQ_OK;
+}

@@ -44,6 +44,7 @@ check "sim rows: duration / dt + 1" "[ \$(\"$bin\" sim \"$a7d\" --n 1 --input st
 for pr in pitch-doublet rudder-doublet bank-20 step-aileron; do
   check "sim --preset $pr (full)" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset $pr --json | pyjson \"assert d['columns'][0]=='t_s' and len(d['rows'])==201 and all(len(r)==len(d['columns']) for r in d['rows'])\""
 done
+check "sim strip chart svg" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset rudder-doublet --plot $tmp/sim.svg && svgok $tmp/sim.svg"
 check "sim bank-20 starts at 20 deg of bank" "\"$bin\" sim \"$a7d\" --n 1 --preset bank-20 --json | pyjson \"i=d['columns'].index('phi'); assert abs(d['rows'][0][i]-0.3490658503988659)<1e-12\""
 rm -rf "$tmp"
 

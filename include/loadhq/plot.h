@@ -51,4 +51,11 @@ typedef struct {
 lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand *ag,
                            lhq_error *err);
 
+/* Strip chart: stacked panels sharing the time axis (s), one signal each,
+ * labelled with its name and unit (like the seed's Appendix G). */
+#define LHQ_PLOT_MAX_STRIPS 10
+lhq_status lhq_plot_strip(const char *path, const char *title, int npanels,
+                          const char *const *names, const char *const *units, int npts,
+                          const double *t, const double *const *y, lhq_error *err);
+
 #endif
