@@ -51,6 +51,7 @@ add_library(loadhq
   src/hqparams.c
   src/expm.c
   src/sim.c
+  src/mil8785c.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -69,6 +70,7 @@ add_executable(loadhq_cli
   cli/cmd_bode.c
   cli/cmd_hqparams.c
   cli/cmd_sim.c
+  cli/cmd_hq.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

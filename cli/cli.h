@@ -29,6 +29,7 @@ typedef struct {
     const char *input, *on, *preset; /* sim: excitation kind, input name, preset */
     double magnitude, period, dt, duration;
     int have_magnitude, have_period;
+    const char *cls, *category; /* hq: MIL-F-8785C class and flight-phase category */
     int help;
 } cli_opts;
 
@@ -84,5 +85,6 @@ int cmd_tf(int argc, char **argv);
 int cmd_bode(int argc, char **argv);
 int cmd_hqparams(int argc, char **argv);
 int cmd_sim(int argc, char **argv);
+int cmd_hq(int argc, char **argv);
 
 #endif

@@ -16,6 +16,7 @@ static void usage(FILE *fp)
           "  eigvec     mode eigenvectors (Tables 3-2..3-6)\n"
           "  tf         poles, zeros and gains of a transfer function\n"
           "  hqparams   n/alpha, CAP, |phi/beta|, omega_phi/omega_d for MIL-F-8785C\n"
+          "  hq         MIL-F-8785C levels of the modes\n"
           "  sim        linear time response (exact ZOH), the seed's excitation presets\n"
           "  bode       frequency response, table, CSV or figure (seed Figures F1-F46)\n"
           "  gains      static pilot-input-to-surface gains of the flight control system\n"
@@ -46,6 +47,8 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "hq") == 0)
+        return cmd_hq(argc, argv);
     if (strcmp(verb, "sim") == 0)
         return cmd_sim(argc, argv);
     if (strcmp(verb, "hqparams") == 0)

@@ -49,5 +49,8 @@ expect 2 "is not an input of the basic model" sim "$a7d" --input step --on delta
 expect 2 "--preset: expected" sim "$a7d" --preset wiggle
 expect 1 "needs at least one sample" sim "$a7d" --input pulse --on delta_e --magnitude 1 --period 0.1
 
+expect 2 "class: 'V' is not" hq "$a7d" --class V
+expect 2 "category: 'D' is not" hq "$a7d" --category D
+
 echo "$((n-fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]

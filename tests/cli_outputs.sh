@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes gains eigvec tf bode hqparams sim; do
+for v in trim linearize modes gains eigvec tf bode hqparams sim hq; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -46,6 +46,7 @@ for pr in pitch-doublet rudder-doublet bank-20 step-aileron; do
 done
 check "sim strip chart svg" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset rudder-doublet --plot $tmp/sim.svg && svgok $tmp/sim.svg"
 check "sim bank-20 starts at 20 deg of bank" "\"$bin\" sim \"$a7d\" --n 1 --preset bank-20 --json | pyjson \"i=d['columns'].index('phi'); assert abs(d['rows'][0][i]-0.3490658503988659)<1e-12\""
+check "hq --json fields" "\"$bin\" hq \"$a7d\" --n 1,2,3 --fcs full --compat riemer1984 --json | pyjson \"r=d['results']; [r[0][k] for k in ['criterion','paragraph','mode','n','fcs','value','level','confirmed']]; o=d['overall']; assert [x['level'] for x in o][0]==1 and o[1]['level']>1 and d['class']=='IV' and d['category']=='A'\""
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"

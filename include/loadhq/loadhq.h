@@ -19,6 +19,7 @@
 #include "loadhq/hqparams.h"
 #include "loadhq/expm.h"
 #include "loadhq/sim.h"
+#include "loadhq/milspec.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

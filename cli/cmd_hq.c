@@ -1,0 +1,137 @@
+/* loadhq hq — MIL-F-8785C levels of the modes at each case. */
+#include "cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char *const hq_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
+                                      "--json", "--class", "--category", NULL};
+
+static void hq_help(void)
+{
+    puts("usage: loadhq hq FILE [--n LIST] [--fcs LIST] [--class I|II-C|II-L|III|IV]\n"
+         "                 [--category A|B|C] [--compat PROFILE] [--json]\n"
+         "\n"
+         "MIL-F-8785C levels (1-3; 4 = worse than Level 3) per criterion and case:\n"
+         "short-period damping (3.2.2.1.2) and frequency as CAP and omega floor (3.2.2.1.1),\n"
+         "phugoid (3.2.1.2), dutch roll zeta, zeta*omega (raised for omega^2|phi/beta| > 20)\n"
+         "and omega (3.3.1.1), roll-mode time constant (3.3.1.2), spiral time to double\n"
+         "(3.3.1.3).  Defaults: Class IV, Category A (the A-7D, seed Chapter V).  Each\n"
+         "result names the bound that decided it and whether that bound is confirmed.");
+}
+
+int cmd_hq(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "hq", hq_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        hq_help();
+        return CLI_OK;
+    }
+    lhq_ac_class cls = LHQ_CLASS_IV;
+    lhq_category cat = LHQ_CAT_A;
+    lhq_error e;
+    if ((o.cls && lhq_class_parse(o.cls, &cls, &e)) ||
+        (o.category && lhq_category_parse(o.category, &cat, &e))) {
+        cli_error("hq", "%s", e.msg);
+        return CLI_EUSAGE;
+    }
+    int json = strcmp(o.format, "json") == 0;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *p = malloc(sizeof *p);
+    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    lhq_hq_eval *ev = NULL;
+    double *ns = NULL;
+    if (!ac || !p || cli_load(&o, ac))
+        goto out;
+    if (cli_fcs_list("hq", &o, ac, cfg, fnames, &nf)) {
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    ev = malloc(sizeof *ev * (size_t)(o.ncases * nf));
+    ns = malloc(sizeof *ns * (size_t)(o.ncases * nf));
+    if (!ev || !ns)
+        goto out;
+    for (int i = 0; i < o.ncases * nf; i++) {
+        lhq_hqparams h;
+        if (lhq_point_run(ac, &o.cases[i / nf], o.compat, cfg[i % nf], p, &e) != LHQ_OK ||
+            lhq_hqparams_compute(ac, p, cfg[i % nf], &h, &e) != LHQ_OK)
+            goto fail;
+        const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
+        const lhq_mode *ph = lhq_modes_find(&p->modal, LHQ_MODE_PHUGOID);
+        const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
+        const lhq_mode *ro = lhq_modes_find(&p->modal, LHQ_MODE_ROLL);
+        const lhq_mode *spi = lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL);
+        lhq_hq_inputs in = {
+            .sp_omega_n = sp ? sp->omega_n : NAN, .sp_zeta = sp ? sp->zeta : NAN,
+            .n_alpha = h.n_alpha, .cap = h.cap,
+            .ph_zeta = ph ? ph->zeta : NAN, .ph_re = ph ? ph->re : NAN,
+            .dr_omega_n = dr ? dr->omega_n : NAN, .dr_zeta = dr ? dr->zeta : NAN,
+            .phi_beta = h.phi_beta_eigvec,
+            .roll_tau = ro ? ro->time_constant : NAN, .spiral_re = spi ? spi->re : NAN};
+        if (lhq_hq_evaluate(&in, cls, cat, &ev[i], &e) != LHQ_OK)
+            goto fail;
+        ns[i] = p->trim.n;
+    }
+    if (json) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd), *res = j_seq(jd), *ov = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "class", j_str(jd, lhq_class_name(cls)));
+        char cs[2] = {(char)('A' + cat), 0};
+        j_put(jd, root, "category", j_str(jd, cs));
+        j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
+        for (int i = 0; i < o.ncases * nf; i++) {
+            for (int k = 0; k < ev[i].n; k++) {
+                const lhq_hq_result *r = &ev[i].r[k];
+                struct fy_node *m = j_map(jd);
+                j_put(jd, m, "criterion", j_str(jd, r->criterion));
+                j_put(jd, m, "paragraph", j_str(jd, r->paragraph));
+                j_put(jd, m, "mode", j_str(jd, r->mode));
+                j_put(jd, m, "n", j_num(jd, ns[i]));
+                j_put(jd, m, "fcs", j_str(jd, fnames[i % nf]));
+                j_put(jd, m, "value", j_num(jd, r->value));
+                j_put(jd, m, "level", j_int(jd, r->level));
+                j_put(jd, m, "boundary", j_str(jd, r->boundary));
+                j_put(jd, m, "confirmed", fy_node_create_scalar_copy(jd, r->confirmed ? "true" : "false", FY_NT));
+                j_push(res, m);
+            }
+            struct fy_node *m = j_map(jd);
+            j_put(jd, m, "n", j_num(jd, ns[i]));
+            j_put(jd, m, "fcs", j_str(jd, fnames[i % nf]));
+            j_put(jd, m, "level", j_int(jd, ev[i].overall));
+            j_push(ov, m);
+        }
+        j_put(jd, root, "results", res);
+        j_put(jd, root, "overall", ov);
+        j_emit(jd, root, stdout);
+    } else {
+        printf("%s — MIL-F-8785C levels, Class %s, Category %c (compat: %s)\n", ac->name,
+               lhq_class_name(cls), 'A' + cat, lhq_compat_name(o.compat));
+        for (int i = 0; i < o.ncases * nf; i++) {
+            printf("\nn = %g g, fcs %s: overall Level %d%s\n", ns[i], fnames[i % nf],
+                   ev[i].overall, ev[i].overall == 4 ? " (worse than Level 3)" : "");
+            printf("  %-26s %-10s %-30s %-12s %-6s %s\n", "CRITERION", "PARAGRAPH", "QUANTITY",
+                   "VALUE", "LEVEL", "DECIDED BY");
+            for (int k = 0; k < ev[i].n; k++) {
+                const lhq_hq_result *r = &ev[i].r[k];
+                printf("  %-26s %-10s %-30s %-12.4g %-6d %s%s\n", r->criterion, r->paragraph,
+                       r->quantity, r->value, r->level, r->boundary,
+                       r->confirmed ? "" : " (unconfirmed)");
+            }
+        }
+    }
+    rc = CLI_OK;
+    goto out;
+fail:
+    fprintf(stderr, "loadhq: %s\n", e.msg);
+out:
+    free(ac);
+    free(p);
+    free(ev);
+    free(ns);
+    return rc;
+}

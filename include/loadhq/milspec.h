@@ -1,0 +1,52 @@
+/* loadhq — MIL-F-8785C flying-qualities levels from the modal characteristics.
+ *
+ * The criteria are tables (src/mil8785c.c), one row per level with the
+ * paragraph and the confirmation tag of the project's reference notes:
+ * V2 two sources agree, V1 one source, M recalled and unconfirmed (reported
+ * as unconfirmed).  A criterion's level is the best level whose bounds hold,
+ * 4 when none does; the overall level is the worst. */
+#ifndef LOADHQ_MILSPEC_H
+#define LOADHQ_MILSPEC_H
+
+#include "loadhq/error.h"
+
+typedef enum { LHQ_CLASS_I = 0, LHQ_CLASS_IIC, LHQ_CLASS_IIL, LHQ_CLASS_III, LHQ_CLASS_IV,
+               LHQ_CLASS_COUNT } lhq_ac_class;
+typedef enum { LHQ_CAT_A = 0, LHQ_CAT_B, LHQ_CAT_C, LHQ_CAT_COUNT } lhq_category;
+
+lhq_status lhq_class_parse(const char *s, lhq_ac_class *out, lhq_error *err);
+lhq_status lhq_category_parse(const char *s, lhq_category *out, lhq_error *err);
+const char *lhq_class_name(lhq_ac_class c);
+
+/* The quantities the criteria read (NaN: the mode is missing). */
+typedef struct {
+    double sp_omega_n, sp_zeta, n_alpha, cap;
+    double ph_zeta, ph_re;                 /* phugoid damping, real part (1/s) */
+    double dr_omega_n, dr_zeta, phi_beta;  /* dutch roll, |phi/beta| */
+    double roll_tau;                       /* s */
+    double spiral_re;                      /* 1/s, > 0 unstable */
+} lhq_hq_inputs;
+
+#define LHQ_HQ_MAX_RESULTS 16
+
+typedef struct {
+    const char *criterion;   /* stable id, e.g. "short_period_damping" */
+    const char *paragraph;   /* "3.2.2.1.2" */
+    const char *mode;        /* "short_period", ... */
+    const char *quantity;    /* what value is */
+    double value;
+    int level;               /* 1-3, 4 = worse than Level 3 */
+    char boundary[96];       /* the bound that decided the level */
+    int confirmed;           /* every row used is tagged V1 or V2 */
+} lhq_hq_result;
+
+typedef struct {
+    int n;
+    lhq_hq_result r[LHQ_HQ_MAX_RESULTS];
+    int overall;             /* worst level */
+} lhq_hq_eval;
+
+lhq_status lhq_hq_evaluate(const lhq_hq_inputs *in, lhq_ac_class cls, lhq_category cat,
+                           lhq_hq_eval *out, lhq_error *err);
+
+#endif
