@@ -52,6 +52,7 @@ add_library(loadhq
   src/expm.c
   src/sim.c
   src/mil8785c.c
+  src/flighttest.c
   src/pipeline.c
 )
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -71,6 +72,7 @@ add_executable(loadhq_cli
   cli/cmd_hqparams.c
   cli/cmd_sim.c
   cli/cmd_hq.c
+  cli/cmd_flighttest.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

@@ -166,6 +166,8 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->plot = v;
         } else if (strcmp(a, "--mode") == 0) {
             o->mode = v;
+        } else if (strcmp(a, "--data") == 0) {
+            o->ftdata = v;
         } else if (strcmp(a, "--class") == 0) {
             o->cls = v;
         } else if (strcmp(a, "--category") == 0) {

@@ -30,6 +30,7 @@ typedef struct {
     double magnitude, period, dt, duration;
     int have_magnitude, have_period;
     const char *cls, *category; /* hq: MIL-F-8785C class and flight-phase category */
+    const char *ftdata;         /* flighttest: the flight-test data file */
     int help;
 } cli_opts;
 
@@ -86,5 +87,6 @@ int cmd_bode(int argc, char **argv);
 int cmd_hqparams(int argc, char **argv);
 int cmd_sim(int argc, char **argv);
 int cmd_hq(int argc, char **argv);
+int cmd_flighttest(int argc, char **argv);
 
 #endif

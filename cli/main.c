@@ -17,6 +17,7 @@ static void usage(FILE *fp)
           "  tf         poles, zeros and gains of a transfer function\n"
           "  hqparams   n/alpha, CAP, |phi/beta|, omega_phi/omega_d for MIL-F-8785C\n"
           "  hq         MIL-F-8785C levels of the modes\n"
+          "  flighttest predictions beside flight-test measurements (Tables 4-2, 4-3)\n"
           "  sim        linear time response (exact ZOH), the seed's excitation presets\n"
           "  bode       frequency response, table, CSV or figure (seed Figures F1-F46)\n"
           "  gains      static pilot-input-to-surface gains of the flight control system\n"
@@ -47,6 +48,8 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "flighttest") == 0)
+        return cmd_flighttest(argc, argv);
     if (strcmp(verb, "hq") == 0)
         return cmd_hq(argc, argv);
     if (strcmp(verb, "sim") == 0)

@@ -20,6 +20,7 @@
 #include "loadhq/expm.h"
 #include "loadhq/sim.h"
 #include "loadhq/milspec.h"
+#include "loadhq/flighttest.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

@@ -1,0 +1,31 @@
+/* loadhq — flight-test data (measured equilibrium and modal characteristics)
+ * for side-by-side comparison with the predictions (docs/data-format.md). */
+#ifndef LOADHQ_FLIGHTTEST_H
+#define LOADHQ_FLIGHTTEST_H
+
+#include "loadhq/error.h"
+
+#define LHQ_FT_MAX 32
+
+/* One measured quantity: NaN where the table has no value. */
+typedef struct {
+    double n, weight, alpha_deg, p_deg_s, q_deg_s, r_deg_s, elevator_deg;
+} lhq_ft_equilibrium;
+
+typedef struct {
+    char mode[24];   /* short_period | dutch_roll */
+    char fcs[24];
+    double n, omega_n, zeta, t_d, n_alpha, phi_beta;
+    int pilot_estimate;
+} lhq_ft_mode;
+
+typedef struct {
+    char name[128];
+    int neq, nmodes;
+    lhq_ft_equilibrium eq[LHQ_FT_MAX];
+    lhq_ft_mode modes[LHQ_FT_MAX];
+} lhq_flighttest;
+
+lhq_status lhq_flighttest_load(const char *path, lhq_flighttest *ft, lhq_error *err);
+
+#endif
