@@ -137,6 +137,8 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
                 return -1;
             }
             o->have_cases = 1;
+            if (a[2] == 'n')
+                o->n_arg = v;
             lhq_turn_kind k = a[2] == 'n' ? LHQ_TURN_LOAD_FACTOR
                               : a[2] == 'b' ? LHQ_TURN_BANK : LHQ_TURN_RATE;
             if (parse_list(verb, a, v, k, k == LHQ_TURN_LOAD_FACTOR ? 1.0 : LHQ_DEG, o))
@@ -156,6 +158,7 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->format = v;
         } else if (strcmp(a, "--fcs") == 0) {
             o->fcs = v;
+            o->fcs_given = 1;
         } else if (strcmp(a, "--out") == 0) {
             o->out = v;
         } else if (strcmp(a, "--in") == 0) {
@@ -203,6 +206,8 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             return -1;
         }
     }
+    if (!o->file && strcmp(verb, "report") == 0)
+        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the README's main job */
     if (!o->file && o->seed_figure)
         o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
     if (!o->file) {

@@ -31,6 +31,8 @@ typedef struct {
     int have_magnitude, have_period;
     const char *cls, *category; /* hq: MIL-F-8785C class and flight-phase category */
     const char *ftdata;         /* flighttest: the flight-test data file */
+    const char *n_arg;          /* --n as given */
+    int fcs_given;
     int help;
 } cli_opts;
 
@@ -88,5 +90,6 @@ int cmd_hqparams(int argc, char **argv);
 int cmd_sim(int argc, char **argv);
 int cmd_hq(int argc, char **argv);
 int cmd_flighttest(int argc, char **argv);
+int cmd_report(int argc, char **argv);
 
 #endif

@@ -10,6 +10,7 @@ static void usage(FILE *fp)
           "Stability and control of aircraft in steady level turns (loaded flight).\n"
           "\n"
           "verbs:\n"
+          "  report     the whole analysis as report/index.html (default: the A-7D)\n"
           "  trim       steady level turn trim (Tables 2-2, 2-4)\n"
           "  linearize  coupled 8-state body-axis A and B (Tables 2-6..2-8)\n"
           "  modes      eigenvalues and named modes (Table 3-1)\n"
@@ -48,6 +49,8 @@ int main(int argc, char **argv)
         return cmd_linearize(argc, argv);
     if (strcmp(verb, "modes") == 0)
         return cmd_modes(argc, argv);
+    if (strcmp(verb, "report") == 0)
+        return cmd_report(argc, argv);
     if (strcmp(verb, "flighttest") == 0)
         return cmd_flighttest(argc, argv);
     if (strcmp(verb, "hq") == 0)

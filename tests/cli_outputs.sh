@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes gains eigvec tf bode hqparams sim hq flighttest; do
+for v in trim linearize modes gains eigvec tf bode hqparams sim hq flighttest report; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -48,6 +48,18 @@ check "sim strip chart svg" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset rud
 check "sim bank-20 starts at 20 deg of bank" "\"$bin\" sim \"$a7d\" --n 1 --preset bank-20 --json | pyjson \"i=d['columns'].index('phi'); assert abs(d['rows'][0][i]-0.3490658503988659)<1e-12\""
 check "hq --json fields" "\"$bin\" hq \"$a7d\" --n 1,2,3 --fcs full --compat riemer1984 --json | pyjson \"r=d['results']; [r[0][k] for k in ['criterion','paragraph','mode','n','fcs','value','level','confirmed']]; o=d['overall']; assert [x['level'] for x in o][0]==1 and o[1]['level']>1 and d['class']=='IV' and d['category']=='A'\""
 check "flighttest --json rows from the data file" "\"$bin\" flighttest \"$a7d\" --compat riemer1984 --json | pyjson \"r=d['rows']; assert len(r)==37; x=[q for q in r if q['quantity'].startswith('dutch roll zeta') and q['n']==1 and q['fcs']=='full'][0]; assert abs(x['measured']-0.303)<1e-12 and abs(x['difference']-(x['predicted']-x['measured']))<1e-12\""
+check "report writes a page whose figures all exist" "\"$bin\" report \"$a7d\" --out $tmp/rep 2>/dev/null >/dev/null && python3 -c \"
+import html.parser,os,sys
+class P(html.parser.HTMLParser):
+  def __init__(s): super().__init__(); s.imgs=[]; s.h2=0
+  def handle_starttag(s,t,a):
+    if t=='img': s.imgs.append(dict(a)['src'])
+    if t=='h2': s.h2+=1
+p=P(); p.feed(open(sys.argv[1]+'/index.html').read())
+assert p.h2==9 and len(p.imgs)>=60, (p.h2,len(p.imgs))
+missing=[i for i in p.imgs if not os.path.getsize(sys.argv[1]+'/'+i)]
+assert not missing, missing
+\" $tmp/rep"
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"
