@@ -181,14 +181,17 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->on = v;
         } else if (strcmp(a, "--preset") == 0) {
             o->preset = v;
-        } else if (strcmp(a, "--magnitude") == 0 || strcmp(a, "--period") == 0 ||
+        } else if (strcmp(a, "--speed-range") == 0) {
+            o->speed_range = v;
+        } else if (strcmp(a, "--magnitude") == 0 || strcmp(a, "--roll-input") == 0 ||
+                   strcmp(a, "--period") == 0 ||
                    strcmp(a, "--dt") == 0 || strcmp(a, "--duration") == 0) {
             double x;
             if (parse_double(v, &x)) {
                 cli_error(verb, "%s: '%s' is not a number", a, v);
                 return -1;
             }
-            if (a[2] == 'm') {
+            if (a[2] == 'm' || a[2] == 'r') {
                 o->magnitude = x;
                 o->have_magnitude = 1;
             } else if (a[2] == 'p') {

@@ -32,6 +32,7 @@ typedef struct {
     const char *cls, *category; /* hq: MIL-F-8785C class and flight-phase category */
     const char *ftdata;         /* flighttest: the flight-test data file */
     const char *n_arg;          /* --n as given */
+    const char *speed_range;    /* hq: MIL-F-8785C speed range */
     int fcs_given;
     int help;
 } cli_opts;

@@ -6,7 +6,8 @@
 #include <string.h>
 
 static const char *const hq_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--json", "--class", "--category", NULL};
+                                      "--json", "--class", "--category", "--roll-input",
+                                      "--speed-range", NULL};
 
 static void hq_help(void)
 {
@@ -18,7 +19,11 @@ static void hq_help(void)
          "phugoid (3.2.1.2), dutch roll zeta, zeta*omega (raised for omega^2|phi/beta| > 20)\n"
          "and omega (3.3.1.1), roll-mode time constant (3.3.1.2), spiral time to double\n"
          "(3.3.1.3).  Defaults: Class IV, Category A (the A-7D, seed Chapter V).  Each\n"
-         "result names the bound that decided it and whether that bound is confirmed.");
+         "result names the bound that decided it and whether that bound is confirmed.\n"
+         "  --roll-input M      also fly a step roll command of M (the aileron input's unit:\n"
+         "                      the full-deflection force) for roll performance (3.3.4.1,\n"
+         "                      Class IV) and the roll-rate oscillation ratio (3.3.2.2)\n"
+         "  --speed-range R     VL, L, M (default) or H, for the roll-performance table");
 }
 
 int cmd_hq(int argc, char **argv)
@@ -37,6 +42,18 @@ int cmd_hq(int argc, char **argv)
         (o.category && lhq_category_parse(o.category, &cat, &e))) {
         cli_error("hq", "%s", e.msg);
         return CLI_EUSAGE;
+    }
+    int speed = 2;
+    if (o.speed_range) {
+        static const char *const sr[4] = {"VL", "L", "M", "H"};
+        speed = -1;
+        for (int k = 0; k < 4; k++)
+            if (strcmp(o.speed_range, sr[k]) == 0)
+                speed = k;
+        if (speed < 0) {
+            cli_error("hq", "--speed-range: expected VL, L, M or H (got '%s')", o.speed_range);
+            return CLI_EUSAGE;
+        }
     }
     int json = strcmp(o.format, "json") == 0;
     lhq_aircraft *ac = malloc(sizeof *ac);
@@ -71,7 +88,18 @@ int cmd_hq(int argc, char **argv)
             .ph_zeta = ph ? ph->zeta : NAN, .ph_re = ph ? ph->re : NAN,
             .dr_omega_n = dr ? dr->omega_n : NAN, .dr_zeta = dr ? dr->zeta : NAN,
             .phi_beta = h.phi_beta_eigvec,
-            .roll_tau = ro ? ro->time_constant : NAN, .spiral_re = spi ? spi->re : NAN};
+            .roll_tau = ro ? ro->time_constant : NAN, .spiral_re = spi ? spi->re : NAN,
+            .t_bank = {NAN, NAN, NAN, NAN, NAN}, .p_osc_ratio = NAN, .speed_range = -1};
+        if (o.have_magnitude && h.aileron_in >= 0) {
+            lhq_expm_work *w = malloc(sizeof *w);
+            lhq_status rs = w ? lhq_roll_step(&p->model, h.aileron_in, o.magnitude, 0.01, 10.0,
+                                              in.t_bank, &in.p_osc_ratio, w, &e)
+                              : LHQ_ENOMEM;
+            free(w);
+            if (rs)
+                goto fail;
+            in.speed_range = speed;
+        }
         if (lhq_hq_evaluate(&in, cls, cat, &ev[i], &e) != LHQ_OK)
             goto fail;
         ns[i] = p->trim.n;

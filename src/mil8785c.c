@@ -8,6 +8,8 @@
 #include <stdio.h>
 #include <string.h>
 
+const double lhq_bank_angles[5] = {30, 45, 50, 60, 90};
+
 static const char *const class_names[LHQ_CLASS_COUNT] = {"I", "II-C", "II-L", "III", "IV"};
 
 const char *lhq_class_name(lhq_ac_class c)
@@ -41,7 +43,7 @@ lhq_status lhq_category_parse(const char *s, lhq_category *out, lhq_error *err)
 #define ALLCA (CA(LHQ_CAT_A) | CA(LHQ_CAT_B) | CA(LHQ_CAT_C))
 
 enum { Q_SP_ZETA, Q_CAP, Q_SP_OMEGA, Q_PH_ZETA, Q_PH_T2, Q_DR_ZETA, Q_DR_ZW, Q_DR_OMEGA,
-       Q_ROLL_TAU, Q_SPIRAL_T2 };
+       Q_ROLL_TAU, Q_SPIRAL_T2, Q_P_OSC };
 
 typedef struct {
     int q;              /* quantity */
@@ -122,6 +124,27 @@ static const row rows[] = {
     {Q_SPIRAL_T2, ALLCL, CA(LHQ_CAT_B), 1, 20.0, NONE, "V2"},
     {Q_SPIRAL_T2, ALLCL, ALLCA, 2, 8.0, NONE, "V2"},
     {Q_SPIRAL_T2, ALLCL, ALLCA, 3, 4.0, NONE, "V2"},
+    /* 3.3.2.2 roll-rate oscillation: first minimum / first peak after a step [V1] */
+    {Q_P_OSC, ALLCL, CA(LHQ_CAT_A) | CA(LHQ_CAT_C), 1, 0.60, NONE, "V1"},
+    {Q_P_OSC, ALLCL, CA(LHQ_CAT_A) | CA(LHQ_CAT_C), 2, 0.25, NONE, "V1"},
+    {Q_P_OSC, ALLCL, CA(LHQ_CAT_B), 1, 0.25, NONE, "V1"},
+    {Q_P_OSC, ALLCL, CA(LHQ_CAT_B), 2, 0.0, NONE, "V1"},
+    {Q_P_OSC, ALLCL, ALLCA, 3, NONE, NONE, "M"},
+};
+
+/* 3.3.4.1 roll performance, Class IV: bank angle (deg) and times (s) for
+ * Levels 1/2/3 by speed range and category [V1] */
+static const struct {
+    int range;
+    int cat;
+    double angle, t[3];
+} roll_iv[] = {
+    {0, LHQ_CAT_A, 30, {1.1, 1.6, 2.6}}, {1, LHQ_CAT_A, 30, {1.1, 1.5, 2.0}},
+    {2, LHQ_CAT_A, 90, {1.3, 1.7, 2.6}}, {3, LHQ_CAT_A, 50, {1.1, 1.3, 2.6}},
+    {0, LHQ_CAT_B, 90, {2.0, 2.8, 3.7}}, {1, LHQ_CAT_B, 90, {1.7, 2.5, 3.4}},
+    {2, LHQ_CAT_B, 90, {1.7, 2.5, 3.4}}, {3, LHQ_CAT_B, 90, {1.7, 2.5, 3.4}},
+    {0, LHQ_CAT_C, 30, {1.1, 1.3, 2.0}}, {1, LHQ_CAT_C, 30, {1.1, 1.3, 2.0}},
+    {2, LHQ_CAT_C, 30, {1.1, 1.3, 2.0}}, {3, LHQ_CAT_C, 30, {1.1, 1.3, 2.0}},
 };
 
 static const struct {
@@ -137,6 +160,7 @@ static const struct {
     [Q_DR_OMEGA] = {"dutch_roll_frequency", "3.3.1.1", "dutch_roll", "omega_nd (rad/s)"},
     [Q_ROLL_TAU] = {"roll_mode_time_constant", "3.3.1.2", "roll", "tau_R (s)"},
     [Q_SPIRAL_T2] = {"spiral_time_to_double", "3.3.1.3", "spiral", "T2 (s; inf when stable)"},
+    [Q_P_OSC] = {"roll_rate_oscillation", "3.3.2.2", "roll", "p_min / p_max after a step"},
 };
 
 /* level of one quantity: the best level whose row holds */
@@ -233,6 +257,39 @@ lhq_status lhq_hq_evaluate(const lhq_hq_inputs *in, lhq_ac_class cls, lhq_catego
     level_of(Q_ROLL_TAU, in->roll_tau, cls, cat, NULL, &r[out->n++]);
     double t2s = isnan(in->spiral_re) ? NAN : in->spiral_re > 0 ? log(2.0) / in->spiral_re : INFINITY;
     level_of(Q_SPIRAL_T2, t2s, cls, cat, NULL, &r[out->n++]);
+    if (!isnan(in->p_osc_ratio))
+        level_of(Q_P_OSC, in->p_osc_ratio, cls, cat, NULL, &r[out->n++]);
+    /* roll performance, Class IV (the other classes' tables are not in loadhq yet) */
+    if (cls == LHQ_CLASS_IV && in->speed_range >= 0 && in->speed_range <= 3) {
+        for (size_t i = 0; i < sizeof roll_iv / sizeof roll_iv[0]; i++) {
+            if (roll_iv[i].range != in->speed_range || roll_iv[i].cat != (int)cat)
+                continue;
+            int a = 0;
+            while (a < 4 && lhq_bank_angles[a] != roll_iv[i].angle)
+                a++;
+            double t = in->t_bank[a];
+            if (isnan(t))
+                break;
+            lhq_hq_result *q = &r[out->n++];
+            q->criterion = "roll_performance";
+            q->paragraph = "3.3.4.1";
+            q->mode = "roll";
+            q->quantity = "time to bank (s)";
+            q->value = t;
+            q->confirmed = 1;
+            q->level = 4;
+            snprintf(q->boundary, sizeof q->boundary, "%g deg in more than %g s [V1]",
+                     roll_iv[i].angle, roll_iv[i].t[2]);
+            for (int L = 0; L < 3; L++)
+                if (t <= roll_iv[i].t[L]) {
+                    q->level = L + 1;
+                    snprintf(q->boundary, sizeof q->boundary, "Level %d: %g deg in <= %g s [V1]",
+                             L + 1, roll_iv[i].angle, roll_iv[i].t[L]);
+                    break;
+                }
+            break;
+        }
+    }
     out->overall = 1;
     for (int i = 0; i < out->n; i++)
         if (r[i].level > out->overall)

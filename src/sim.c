@@ -1,5 +1,8 @@
 /* loadhq — linear time response (see include/loadhq/sim.h). */
 #include "loadhq/sim.h"
+#include "loadhq/milspec.h"
+
+#include <stdlib.h>
 
 #include <math.h>
 #include <string.h>
@@ -74,5 +77,68 @@ lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double 
                 return lhq_error_set(err, LHQ_EVALUE, "sim: the response overflows at t = %g s",
                                      (k + 1) * dt);
     }
+    return LHQ_OK;
+}
+
+lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double dt,
+                         double duration, double t_bank[5], double *p_ratio, lhq_expm_work *w,
+                         lhq_error *err)
+{
+    const int n = ss->nx, ns = (int)floor(duration / dt + 1e-9);
+    if (ss->n_aircraft < LHQ_NX_AIRCRAFT || ns < 2)
+        return lhq_error_set(err, LHQ_EINVAL, "roll step: needs the aircraft states and 2 steps");
+    double *xs = malloc(sizeof(double) * (size_t)(ns + 1) * (size_t)n);
+    if (!xs)
+        return lhq_error_set(err, LHQ_ENOMEM, "roll step: out of memory");
+    lhq_excitation ex = {LHQ_EXC_STEP, input, magnitude, 0.0};
+    lhq_status st = lhq_sim_run(ss, &ex, NULL, dt, ns, NULL, 0, xs, NULL, w, err);
+    if (st) {
+        free(xs);
+        return st;
+    }
+    for (int a = 0; a < 5; a++) {
+        t_bank[a] = NAN;
+        double target = lhq_bank_angles[a] * LHQ_DEG;
+        for (int k = 1; k <= ns; k++) {
+            double f0 = fabs(xs[(size_t)(k - 1) * n + LHQ_X_PHI]);
+            double f1 = fabs(xs[(size_t)k * n + LHQ_X_PHI]);
+            if (f1 >= target && f0 < target) {
+                t_bank[a] = dt * (k - 1 + (target - f0) / (f1 - f0));
+                break;
+            }
+        }
+    }
+    /* roll-rate oscillation: sign of the response, first peak, first minimum after it */
+    double sgn = 0.0;
+    for (int k = 0; k <= ns && sgn == 0.0; k++) {
+        double p = xs[(size_t)k * n + LHQ_X_P];
+        if (fabs(p) > 1e-12)
+            sgn = p > 0 ? 1.0 : -1.0;
+    }
+    *p_ratio = NAN;
+    if (sgn != 0.0) {
+        int peak = -1;
+        for (int k = 1; k < ns && peak < 0; k++) {
+            double a = sgn * xs[(size_t)(k - 1) * n + LHQ_X_P], b = sgn * xs[(size_t)k * n + LHQ_X_P];
+            double c = sgn * xs[(size_t)(k + 1) * n + LHQ_X_P];
+            if (b >= a && b > c)
+                peak = k;
+        }
+        if (peak < 0) {
+            *p_ratio = 1.0; /* monotonic: a first-order roll response */
+        } else {
+            double pk = sgn * xs[(size_t)peak * n + LHQ_X_P], mn = pk;
+            for (int k = peak + 1; k < ns; k++) {
+                double b = sgn * xs[(size_t)k * n + LHQ_X_P];
+                double c = sgn * xs[(size_t)(k + 1) * n + LHQ_X_P];
+                if (b < mn)
+                    mn = b;
+                if (c > b) /* the first minimum */
+                    break;
+            }
+            *p_ratio = mn / pk;
+        }
+    }
+    free(xs);
     return LHQ_OK;
 }

@@ -51,6 +51,8 @@ expect 1 "needs at least one sample" sim "$a7d" --input pulse --on delta_e --mag
 
 expect 2 "class: 'V' is not" hq "$a7d" --class V
 expect 2 "category: 'D' is not" hq "$a7d" --category D
+expect 2 "--speed-range: expected VL" hq "$a7d" --speed-range X
+expect 2 "--roll-input: 'abc' is not a number" hq "$a7d" --roll-input abc
 
 printf 'name: x\nmodes:\n  - {mode: phugoid, n: 1, fcs: basic}\n' > "$out.ft.yaml"
 expect 1 "modes[0].mode: short_period or dutch_roll" flighttest "$a7d" --data "$out.ft.yaml"

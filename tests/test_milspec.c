@@ -13,7 +13,9 @@ static lhq_hq_inputs good(void)
 {
     lhq_hq_inputs in = {.sp_omega_n = 3.0, .sp_zeta = 0.6, .n_alpha = 20.0, .cap = 0.45,
                         .ph_zeta = 0.1, .ph_re = -0.01, .dr_omega_n = 2.0, .dr_zeta = 0.3,
-                        .phi_beta = 1.0, .roll_tau = 0.4, .spiral_re = -0.02};
+                        .phi_beta = 1.0, .roll_tau = 0.4, .spiral_re = -0.02,
+                        .t_bank = {NAN, NAN, NAN, NAN, NAN}, .p_osc_ratio = NAN,
+                        .speed_range = -1};
     return in;
 }
 
@@ -118,6 +120,26 @@ static void test_boundaries(void **state)
     assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "spiral_time_to_double"), 4);
     in.spiral_re = -1.0;
     assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "spiral_time_to_double"), 1);
+    /* roll-rate oscillation, Cat A: 0.60 / 0.25 */
+    in.p_osc_ratio = 0.60;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_rate_oscillation"), 1);
+    in.p_osc_ratio = 0.60 - EPS;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_rate_oscillation"), 2);
+    in.p_osc_ratio = 0.25 - EPS;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_rate_oscillation"), 3);
+    in = good();
+    /* roll performance, Class IV Cat A medium speed: 90 deg in 1.3 / 1.7 / 2.6 s */
+    in.speed_range = 2;
+    in.t_bank[4] = 1.3;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 1);
+    in.t_bank[4] = 1.3 + EPS;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 2);
+    in.t_bank[4] = 2.6 + EPS;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 4);
+    in.speed_range = 3; /* high speed: 50 deg in 1.1 s */
+    in.t_bank[2] = 1.1;
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 1);
+    in = good();
     /* a missing mode is reported worse than Level 3 */
     in = good();
     in.dr_omega_n = NAN;
@@ -149,9 +171,12 @@ static void test_seed_conclusions(void **state)
             const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
             const lhq_mode *ro = lhq_modes_find(&p->modal, LHQ_MODE_ROLL);
             const lhq_mode *spi = lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL);
-            lhq_hq_inputs in = {sp->omega_n, sp->zeta, h.n_alpha, h.cap, ph->zeta, ph->re,
-                                dr->omega_n, dr->zeta, h.phi_beta_eigvec, ro->time_constant,
-                                spi->re};
+            lhq_hq_inputs in = {.sp_omega_n = sp->omega_n, .sp_zeta = sp->zeta,
+                                .n_alpha = h.n_alpha, .cap = h.cap, .ph_zeta = ph->zeta,
+                                .ph_re = ph->re, .dr_omega_n = dr->omega_n, .dr_zeta = dr->zeta,
+                                .phi_beta = h.phi_beta_eigvec, .roll_tau = ro->time_constant,
+                                .spiral_re = spi->re, .t_bank = {NAN, NAN, NAN, NAN, NAN},
+                                .p_osc_ratio = NAN, .speed_range = -1};
             int lph = level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "phugoid");
             int lro = level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_mode_time_constant");
             int lcap = level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "short_period_cap");

@@ -25,7 +25,15 @@ typedef struct {
     double dr_omega_n, dr_zeta, phi_beta;  /* dutch roll, |phi/beta| */
     double roll_tau;                       /* s */
     double spiral_re;                      /* 1/s, > 0 unstable */
+    /* roll performance (3.3.4) and roll-rate oscillation (3.3.2.2), from a step
+     * roll command; NaN when not evaluated */
+    double t_bank[5];                      /* s to bank through 30, 45, 50, 60, 90 deg */
+    double p_osc_ratio;                    /* first minimum / first peak of p */
+    int speed_range;                       /* 0 VL, 1 L, 2 M, 3 H (Class IV; III: L M H) */
 } lhq_hq_inputs;
+
+/* The bank angles of t_bank, deg. */
+extern const double lhq_bank_angles[5];
 
 #define LHQ_HQ_MAX_RESULTS 16
 

@@ -34,4 +34,13 @@ lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double 
                        int nsteps, const lhq_output *outs, int nout, double *xs, double *ys,
                        lhq_expm_work *w, lhq_error *err);
 
+/* A step roll command of `magnitude` on input `input` (MIL-F-8785C 3.3.4,
+ * 3.3.2.2): the time to bank through 30, 45, 50, 60 and 90 deg (linear
+ * interpolation between samples; NaN when not reached within `duration`),
+ * and the roll-rate oscillation ratio, the first minimum of p after its
+ * first peak over that peak (1 when p does not oscillate). */
+lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double dt,
+                         double duration, double t_bank[5], double *p_ratio, lhq_expm_work *w,
+                         lhq_error *err);
+
 #endif
