@@ -51,6 +51,7 @@ add_library(loadhq
   src/hqparams.c
   src/expm.c
   src/sim.c
+  src/input_csv.c
   src/mil8785c.c
   src/flighttest.c
   src/pipeline.c

@@ -181,6 +181,12 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->on = v;
         } else if (strcmp(a, "--preset") == 0) {
             o->preset = v;
+        } else if (strcmp(a, "--input-csv") == 0) {
+            o->input_csv = v;
+        } else if (strcmp(a, "--x0") == 0) {
+            o->x0 = v;
+        } else if (strcmp(a, "--ic") == 0) {
+            o->ic = v;
         } else if (strcmp(a, "--speed-range") == 0) {
             o->speed_range = v;
         } else if (strcmp(a, "--magnitude") == 0 || strcmp(a, "--roll-input") == 0 ||

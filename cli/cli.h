@@ -27,6 +27,7 @@ typedef struct {
     const char *seed_figure;
     const char *mode;     /* a mode name (eigvec --plot) */
     const char *input, *on, *preset; /* sim: excitation kind, input name, preset */
+    const char *input_csv, *x0, *ic; /* sim: input history file, initial state, mode IC */
     double magnitude, period, dt, duration;
     int have_magnitude, have_period;
     const char *cls, *category; /* hq: MIL-F-8785C class and flight-phase category */

@@ -20,8 +20,9 @@ static void hq_help(void)
          "and omega (3.3.1.1), roll-mode time constant (3.3.1.2), spiral time to double\n"
          "(3.3.1.3).  Defaults: Class IV, Category A (the A-7D, seed Chapter V).  Each\n"
          "result names the bound that decided it and whether that bound is confirmed.\n"
-         "  --roll-input M      also fly a step roll command of M (the aileron input's unit:\n"
-         "                      the full-deflection force) for roll performance (3.3.4.1,\n"
+         "  --roll-input M      also fly a step roll command of M (lb of aileron stick force,\n"
+         "                      or deg of delta_a for the basic aircraft; the full-\n"
+         "                      deflection input, 10 s at dt 0.01) for roll performance (3.3.4.1,\n"
          "                      Class IV) and the roll-rate oscillation ratio (3.3.2.2)\n"
          "  --speed-range R     VL, L, M (default) or H, for the roll-performance table");
 }
@@ -92,7 +93,11 @@ int cmd_hq(int argc, char **argv)
             .t_bank = {NAN, NAN, NAN, NAN, NAN}, .p_osc_ratio = NAN, .speed_range = -1};
         if (o.have_magnitude && h.aileron_in >= 0) {
             lhq_expm_work *w = malloc(sizeof *w);
-            lhq_status rs = w ? lhq_roll_step(&p->model, h.aileron_in, o.magnitude, 0.01, 10.0,
+            /* surfaces of the basic aircraft are given in degrees, as in sim */
+            double mag = o.magnitude;
+            if (strcmp(p->model.u[h.aileron_in].unit, "rad") == 0)
+                mag *= LHQ_DEG;
+            lhq_status rs = w ? lhq_roll_step(&p->model, h.aileron_in, mag, 0.01, 10.0,
                                               in.t_bank, &in.p_osc_ratio, w, &e)
                               : LHQ_ENOMEM;
             free(w);

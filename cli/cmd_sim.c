@@ -8,14 +8,15 @@
 static const char *const sim_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                        "--input", "--on", "--magnitude", "--period", "--dt",
                                        "--duration", "--preset", "--csv", "--json", "--plot",
-                                       NULL};
+                                       "--input-csv", "--x0", "--ic", NULL};
 
 static void sim_help(void)
 {
     puts("usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json]\n"
          "         --input step|pulse|doublet|impulse --on INPUT --magnitude M [--period P]\n"
          "         | --preset pitch-doublet|rudder-doublet|bank-20|step-aileron [--magnitude M]\n"
-         "         [--dt T] [--duration D]\n"
+         "         | --input-csv HISTORY.csv\n"
+         "         [--x0 STATE=VALUE,...] [--ic MODE:STATE=VALUE] [--dt T] [--duration D]\n"
          "\n"
          "Time response by exact zero-order hold (one matrix exponential of [[A B][0 0]] T;\n"
          "inputs held over each step).  M in the input's unit: lb for pilot forces, deg\n"
@@ -27,6 +28,13 @@ static void sim_help(void)
          "while the pedal is in, i.e. cas-no-ay during the input and full after it, when\n"
          "the file defines both), bank-20 (initial condition: the spiral eigenvector's real\n"
          "part scaled to 20 deg of bank), step-aileron (10 lb).\n"
+         "--input-csv: header t_s then input names (lb, or deg for surfaces), time\n"
+         "increasing; sampled at kT by linear interpolation, zero before the first row,\n"
+         "the last value after it.\n"
+         "Initial state: --x0 alpha=0.02,phi_deg=10 (the state's unit, or degrees with\n"
+         "_deg); --ic dutch_roll:beta_deg=5 starts on the real part of a mode's\n"
+         "eigenvector scaled so that state has that value (Figures G24-G31).  Either\n"
+         "alone gives the free response.\n"
          "CSV: t_s, every state (rad, rad/s, ft/s), n_z_g, a_y_ft_s2, delta_e_rad,\n"
          "delta_r_rad, delta_a_rad.  --plot FILE draws a strip chart (V, alpha, q, theta,\n"
          "beta, p, r, phi, n_z; angles in deg) instead of printing the table.");
@@ -35,6 +43,105 @@ static void sim_help(void)
 static int pilot_or_surface(const lhq_ss *ss, const char *name)
 {
     return lhq_input_index(ss, name);
+}
+
+static int state_index(const lhq_ss *ss, const char *name, size_t len)
+{
+    for (int i = 0; i < ss->nx; i++)
+        if (strlen(ss->x[i].name) == len && strncmp(ss->x[i].name, name, len) == 0)
+            return i;
+    return -1;
+}
+
+/* "STATE=VALUE" in the state's unit, or "STATE_deg=VALUE" in degrees (deg/s)
+ * for an angle or rate.  Returns the state index, -1 after a usage error. */
+static int state_value(const lhq_ss *ss, const char *opt, const char *item, size_t len,
+                       double *value)
+{
+    const char *eq = memchr(item, '=', len);
+    if (!eq) {
+        cli_error("sim", "%s: expected STATE=VALUE (got '%.*s')", opt, (int)len, item);
+        return -1;
+    }
+    size_t nl = (size_t)(eq - item);
+    double scale = 1.0;
+    int i = state_index(ss, item, nl);
+    if (i < 0 && nl > 4 && strncmp(item + nl - 4, "_deg", 4) == 0) {
+        i = state_index(ss, item, nl - 4);
+        if (i >= 0 && strncmp(ss->x[i].unit, "rad", 3) != 0) {
+            cli_error("sim", "%s: %s is in %s, not an angle", opt, ss->x[i].name, ss->x[i].unit);
+            return -1;
+        }
+        scale = LHQ_DEG;
+    }
+    if (i < 0) {
+        cli_error("sim", "%s: '%.*s' is not a state of the model", opt, (int)nl, item);
+        return -1;
+    }
+    char buf[64];
+    size_t vl = len - nl - 1;
+    if (vl >= sizeof buf)
+        vl = sizeof buf - 1;
+    memcpy(buf, eq + 1, vl);
+    buf[vl] = '\0';
+    char *end;
+    double x = strtod(buf, &end);
+    if (end == buf || *end != '\0' || !isfinite(x)) {
+        cli_error("sim", "%s: %s: '%s' is not a finite number", opt, ss->x[i].name, buf);
+        return -1;
+    }
+    *value = x * scale;
+    return i;
+}
+
+/* --x0 STATE=VALUE[,STATE=VALUE...] adds to x0. */
+static int parse_x0(const lhq_ss *ss, const char *arg, double *x0)
+{
+    const char *s = arg;
+    while (*s) {
+        const char *c = strchr(s, ',');
+        size_t len = c ? (size_t)(c - s) : strlen(s);
+        double v;
+        int i = state_value(ss, "--x0", s, len, &v);
+        if (i < 0)
+            return -1;
+        x0[i] = v;
+        s += len + (c ? 1 : 0);
+    }
+    return 0;
+}
+
+/* --ic MODE:STATE=VALUE (seed Figures G24-G31), see lhq_mode_ic. */
+static int parse_ic(const lhq_ss *ss, const lhq_modal *modal, const char *arg, double *x0,
+                    const char *file)
+{
+    const char *colon = strchr(arg, ':');
+    if (!colon) {
+        cli_error("sim", "--ic: expected MODE:STATE=VALUE, e.g. dutch_roll:beta_deg=5 (got '%s')",
+                  arg);
+        return CLI_EUSAGE;
+    }
+    int k;
+    for (k = 1; k < LHQ_MODE_KIND_COUNT; k++) {
+        const char *nm = lhq_mode_name((lhq_mode_kind)k);
+        if (strlen(nm) == (size_t)(colon - arg) && strncmp(nm, arg, strlen(nm)) == 0)
+            break;
+    }
+    if (k == LHQ_MODE_KIND_COUNT) {
+        cli_error("sim", "--ic: '%.*s' is not a mode (phugoid, short_period, dutch_roll, "
+                  "spiral, roll, spiral_fcs)", (int)(colon - arg), arg);
+        return CLI_EUSAGE;
+    }
+    double v;
+    int si = state_value(ss, "--ic", colon + 1, strlen(colon + 1), &v);
+    if (si < 0)
+        return CLI_EUSAGE;
+    lhq_error e;
+    if (lhq_mode_ic(ss, modal, (lhq_mode_kind)k, si, v, x0, &e) != LHQ_OK) {
+        fprintf(stderr, "loadhq: %s: %s\n", file, e.msg);
+        return CLI_EDATA;
+    }
+    return CLI_OK;
 }
 
 int cmd_sim(int argc, char **argv)
@@ -57,7 +164,7 @@ int cmd_sim(int argc, char **argv)
     lhq_aircraft *ac = malloc(sizeof *ac);
     lhq_point *p = malloc(sizeof *p), *p2 = NULL;
     lhq_expm_work *w = malloc(sizeof *w);
-    double *xs = NULL, *ys = NULL;
+    double *xs = NULL, *ys = NULL, *utab = NULL;
     int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
     char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
     lhq_error e;
@@ -73,7 +180,7 @@ int cmd_sim(int argc, char **argv)
         goto fail;
     const lhq_ss *ss = &p->model;
     const int basic = cfg[0] == LHQ_FCS_BASIC;
-    lhq_excitation ex = {LHQ_EXC_NONE, -1, 0.0, 0.0};
+    lhq_excitation ex = {LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
     double x0[LHQ_MAX_X] = {0};
     int second = -1; /* rudder-doublet: configuration after the input */
     if (o.preset) {
@@ -127,9 +234,17 @@ int cmd_sim(int argc, char **argv)
             rc = CLI_EUSAGE;
             goto out;
         }
-    } else {
+    } else if (o.input_csv) {
+        if (o.input) {
+            cli_error("sim", "give --input or --input-csv, not both");
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        ex.kind = LHQ_EXC_TABLE;
+    } else if (o.input || (!o.x0 && !o.ic)) {
         if (!o.input || !o.on || !o.have_magnitude) {
-            cli_error("sim", "give --input, --on and --magnitude, or --preset");
+            cli_error("sim", "give --input, --on and --magnitude, --input-csv, --x0, --ic or "
+                      "--preset");
             rc = CLI_EUSAGE;
             goto out;
         }
@@ -159,6 +274,13 @@ int cmd_sim(int argc, char **argv)
         }
         ex.magnitude = o.magnitude;
     }
+    if (o.x0 && parse_x0(ss, o.x0, x0)) {
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    if (o.ic && (rc = parse_ic(ss, &p->modal, o.ic, x0, o.file)) != CLI_OK)
+        goto out;
+    rc = CLI_EDATA;
     /* surfaces of the basic aircraft are given in degrees */
     if (ex.input >= 0 && strcmp(p->model.u[ex.input].unit, "rad") == 0)
         ex.magnitude *= LHQ_DEG;
@@ -183,6 +305,19 @@ int cmd_sim(int argc, char **argv)
             goto fail;
         }
     }
+    if (ex.kind == LHQ_EXC_TABLE) {
+        utab = malloc(sizeof(double) * (size_t)(nsteps + 1) * (size_t)(p->model.nu));
+        if (!utab) {
+            free(outs);
+            goto out;
+        }
+        if (lhq_input_csv(o.input_csv, &p->model, o.dt, nsteps, utab, &e) != LHQ_OK) {
+            free(outs);
+            goto fail;
+        }
+        ex.table = utab;
+        ex.ntable = nsteps + 1;
+    }
     int k1 = nsteps;
     if (second >= 0) /* first phase: while the pedal is in */
         k1 = 2 * lhq_exc_samples(ex.period, o.dt) < nsteps ? 2 * lhq_exc_samples(ex.period, o.dt)
@@ -197,7 +332,7 @@ int cmd_sim(int argc, char **argv)
             free(outs);
             goto fail;
         }
-        lhq_excitation none = {LHQ_EXC_NONE, -1, 0.0, 0.0};
+        lhq_excitation none = {LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
         for (int i = 0; i < nout; i++) {
             const char *name = i < n ? p2->model.x[i].name : extra[i - n];
             if (lhq_output_row(ac, p2, name, &outs[i], &e) != LHQ_OK) {
@@ -291,5 +426,6 @@ out:
     free(w);
     free(xs);
     free(ys);
+    free(utab);
     return rc;
 }

@@ -265,11 +265,12 @@ lhq_status lhq_hq_evaluate(const lhq_hq_inputs *in, lhq_ac_class cls, lhq_catego
             if (roll_iv[i].range != in->speed_range || roll_iv[i].cat != (int)cat)
                 continue;
             int a = 0;
-            while (a < 4 && lhq_bank_angles[a] != roll_iv[i].angle)
+            while (a < 5 && lhq_bank_angles[a] != roll_iv[i].angle)
                 a++;
-            double t = in->t_bank[a];
-            if (isnan(t))
-                break;
+            if (a == 5)
+                break; /* a table row for an angle lhq_roll_step does not time */
+            /* not reached in the simulated time: worse than any level */
+            double t = isnan(in->t_bank[a]) ? INFINITY : in->t_bank[a];
             lhq_hq_result *q = &r[out->n++];
             q->criterion = "roll_performance";
             q->paragraph = "3.3.4.1";

@@ -35,7 +35,7 @@ lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double 
     const int n = ss->nx, m = ss->nu;
     if (nsteps < 0 || nsteps > 10000000)
         return lhq_error_set(err, LHQ_EVALUE, "sim: %d steps", nsteps);
-    if (ex->kind != LHQ_EXC_NONE && (ex->input < 0 || ex->input >= m))
+    if (ex->kind != LHQ_EXC_NONE && ex->kind != LHQ_EXC_TABLE && (ex->input < 0 || ex->input >= m))
         return lhq_error_set(err, LHQ_EINVAL, "sim: no input %d", ex->input);
     if ((ex->kind == LHQ_EXC_PULSE || ex->kind == LHQ_EXC_DOUBLET) &&
         lhq_exc_samples(ex->period, dt) < 1)
@@ -43,22 +43,34 @@ lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double 
                              "sim: a %s of period %g s needs at least one sample of %g s at "
                              "each sign (period >= 2 dt)",
                              ex->kind == LHQ_EXC_PULSE ? "pulse" : "doublet", ex->period, dt);
+    if (ex->kind == LHQ_EXC_TABLE && (!ex->table || ex->ntable < 1))
+        return lhq_error_set(err, LHQ_EINVAL, "sim: empty input table");
     double phi[LHQ_MAX_X * LHQ_MAX_X], gam[LHQ_MAX_X * LHQ_MAX_U];
     lhq_status st = lhq_zoh(ss, dt, phi, gam, w, err);
     if (st)
         return st;
-    double x[LHQ_MAX_X], xn[LHQ_MAX_X];
+    double x[LHQ_MAX_X], xn[LHQ_MAX_X], u[LHQ_MAX_U];
     for (int i = 0; i < n; i++)
         x[i] = x0 ? x0[i] : 0.0;
     if (ex->kind == LHQ_EXC_IMPULSE)
         for (int i = 0; i < n; i++)
             x[i] += LHQ_B(ss, i, ex->input) * ex->magnitude;
     for (int k = 0; k <= nsteps; k++) {
-        double u = ex->kind == LHQ_EXC_NONE ? 0.0 : lhq_exc_value(ex, dt, k);
+        /* the input vector held over [kT, (k+1)T) */
+        for (int j = 0; j < m; j++)
+            u[j] = 0.0;
+        if (ex->kind == LHQ_EXC_TABLE) {
+            const double *row = ex->table + (size_t)(k < ex->ntable ? k : ex->ntable - 1) * m;
+            memcpy(u, row, sizeof(double) * (size_t)m);
+        } else if (ex->kind != LHQ_EXC_NONE) {
+            u[ex->input] = lhq_exc_value(ex, dt, k);
+        }
         if (xs)
             memcpy(xs + (size_t)k * n, x, sizeof(double) * (size_t)n);
         for (int o = 0; ys && o < nout; o++) {
-            double y = ex->kind == LHQ_EXC_NONE ? 0.0 : outs[o].d[ex->input] * u;
+            double y = 0.0;
+            for (int j = 0; j < m; j++)
+                y += outs[o].d[j] * u[j];
             for (int i = 0; i < n; i++)
                 y += outs[o].c[i] * x[i];
             ys[(size_t)k * nout + o] = y;
@@ -66,7 +78,9 @@ lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double 
         if (k == nsteps)
             break;
         for (int i = 0; i < n; i++) {
-            double v = ex->kind == LHQ_EXC_NONE ? 0.0 : gam[i * m + ex->input] * u;
+            double v = 0.0;
+            for (int j = 0; j < m; j++)
+                v += gam[i * m + j] * u[j];
             for (int j = 0; j < n; j++)
                 v += phi[i * n + j] * x[j];
             xn[i] = v;
@@ -80,6 +94,30 @@ lhq_status lhq_sim_run(const lhq_ss *ss, const lhq_excitation *ex, const double 
     return LHQ_OK;
 }
 
+lhq_status lhq_mode_ic(const lhq_ss *ss, const lhq_modal *modal, lhq_mode_kind kind, int state,
+                       double value, double *x0, lhq_error *err)
+{
+    if (state < 0 || state >= ss->nx || !isfinite(value))
+        return lhq_error_set(err, LHQ_EINVAL, "mode initial condition: bad state %d or value %g",
+                             state, value);
+    const lhq_mode *md = lhq_modes_find(modal, kind);
+    if (!md)
+        return lhq_error_set(err, LHQ_EVALUE, "the model has no %s mode", lhq_mode_name(kind));
+    lhq_eigvec ev;
+    lhq_status st = lhq_eigvec_of(ss, modal, md, &ev, err);
+    if (st)
+        return st;
+    double ar = ev.re[state], ai = ev.im[state], d = ar * ar + ai * ai, big = 0.0;
+    for (int i = 0; i < ss->nx; i++)
+        big = fmax(big, hypot(ev.re[i], ev.im[i]));
+    if (!(d > 1e-20 * big * big))
+        return lhq_error_set(err, LHQ_EVALUE, "the %s mode does not move %s",
+                             lhq_mode_name(kind), ss->x[state].name);
+    for (int i = 0; i < ss->nx; i++) /* Re(v_i / v_state) */
+        x0[i] += (ev.re[i] * ar + ev.im[i] * ai) / d * value;
+    return LHQ_OK;
+}
+
 lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double dt,
                          double duration, double t_bank[5], double *p_ratio, lhq_expm_work *w,
                          lhq_error *err)
@@ -90,7 +128,7 @@ lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double d
     double *xs = malloc(sizeof(double) * (size_t)(ns + 1) * (size_t)n);
     if (!xs)
         return lhq_error_set(err, LHQ_ENOMEM, "roll step: out of memory");
-    lhq_excitation ex = {LHQ_EXC_STEP, input, magnitude, 0.0};
+    lhq_excitation ex = {LHQ_EXC_STEP, input, magnitude, 0.0, NULL, 0};
     lhq_status st = lhq_sim_run(ss, &ex, NULL, dt, ns, NULL, 0, xs, NULL, w, err);
     if (st) {
         free(xs);

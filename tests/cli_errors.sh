@@ -51,6 +51,11 @@ expect 1 "needs at least one sample" sim "$a7d" --input pulse --on delta_e --mag
 
 expect 2 "class: 'V' is not" hq "$a7d" --class V
 expect 2 "category: 'D' is not" hq "$a7d" --category D
+expect 2 "--ic: 'foo' is not a mode" sim "$a7d" --ic foo:beta=1
+expect 2 "--x0: 'zz' is not a state" sim "$a7d" --x0 zz=1
+expect 2 "--x0: V is in ft/s, not an angle" sim "$a7d" --x0 V_deg=1
+expect 1 "nonexistent.csv: cannot open" sim "$a7d" --input-csv "$dir/nonexistent.csv"
+expect 1 "the header must be t_s then input names" sim "$a7d" --input-csv "$dir/data/malformed/missing-weight.yaml"
 expect 2 "--speed-range: expected VL" hq "$a7d" --speed-range X
 expect 2 "--roll-input: 'abc' is not a number" hq "$a7d" --roll-input abc
 

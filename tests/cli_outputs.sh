@@ -46,8 +46,11 @@ for pr in pitch-doublet rudder-doublet bank-20 step-aileron; do
 done
 check "sim strip chart svg" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --preset rudder-doublet --plot $tmp/sim.svg && svgok $tmp/sim.svg"
 check "sim bank-20 starts at 20 deg of bank" "\"$bin\" sim \"$a7d\" --n 1 --preset bank-20 --json | pyjson \"i=d['columns'].index('phi'); assert abs(d['rows'][0][i]-0.3490658503988659)<1e-12\""
+printf 't_s,delta_ep\n0,5\n0.99,5\n1,-5\n1.99,-5\n2,0\n' >$tmp/doublet.csv
+check "sim --input-csv equals the built-in doublet" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --input-csv $tmp/doublet.csv --duration 5 >$tmp/a.csv && \"$bin\" sim \"$a7d\" --n 2 --fcs full --input doublet --on delta_ep --magnitude 5 --period 2 --duration 5 >$tmp/b.csv && cmp $tmp/a.csv $tmp/b.csv"
+check "sim --ic dutch_roll:beta_deg=5 starts at 5 deg of sideslip" "\"$bin\" sim \"$a7d\" --n 1 --ic dutch_roll:beta_deg=5 --x0 V=3 --json | pyjson \"c=d['columns']; r=d['rows'][0]; assert abs(r[c.index('beta')]-0.08726646259971647)<1e-12 and r[c.index('V')]==3\""
 check "hq --json fields" "\"$bin\" hq \"$a7d\" --n 1,2,3 --fcs full --compat riemer1984 --json | pyjson \"r=d['results']; [r[0][k] for k in ['criterion','paragraph','mode','n','fcs','value','level','confirmed']]; o=d['overall']; assert [x['level'] for x in o][0]==1 and o[1]['level']>1 and d['class']=='IV' and d['category']=='A'\""
-check "hq --roll-input adds 3.3.2.2 and 3.3.4.1 rows" "\"$bin\" hq \"$a7d\" --n 1 --roll-input 0.5 --json | pyjson \"r={x['criterion']:x for x in d['results']}; rp=r['roll_performance']; ro=r['roll_rate_oscillation']; assert rp['paragraph']=='3.3.4.1' and 0<rp['value']<5 and 0<ro['value']<=1\""
+check "hq --roll-input adds 3.3.2.2 and 3.3.4.1 rows" "\"$bin\" hq \"$a7d\" --n 1 --roll-input 20 --json | pyjson \"r={x['criterion']:x for x in d['results']}; rp=r['roll_performance']; ro=r['roll_rate_oscillation']; assert rp['paragraph']=='3.3.4.1' and 0<rp['value']<5 and 0<ro['value']<=1\""
 check "flighttest --json rows from the data file" "\"$bin\" flighttest \"$a7d\" --compat riemer1984 --json | pyjson \"r=d['rows']; assert len(r)==37; x=[q for q in r if q['quantity'].startswith('dutch roll zeta') and q['n']==1 and q['fcs']=='full'][0]; assert abs(x['measured']-0.303)<1e-12 and abs(x['difference']-(x['predicted']-x['measured']))<1e-12\""
 check "report writes a page whose figures all exist" "\"$bin\" report \"$a7d\" --out $tmp/rep 2>/dev/null >/dev/null && python3 -c \"
 import html.parser,os,sys

@@ -136,10 +136,11 @@ static void test_boundaries(void **state)
     assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 2);
     in.t_bank[4] = 2.6 + EPS;
     assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 4);
+    in.t_bank[4] = NAN; /* 90 deg not reached in the simulated time */
+    assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 4);
     in.speed_range = 3; /* high speed: 50 deg in 1.1 s */
     in.t_bank[2] = 1.1;
     assert_int_equal(level(&in, LHQ_CLASS_IV, LHQ_CAT_A, "roll_performance"), 1);
-    in = good();
     /* a missing mode is reported worse than Level 3 */
     in = good();
     in.dr_omega_n = NAN;

@@ -27,7 +27,8 @@ typedef struct {
     double spiral_re;                      /* 1/s, > 0 unstable */
     /* roll performance (3.3.4) and roll-rate oscillation (3.3.2.2), from a step
      * roll command; NaN when not evaluated */
-    double t_bank[5];                      /* s to bank through 30, 45, 50, 60, 90 deg */
+    double t_bank[5];                      /* s to bank through 30, 45, 50, 60, 90 deg;
+                                              NaN: not reached (then Level 4) */
     double p_osc_ratio;                    /* first minimum / first peak of p */
     int speed_range;                       /* 0 VL, 1 L, 2 M, 3 H (Class IV; III: L M H) */
 } lhq_hq_inputs;

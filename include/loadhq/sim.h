@@ -3,6 +3,7 @@
 #ifndef LOADHQ_SIM_H
 #define LOADHQ_SIM_H
 
+#include "loadhq/eigvec.h"
 #include "loadhq/expm.h"
 #include "loadhq/tf.h"
 
@@ -11,7 +12,9 @@ typedef enum {
     LHQ_EXC_STEP,      /* M from t = 0 */
     LHQ_EXC_PULSE,     /* NI = floor(P / 2T) samples at +M (program lines 650-940) */
     LHQ_EXC_DOUBLET,   /* NI samples at +M, then NI at -M */
-    LHQ_EXC_IMPULSE    /* an impulse of area M: x(0+) = x0 + B M */
+    LHQ_EXC_IMPULSE,   /* an impulse of area M: x(0+) = x0 + B M */
+    LHQ_EXC_TABLE      /* a time history: row k of `table` (every input) held
+                          over [kT, (k+1)T), the last row after the table */
 } lhq_exc_kind;
 
 typedef struct {
@@ -19,6 +22,8 @@ typedef struct {
     int input;          /* model input index */
     double magnitude;   /* in the input's unit */
     double period;      /* s, for pulse and doublet */
+    const double *table; /* LHQ_EXC_TABLE: ntable rows of nu values, model units */
+    int ntable;
 } lhq_excitation;
 
 /* Samples at +M of a pulse or doublet of period P at step T. */
@@ -26,6 +31,24 @@ int lhq_exc_samples(double period, double T);
 
 /* The input held over [kT, (k+1)T). */
 double lhq_exc_value(const lhq_excitation *x, double T, int k);
+
+/* Read a time history of the inputs from a CSV file: a header `t_s` then
+ * input names of the model (any subset, any order; inputs not named stay
+ * zero), then rows of numbers with time increasing.  Pilot forces in lb,
+ * surfaces (inputs in rad) in degrees, as --magnitude.  The history is
+ * sampled at t = kT, k = 0..nsteps, by linear interpolation (zero before the
+ * first time, the last value after the last), into table ((nsteps+1) x nu).
+ * Errors name the file, line and column. */
+lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nsteps,
+                         double *table, lhq_error *err);
+
+/* Add to x0 the initial condition that excites only mode `kind`: the real
+ * part of its eigenvector v scaled so that state `state` starts at `value`,
+ * x0 += Re(v / v_state) value (seed Figures G24-G31).  Dividing by the
+ * complex component first makes that component real.  An error when the
+ * model has no such mode or the mode does not move that state. */
+lhq_status lhq_mode_ic(const lhq_ss *ss, const lhq_modal *modal, lhq_mode_kind kind, int state,
+                       double value, double *x0, lhq_error *err);
 
 /* Simulate nsteps steps of dt from x0 (NULL: zero).  Writes the state at
  * every sample to xs ((nsteps+1) x nx, may be NULL) and the outputs to ys
