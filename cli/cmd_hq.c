@@ -7,7 +7,7 @@
 
 static const char *const hq_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                       "--json", "--class", "--category", "--roll-input",
-                                      "--speed-range", NULL};
+                                      "--speed-range", "--plot", NULL};
 
 static void hq_help(void)
 {
@@ -24,7 +24,9 @@ static void hq_help(void)
          "                      or deg of delta_a for the basic aircraft; the full-\n"
          "                      deflection input, 10 s at dt 0.01) for roll performance (3.3.4.1,\n"
          "                      Class IV) and the roll-rate oscillation ratio (3.3.2.2)\n"
-         "  --speed-range R     VL, L, M (default) or H, for the roll-performance table");
+         "  --speed-range R     VL, L, M (default) or H, for the roll-performance table\n"
+         "  --plot FILE         draw the short-period chart of Figures 1-3 (omega_nsp against\n"
+         "                      n/alpha, log-log, with the level regions) instead of the table");
 }
 
 int cmd_hq(int argc, char **argv)
@@ -63,6 +65,7 @@ int cmd_hq(int argc, char **argv)
     char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
     lhq_hq_eval *ev = NULL;
     double *ns = NULL;
+    lhq_cap_chart *chart = NULL;
     if (!ac || !p || cli_load(&o, ac))
         goto out;
     if (cli_fcs_list("hq", &o, ac, cfg, fnames, &nf)) {
@@ -71,8 +74,15 @@ int cmd_hq(int argc, char **argv)
     }
     ev = malloc(sizeof *ev * (size_t)(o.ncases * nf));
     ns = malloc(sizeof *ns * (size_t)(o.ncases * nf));
-    if (!ev || !ns)
+    chart = calloc(1, sizeof *chart);
+    if (!ev || !ns || !chart)
         goto out;
+    if (o.plot && (nf > LHQ_PLOT_MAX_SERIES || o.ncases > LHQ_PLOT_MAX_CASES)) {
+        cli_error("hq", "--plot: at most %d configurations and %d load factors",
+                  LHQ_PLOT_MAX_SERIES, LHQ_PLOT_MAX_CASES);
+        rc = CLI_EUSAGE;
+        goto out;
+    }
     for (int i = 0; i < o.ncases * nf; i++) {
         lhq_hqparams h;
         if (lhq_point_run(ac, &o.cases[i / nf], o.compat, cfg[i % nf], p, &e) != LHQ_OK ||
@@ -108,6 +118,28 @@ int cmd_hq(int argc, char **argv)
         if (lhq_hq_evaluate(&in, cls, cat, &ev[i], &e) != LHQ_OK)
             goto fail;
         ns[i] = p->trim.n;
+        if (o.plot) {
+            chart->n[i / nf] = p->trim.n;
+            chart->n_alpha[i % nf][i / nf] = h.n_alpha;
+            chart->omega[i % nf][i / nf] = sp ? sp->omega_n : NAN;
+        }
+    }
+    if (o.plot) {
+        chart->nseries = nf;
+        chart->ncases = o.ncases;
+        for (int k = 0; k < nf; k++)
+            chart->labels[k] = fnames[k];
+        for (int L = 0; L < 3; L++)
+            if (lhq_hq_sp_region(cls, cat, L + 1, &chart->level[L], &e) != LHQ_OK)
+                goto fail;
+        char title[160];
+        snprintf(title, sizeof title, "%.40s: short period, Class %s, Cat %c%s%s", ac->name,
+                 lhq_class_name(cls), 'A' + cat, o.compat ? ", " : "",
+                 o.compat ? lhq_compat_name(o.compat) : "");
+        if (lhq_plot_cap(o.plot, title, chart, &e) != LHQ_OK)
+            goto fail;
+        rc = CLI_OK;
+        goto out;
     }
     if (json) {
         jdoc *jd = j_new();
@@ -166,5 +198,6 @@ out:
     free(p);
     free(ev);
     free(ns);
+    free(chart);
     return rc;
 }

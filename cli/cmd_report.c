@@ -226,6 +226,12 @@ int cmd_report(int argc, char **argv)
     {
         char *a[] = {"loadhq", "hq", file, "--n", nl, "--fcs", fcsl, NULL};
         pre_of(h, dir, cmd_hq, 7, a);
+        char cf[600];
+        snprintf(cf, sizeof cf, "%s/short-period-cap.svg", dir);
+        char *c[] = {"loadhq", "hq", file, "--n", nl, "--fcs", fcsl, "--plot", cf, NULL};
+        pre_of(h, dir, cmd_hq, 9, c);
+        fputs("<p>Short period against the level regions of MIL-F-8785C Figure 1:</p>"
+              "<img src=\"short-period-cap.svg\" alt=\"omega_sp against n/alpha\">\n", h);
         char *b[] = {"loadhq", "hqparams", file, "--n", nl, "--fcs", fcsl, NULL};
         pre_of(h, dir, cmd_hqparams, 7, b);
     }

@@ -210,6 +210,39 @@ static void level_of(int q, double v, lhq_ac_class cls, lhq_category cat, double
     }
 }
 
+/* the bounds of quantity q at one level: 0 when the table has no row */
+static int bounds_of(int q, lhq_ac_class cls, lhq_category cat, int level, double *mn,
+                     double *mx, int *confirmed)
+{
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0]; i++) {
+        const row *w = &rows[i];
+        if (w->q == q && w->level == level && (w->classes & CL(cls)) && (w->cats & CA(cat))) {
+            *mn = w->min;
+            *mx = w->max;
+            *confirmed = strcmp(w->tag, "M") != 0;
+            return 1;
+        }
+    }
+    return 0;
+}
+
+lhq_status lhq_hq_sp_region(lhq_ac_class cls, lhq_category cat, int level, lhq_sp_region *out,
+                            lhq_error *err)
+{
+    if ((int)cls < 0 || cls >= LHQ_CLASS_COUNT || (int)cat < 0 || cat >= LHQ_CAT_COUNT ||
+        level < 1 || level > 3)
+        return lhq_error_set(err, LHQ_EINVAL, "short-period region: class %d, category %d, "
+                             "level %d", (int)cls, (int)cat, level);
+    double wmax;
+    int c1, c2;
+    if (!bounds_of(Q_CAP, cls, cat, level, &out->cap_min, &out->cap_max, &c1) ||
+        !bounds_of(Q_SP_OMEGA, cls, cat, level, &out->omega_min, &wmax, &c2))
+        return lhq_error_set(err, LHQ_ERANGE, "short-period region: no Level %d bounds for "
+                             "Class %s, Category %c", level, lhq_class_name(cls), 'A' + cat);
+    out->confirmed = c1 && c2;
+    return LHQ_OK;
+}
+
 lhq_status lhq_hq_evaluate(const lhq_hq_inputs *in, lhq_ac_class cls, lhq_category cat,
                            lhq_hq_eval *out, lhq_error *err)
 {
@@ -250,7 +283,7 @@ lhq_status lhq_hq_evaluate(const lhq_hq_inputs *in, lhq_ac_class cls, lhq_catego
         r[out->n].confirmed = 0; /* the adjustment is recalled, not confirmed */
         size_t l = strlen(r[out->n].boundary);
         snprintf(r[out->n].boundary + l, sizeof r[out->n].boundary - l,
-                 " (raised: omega^2|phi/beta| = %.3g > 20, M)", x);
+                 " (raised: omega^2|phi/beta| = %.4g > 20, M)", x);
     }
     out->n++;
     level_of(Q_DR_OMEGA, in->dr_omega_n, cls, cat, NULL, &r[out->n++]);

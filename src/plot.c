@@ -310,3 +310,145 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int np,
     plend();
     return LHQ_OK;
 }
+
+/* A polyline y = sqrt(cap x) over [x0, x1] (log10 coordinates). */
+static void cap_line(double cap, double x0, double x1)
+{
+    enum { K = 48 };
+    PLFLT xs[K], ys[K];
+    for (int i = 0; i < K; i++) {
+        double lx = log10(x0) + (log10(x1) - log10(x0)) * i / (K - 1);
+        xs[i] = lx;
+        ys[i] = 0.5 * (log10(cap) + lx);
+    }
+    plline(K, xs, ys);
+}
+
+lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart *ch,
+                        lhq_error *err)
+{
+    if (ch->nseries < 0 || ch->nseries > LHQ_PLOT_MAX_SERIES || ch->ncases < 0 ||
+        ch->ncases > LHQ_PLOT_MAX_CASES)
+        return lhq_error_set(err, LHQ_EINVAL, "plot: %d series of %d cases", ch->nseries,
+                             ch->ncases);
+    /* Figures 1-3 span n/alpha 1-100 g/rad and omega 0.1-100 rad/s; widen for the data */
+    double xlo = 1.0, xhi = 100.0, ylo = 0.1, yhi = 100.0;
+    for (int s = 0; s < ch->nseries; s++)
+        for (int c = 0; c < ch->ncases; c++) {
+            double x = ch->n_alpha[s][c], y = ch->omega[s][c];
+            if (!(x > 0) || !(y > 0) || !isfinite(x) || !isfinite(y))
+                continue;
+            xlo = fmin(xlo, x / 1.5);
+            xhi = fmax(xhi, x * 1.5);
+            ylo = fmin(ylo, y / 1.5);
+            yhi = fmax(yhi, y * 1.5);
+        }
+    const double lx0 = floor(log10(xlo)), lx1 = ceil(log10(xhi));
+    const double ly0 = floor(log10(ylo)), ly1 = ceil(log10(yhi));
+    xlo = pow(10, lx0);
+    xhi = pow(10, lx1);
+    lhq_status st = begin(path, 900, 800, err);
+    if (st)
+        return st;
+    pladv(0);
+    plvpor(0.11, 0.95, 0.14, 0.9);
+    plwind(lx0, lx1, ly0, ly1);
+    plcol0(9);
+    plbox("g", 0, 0, "g", 0, 0);
+    plcol0(1);
+    plbox("bclnst", 0, 0, "bclnstv", 0, 0);
+    pllab("n/#ga (g/rad)", "#gw#dn#u#dsp#u (rad/s)", title);
+    /* the level boundaries: Level 1 solid, Level 2 short dashes, Level 3 long
+     * dashes (a Level 3 bound equal to Level 2's is not drawn twice) */
+    for (int L = 0; L < 3; L++) {
+        lhq_sp_region r3 = ch->level[L];
+        if (L == 2) {
+            if (r3.cap_min == ch->level[1].cap_min)
+                r3.cap_min = NAN;
+            if (r3.cap_max == ch->level[1].cap_max)
+                r3.cap_max = NAN;
+            if (r3.omega_min == ch->level[1].omega_min)
+                r3.omega_min = NAN;
+        }
+        const lhq_sp_region *r = &r3;
+        pllsty(L + 1 == 1 ? 1 : L + 1 == 2 ? 2 : 3);
+        plwidth(L == 0 ? 2.0 : 1.5);
+        plcol0(1);
+        const int floor_ = !isnan(r->omega_min) && r->omega_min > 0;
+        const double w2 = floor_ ? r->omega_min * r->omega_min : 0.0;
+        if (!isnan(r->cap_min) && r->cap_min > 0)
+            cap_line(r->cap_min, floor_ ? fmax(xlo, w2 / r->cap_min) : xlo, xhi);
+        if (!isnan(r->cap_max) && r->cap_max > 0)
+            cap_line(r->cap_max, floor_ ? fmax(xlo, w2 / r->cap_max) : xlo, xhi);
+        if (floor_) {
+            double a = !isnan(r->cap_max) && r->cap_max > 0 ? fmax(xlo, w2 / r->cap_max) : xlo;
+            double b = !isnan(r->cap_min) && r->cap_min > 0 ? fmin(xhi, w2 / r->cap_min) : xhi;
+            if (b > a) {
+                PLFLT xs[2] = {log10(a), log10(b)}, ys[2] = {log10(r->omega_min),
+                                                           log10(r->omega_min)};
+                plline(2, xs, ys);
+            }
+        }
+    }
+    pllsty(1);
+    plwidth(1.0);
+    /* region names, placed at a quarter of the n/alpha range */
+    {
+        const lhq_sp_region *r1 = &ch->level[0], *r2 = &ch->level[1];
+        const double lx = lx0 + 0.72 * (lx1 - lx0);
+        plschr(0, 0.8);
+        if (!isnan(r1->cap_min) && !isnan(r1->cap_max))
+            plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r1->cap_max)) + lx), 1, 0.5, 0.5,
+                   "Level 1");
+        if (!isnan(r1->cap_max) && !isnan(r2->cap_max))
+            plptex(lx, 0.5 * (0.5 * (log10(r1->cap_max) + log10(r2->cap_max)) + lx), 1, 0.5, 0.5,
+                   "Level 2");
+        if (!isnan(r1->cap_min) && !isnan(r2->cap_min))
+            plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r2->cap_min)) + lx), 1, 0.5, 0.5,
+                   "Level 2");
+        if (!isnan(r2->cap_min))
+            plptex(lx, 0.5 * (log10(r2->cap_min) - 0.5 + lx), 1, 0.5, 0.5, "Level 3");
+        if (!isnan(r2->cap_max))
+            plptex(lx - 0.12 * (lx1 - lx0), 0.5 * (log10(r2->cap_max) + 0.5 + lx - 0.12 * (lx1 - lx0)),
+                   1, 0.5, 0.5, "Level 3");
+        plschr(0, 1.0);
+    }
+    /* the computed points, joined in order of load factor */
+    static const PLINT sym[8] = {2, 5, 4, 6, 7, 11, 13, 3};
+    for (int s = 0; s < ch->nseries; s++) {
+        plcol0(2 + s % 9);
+        PLFLT px = 0, py = 0;
+        int have = 0;
+        for (int c = 0; c < ch->ncases; c++) {
+            double x = ch->n_alpha[s][c], y = ch->omega[s][c];
+            if (!(x > 0) || !(y > 0) || !isfinite(x) || !isfinite(y))
+                continue;
+            PLFLT qx = log10(x), qy = log10(y);
+            plssym(0, 0.8);
+            plpoin(1, &qx, &qy, sym[s % 8]);
+            if (have) {
+                PLFLT xs[2] = {px, qx}, ys[2] = {py, qy};
+                plwidth(1.5);
+                plline(2, xs, ys);
+                plwidth(1.0);
+            }
+            char lab[24];
+            snprintf(lab, sizeof lab, " %gg", ch->n[c]);
+            plschr(0, 0.5);
+            plptex(qx, qy, 1, 0, 0, lab);
+            plschr(0, 1.0);
+            px = qx;
+            py = qy;
+            have = 1;
+        }
+    }
+    plssym(0, 1.0);
+    legend(ch->nseries, ch->labels, 0.05, 0.95, 0.05);
+    plcol0(1);
+    plschr(0, 0.7);
+    plmtex("b", 6.0, 0.0, 0.0, "Level 1 bounds solid, Level 2 dashed, Level 3 long dashes; "
+           "3.2.2.1.1, CAP = #gw#u2#d/(n/#ga)");
+    plschr(0, 1.0);
+    plend();
+    return LHQ_OK;
+}

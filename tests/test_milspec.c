@@ -196,9 +196,37 @@ static void test_seed_conclusions(void **state)
     free(p);
 }
 
+/* The short-period regions of Figure 1 (Category A): CAP 0.28-3.6 with
+ * omega >= 1 (Level 1), 0.16-10 with omega >= 0.6 (Level 2), CAP >= 0.16
+ * (Level 3); the Level 1 floor meets the lower CAP line at n/alpha 1/0.28 =
+ * 3.5714 g/rad, the Level 2 one at 0.36/0.16 = 2.25 (the reference notes'
+ * vertices).  Category C's Level 2 floor is recalled (tag M). */
+static void test_sp_regions(void **state)
+{
+    (void)state;
+    lhq_sp_region r;
+    lhq_error e;
+    assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_A, 1, &r, &e), LHQ_OK);
+    check_close("Cat A L1 CAP min", r.cap_min, 0.28, 0);
+    check_close("Cat A L1 CAP max", r.cap_max, 3.6, 0);
+    check_close("Cat A L1 omega floor", r.omega_min, 1.0, 0);
+    check_close("L1 vertex n/alpha", r.omega_min * r.omega_min / r.cap_min, 3.5714, 1e-4);
+    assert_true(r.confirmed);
+    assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_A, 2, &r, &e), LHQ_OK);
+    check_close("L2 vertex n/alpha", r.omega_min * r.omega_min / r.cap_min, 2.25, 1e-12);
+    check_close("Cat A L2 CAP max", r.cap_max, 10.0, 0);
+    assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_A, 3, &r, &e), LHQ_OK);
+    check_close("Cat A L3 CAP min", r.cap_min, 0.16, 0);
+    assert_true(isnan(r.cap_max) && isnan(r.omega_min));
+    assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_C, 2, &r, &e), LHQ_OK);
+    assert_false(r.confirmed);
+    assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_A, 4, &r, &e), LHQ_EINVAL);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_boundaries),
+                                       cmocka_unit_test(test_sp_regions),
                                        cmocka_unit_test(test_seed_conclusions)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

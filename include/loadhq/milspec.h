@@ -58,4 +58,16 @@ typedef struct {
 lhq_status lhq_hq_evaluate(const lhq_hq_inputs *in, lhq_ac_class cls, lhq_category cat,
                            lhq_hq_eval *out, lhq_error *err);
 
+/* The short-period region of one level in the (n/alpha, omega_nsp) plane of
+ * Figures 1-3 (3.2.2.1.1): CAP = omega^2 / (n/alpha) between cap_min and
+ * cap_max and omega >= omega_min; NaN where the table has no bound.
+ * `confirmed` is 0 when a bound is recalled rather than confirmed (tag M). */
+typedef struct {
+    double cap_min, cap_max, omega_min;
+    int confirmed;
+} lhq_sp_region;
+
+lhq_status lhq_hq_sp_region(lhq_ac_class cls, lhq_category cat, int level, lhq_sp_region *out,
+                            lhq_error *err);
+
 #endif

@@ -4,6 +4,7 @@
 #define LOADHQ_PLOT_H
 
 #include "loadhq/error.h"
+#include "loadhq/milspec.h"
 
 typedef enum { LHQ_FIG_SVG = 0, LHQ_FIG_PNG, LHQ_FIG_PDF } lhq_fig_format;
 
@@ -57,5 +58,22 @@ lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand
 lhq_status lhq_plot_strip(const char *path, const char *title, int npanels,
                           const char *const *names, const char *const *units, int npts,
                           const double *t, const double *const *y, lhq_error *err);
+
+/* The short-period chart of MIL-F-8785C Figures 1-3: omega_nsp (rad/s)
+ * against n/alpha (g/rad) on log-log axes, the Level 1 and 2 regions (CAP
+ * lines and omega floors) and the Level 3 CAP floor, and the computed
+ * points of each series (a configuration) joined in order of load factor,
+ * each marked with its n.  NaN points are skipped. */
+typedef struct {
+    lhq_sp_region level[3];
+    int nseries, ncases;
+    const char *labels[LHQ_PLOT_MAX_SERIES];
+    double n[LHQ_PLOT_MAX_CASES];
+    double n_alpha[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES];
+    double omega[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES];
+} lhq_cap_chart;
+
+lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart *ch,
+                        lhq_error *err);
 
 #endif
