@@ -176,6 +176,11 @@ lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nste
             }
             if (strcmp(ss->u[col[c]].unit, "rad") == 0)
                 val *= LHQ_DEG; /* surfaces are given in degrees */
+            if (!isfinite(val)) { /* e.g. 1e308 next to -1e308 */
+                st = lhq_error_set(err, LHQ_EVALUE, "%s: %s overflows at t = %g s", path,
+                                   ss->u[col[c]].name, tk);
+                goto out;
+            }
             table[(size_t)k * m + col[c]] = val;
         }
     }

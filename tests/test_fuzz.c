@@ -7,7 +7,9 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <math.h>
 #include <string.h>
+#include <unistd.h>
 
 static unsigned long long rng = 0x9E3779B97F4A7C15ull;
 
@@ -101,8 +103,59 @@ static void test_mutations(void **state)
     free(pt);
 }
 
+/* The same mutations of an input time history for `sim --input-csv`: each
+ * copy is read or refused with one line naming the file; what is read is
+ * finite at every sample. */
+static void test_csv_mutations(void **state)
+{
+    (void)state;
+    static const char orig[] = "# doublet\nt_s,delta_ep,delta_e\n0,5,1\n0.99,5,1\n1.0,-5,-1\n"
+                               "1.99,-5,-1\n2.0,0,0\n";
+    const size_t olen = sizeof orig - 1, cap = 4096;
+    char *buf = malloc(cap);
+    lhq_ss *ss = calloc(1, sizeof *ss);
+    ss->nx = 1;
+    ss->nu = 2;
+    strcpy(ss->u[0].name, "delta_ep");
+    strcpy(ss->u[0].unit, "lb");
+    strcpy(ss->u[1].name, "delta_e");
+    strcpy(ss->u[1].unit, "rad");
+    char path[] = "/tmp/loadhq-fuzz-XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    enum { NS = 50 };
+    double tab[(NS + 1) * 2];
+    int accepted = 0, refused = 0;
+    for (int i = 0; i < 2000; i++) {
+        memcpy(buf, orig, olen);
+        size_t len = mutate(buf, olen, cap);
+        FILE *f = fopen(path, "wb");
+        assert_non_null(f);
+        fwrite(buf, 1, len, f);
+        fclose(f);
+        lhq_error e = {0};
+        if (lhq_input_csv(path, ss, 0.05, NS, tab, &e) != LHQ_OK) {
+            refused++;
+            if (strncmp(e.msg, path, strlen(path)) != 0 || strchr(e.msg, '\n'))
+                fail_msg("csv iteration %d: bad message '%s'", i, e.msg);
+            continue;
+        }
+        accepted++;
+        for (int k = 0; k < (NS + 1) * 2; k++)
+            if (!isfinite(tab[k]))
+                fail_msg("csv iteration %d: non-finite sample", i);
+    }
+    remove(path);
+    printf("  %d mutated CSV files: %d accepted, %d refused with a message\n", 2000, accepted,
+           refused);
+    free(buf);
+    free(ss);
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_mutations)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_mutations),
+                                       cmocka_unit_test(test_csv_mutations)};
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
