@@ -44,6 +44,9 @@ add_library(loadhq
   src/fcs.c
   src/trim.c
   src/linmodel.c
+  src/aero.c
+  src/nlmodel.c
+  src/nlsim.c
   src/modes.c
   src/eigvec.c
   src/tf.c

@@ -80,6 +80,11 @@ derivatives:
   Cn_dr: -0.0917
   Cn_da: [0.0123, 0.0137, 0.0117]
 
+surface_limits:              # surface travel, Appendix E Table E1 (used by the non-linear model)
+  delta_e_deg: [-26.5, 6.75] # unit horizontal tail: 26.5 deg TEU (negative, as delta_e0 = -4.17 TEU), 6.75 TED
+  delta_r_deg: [-6, 6]       # rudder, flaps up
+  delta_a_deg: [-25, 25]     # aileron with CAS engaged; +-16 deg mechanical (Appendix C) is a limit of that path
+
 flight_control:
   notes: >
     The A-7D pitch, roll and yaw paths of Appendix C and program lines 4370-5820

@@ -174,6 +174,47 @@ static lhq_status read_derivatives(rd *r, struct fy_node *sec, lhq_aircraft *ac)
     return LHQ_OK;
 }
 
+/* surface_limits: {delta_e_deg: [lo, hi], delta_r_deg: ..., delta_a_deg: ...};
+ * a range of zero width or upside down is refused. */
+static lhq_status read_limits(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    struct fy_node *sec;
+    lhq_status st;
+    if ((st = lhq_yr_get_section(r, root, "surface_limits", OPTIONAL, &sec)) || !sec)
+        return st;
+    static const char *const keys[] = {"delta_e_deg", "delta_r_deg", "delta_a_deg", NULL};
+    if ((st = lhq_yr_check_keys(r, sec, "surface_limits", keys)))
+        return st;
+    for (int k = 0; k < 3; k++) {
+        struct fy_node *n = lhq_yr_lookup(sec, keys[k]);
+        if (!n)
+            continue;
+        char field[48];
+        snprintf(field, sizeof field, "surface_limits.%s", keys[k]);
+        double v[LHQ_TABLE_MAX];
+        int cnt = 0;
+        if (fy_node_is_sequence(n) && fy_node_sequence_item_count(n) != 2)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: expected [lower, upper] in deg "
+                                 "(got %d values)", r->file, field,
+                                 fy_node_sequence_item_count(n));
+        if ((st = lhq_yr_get_vector(r, n, field, LHQ_DEG, v, &cnt)))
+            return st;
+        if (cnt != 2)
+            return lhq_yr_fail(r, LHQ_EVALUE, field, "expected [lower, upper] in deg", n);
+        if (!(v[0] < v[1]))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: the lower limit %g deg must be "
+                                 "below the upper %g deg (zero width or inverted range)",
+                                 r->file, field, v[0] / LHQ_DEG, v[1] / LHQ_DEG);
+        if (fabs(v[0]) >= 0.5 * LHQ_PI || fabs(v[1]) >= 0.5 * LHQ_PI)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: limits must lie within +-90 deg "
+                                 "(got %g, %g)", r->file, field, v[0] / LHQ_DEG, v[1] / LHQ_DEG);
+        ac->limits.has[k] = 1;
+        ac->limits.lo[k] = v[0];
+        ac->limits.hi[k] = v[1];
+    }
+    return LHQ_OK;
+}
+
 static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
 {
     lhq_status st;
@@ -184,7 +225,8 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
 
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
-                                      "derivatives", "flight_control", NULL};
+                                      "derivatives", "surface_limits", "flight_control",
+                                      NULL};
     st = lhq_yr_check_keys(r, root, "", top);
     if (st)
         return st;
@@ -391,6 +433,9 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     if ((st = lhq_yr_get_section(r, root, "derivatives", REQUIRED, &dv)))
         return st;
     if ((st = read_derivatives(r, dv, ac)))
+        return st;
+
+    if ((st = read_limits(r, root, ac)))
         return st;
 
     struct fy_node *fcs;

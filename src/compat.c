@@ -13,6 +13,7 @@ static const struct {
     {"riemer1984:round", LHQ_COMPAT_ROUND5},
     {"riemer1984:kinematics", LHQ_COMPAT_THETA_ALPHA},
     {"riemer1984:sensor", LHQ_COMPAT_SENSOR},
+    {"riemer1984:partials", LHQ_COMPAT_PARTIALS},
 };
 
 lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
@@ -33,7 +34,7 @@ lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
             return lhq_error_set(err, LHQ_EVALUE,
                                  "compat: unknown profile '%.*s' (known: none, riemer1984, "
                                  "riemer1984:lr, riemer1984:round, riemer1984:kinematics, "
-                                 "riemer1984:sensor)",
+                                 "riemer1984:sensor, riemer1984:partials)",
                                  (int)(len > 40 ? 40 : len), p);
         p += len;
         if (*p == ',')
@@ -45,8 +46,8 @@ lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err)
 
 const char *lhq_compat_name(lhq_compat c)
 {
-    /* every combination of the four elements, in bit order */
-    static const char *const names[16] = {
+    /* every combination of the five elements, in bit order */
+    static const char *const names[32] = {
         "none",
         "riemer1984:lr",
         "riemer1984:round",
@@ -62,7 +63,23 @@ const char *lhq_compat_name(lhq_compat c)
         "riemer1984:kinematics,riemer1984:sensor",
         "riemer1984:lr,riemer1984:kinematics,riemer1984:sensor",
         "riemer1984:round,riemer1984:kinematics,riemer1984:sensor",
+        "riemer1984:lr,riemer1984:round,riemer1984:kinematics,riemer1984:sensor",
+        "riemer1984:partials",
+        "riemer1984:lr,riemer1984:partials",
+        "riemer1984:round,riemer1984:partials",
+        "riemer1984:lr,riemer1984:round,riemer1984:partials",
+        "riemer1984:kinematics,riemer1984:partials",
+        "riemer1984:lr,riemer1984:kinematics,riemer1984:partials",
+        "riemer1984:round,riemer1984:kinematics,riemer1984:partials",
+        "riemer1984:lr,riemer1984:round,riemer1984:kinematics,riemer1984:partials",
+        "riemer1984:sensor,riemer1984:partials",
+        "riemer1984:lr,riemer1984:sensor,riemer1984:partials",
+        "riemer1984:round,riemer1984:sensor,riemer1984:partials",
+        "riemer1984:lr,riemer1984:round,riemer1984:sensor,riemer1984:partials",
+        "riemer1984:kinematics,riemer1984:sensor,riemer1984:partials",
+        "riemer1984:lr,riemer1984:kinematics,riemer1984:sensor,riemer1984:partials",
+        "riemer1984:round,riemer1984:kinematics,riemer1984:sensor,riemer1984:partials",
         "riemer1984",
     };
-    return names[c & 15u];
+    return names[c & 31u];
 }

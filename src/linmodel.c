@@ -52,21 +52,23 @@ typedef struct {
     double Le, De, LV, DV, MV, La, Da, Ma, Lad, Mad, Lq, Mq, Lde, Dde, Mde;
     double XV, Xa, Xde, ZV, Za, Zde;
     double Yb, Ydr, Yda, Yp, Yr, Lb, Lp, Lr, Ldr, Lda, Nb, Np, Nr, Ndr, Nda;
+    double YV, LlV, NV;   /* lateral speed derivatives (zero under riemer1984:partials) */
 } dimderiv;
 
-static void dimensional(const lhq_aircraft *ac, const lhq_trim *t, dimderiv *d)
+/* exact = 0: the derivatives of eqs B78-B86 as printed (riemer1984:partials) */
+static void dimensional(const lhq_aircraft *ac, const lhq_trim *t, int exact, dimderiv *d)
 {
     const double *c = t->coeffs.c;
-    const double V = ac->V, W = ac->weight, qS = ac->qbar * ac->S;
+    const double V = ac->V, qS = ac->qbar * ac->S;
     const double cb = ac->cbar, b = ac->b;
     const double al = t->alpha, ca = cos(al), sa = sin(al);
 
     /* longitudinal (lines 1440-1700) */
-    const double CL = t->n * W / qS; /* trim lift coefficient, L = n W (eq D19) */
+    const double CL = t->CL_e, CD = t->CD_e; /* L = n W (eq D19); CD see aero.h */
     d->Le = qS * CL;
-    d->De = qS * c[LHQ_CD];
+    d->De = qS * CD;
     d->LV = qS / V * (2.0 * CL + c[LHQ_CL_V]);
-    d->DV = qS / V * (2.0 * c[LHQ_CD] + c[LHQ_CD_V]);
+    d->DV = qS / V * (2.0 * CD + c[LHQ_CD_V]);
     d->MV = qS * cb / V * c[LHQ_CM_V]; /* Cm_e = 0 at trim */
     d->La = qS * c[LHQ_CL_ALPHA];
     d->Da = qS * c[LHQ_CD_ALPHA];
@@ -78,6 +80,16 @@ static void dimensional(const lhq_aircraft *ac, const lhq_trim *t, dimderiv *d)
     d->Lde = qS * c[LHQ_CL_DE];
     d->Dde = qS * c[LHQ_CD_DE];
     d->Mde = qS * cb * c[LHQ_CM_DE];
+
+    const double pe = t->p, qe = t->q, re = t->r;
+    if (exact) {
+        /* q c/2V at the instantaneous speed: d(qbar q c/2V)/dV = (qbar c/2V) q/V at
+         * the trim pitch rate; the aerodynamic pitching moment at trim balances
+         * the inertial one (eq B45), and qbar ~ V^2 gives it 2 M_e/V */
+        const double Me = -(ac->Iz - ac->Ix) * pe * re - ac->Ixz * (re * re - pe * pe);
+        d->LV -= d->Lq * qe / V;
+        d->MV += 2.0 * Me / V - d->Mq * qe / V;
+    }
 
     /* body-axis X and Z (lines 1770-1870; X_de per eq 2.13) */
     d->XV = -d->DV * ca + d->LV * sa;
@@ -106,12 +118,26 @@ static void dimensional(const lhq_aircraft *ac, const lhq_trim *t, dimderiv *d)
     d->Nr = q4 * bl.Cn_r;
     d->Ndr = q2 * bl.Cn_dr;
     d->Nda = q2 * bl.Cn_da;
+
+    d->YV = d->LlV = d->NV = 0.0;
+    if (exact) {
+        /* side force and lateral moments that hold the trim (eqs B42, B44, B46),
+         * scaled by qbar ~ V^2, less the speed dependence of p b/2V, r b/2V */
+        const double m = ac->mass, be = t->beta;
+        const double ue = V * ca * cos(be), we = V * sa * cos(be);
+        const double Ye = m * (re * ue - pe * we) - m * ac->g * cos(t->theta) * sin(t->phi);
+        const double Le = (ac->Iz - ac->Iy) * qe * re - ac->Ixz * pe * qe;
+        const double Ne = (ac->Iy - ac->Ix) * pe * qe + ac->Ixz * qe * re;
+        d->YV = (2.0 * Ye - d->Yp * pe - d->Yr * re) / V;
+        d->LlV = (2.0 * Le - d->Lp * pe - d->Lr * re) / V;
+        d->NV = (2.0 * Ne - d->Np * pe - d->Nr * re) / V;
+    }
 }
 
 void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows *o)
 {
     dimderiv d;
-    dimensional(ac, t, &d);
+    dimensional(ac, t, !(t->compat & LHQ_COMPAT_PARTIALS), &d);
     const double m = ac->mass, ca = cos(t->alpha);
     memset(o, 0, sizeof *o);
     /* eq C13: body-z aerodynamic force over mass */
@@ -139,8 +165,10 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     const double cf = cos(t->phi), sf = sin(t->phi);
     const double pe = t->p, qe = t->q, re = t->r;
     const double Ix = ac->Ix, Iy = ac->Iy, Iz = ac->Iz, Ixz = ac->Ixz;
+    /* riemer1984:partials holds when the trim or this call asks for it */
+    const int exact = !((compat | t->compat) & LHQ_COMPAT_PARTIALS);
     dimderiv d;
-    dimensional(ac, t, &d);
+    dimensional(ac, t, exact, &d);
     const double XV = d.XV, Xa = d.Xa, Xde = d.Xde, ZV = d.ZV, Za = d.Za, Zde = d.Zde;
     const double Lad = d.Lad, Lq = d.Lq, MV = d.MV, Ma = d.Ma, Mad = d.Mad, Mq = d.Mq;
     const double Mde = d.Mde;
@@ -161,7 +189,8 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     /* X force, eq 2.13 / B78 (lines 2700-2790) */
     EE(V_, V_) = m * ca * cB;
     EE(V_, A_) = -Lad * sa - m * V * sa * cB;
-    EE(V_, B_) = m * V * ca * sB;
+    /* B78 prints +m V cos a sin b; d(V cos a cos b)/dt gives the minus */
+    EE(V_, B_) = (exact ? -1.0 : 1.0) * m * V * ca * sB;
     FF(V_, V_) = XV - m * qe * sa * cB + m * re * sB;
     FF(V_, A_) = Xa - m * qe * V * ca * cB;
     FF(V_, Q_) = Lq * sa - m * V * sa * cB;
@@ -202,7 +231,7 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     /* Y force, eq 2.14 / B82 (lines 2800-2900) */
     EE(B_, V_) = m * sB;
     EE(B_, B_) = m * V * cB;
-    FF(B_, V_) = m * cB * (pe * sa - re * ca);
+    FF(B_, V_) = d.YV + m * cB * (pe * sa - re * ca);
     FF(B_, A_) = m * V * cB * (re * sa + pe * ca);
     FF(B_, T_) = -mg * sf * sth;
     FF(B_, B_) = Yb + m * V * sB * (re * ca - pe * sa);
@@ -216,6 +245,7 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     EE(P_, P_) = Ix;
     EE(P_, R_) = -Ixz;
     FF(P_, Q_) = re * (Iy - Iz) + pe * Ixz;
+    FF(P_, V_) = d.LlV;
     FF(P_, B_) = Lb;
     FF(P_, P_) = Lp + qe * Ixz;
     FF(P_, R_) = Lr + qe * (Iy - Iz);
@@ -226,6 +256,7 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     EE(R_, R_) = Iz;
     EE(R_, P_) = -Ixz;
     FF(R_, Q_) = pe * (Ix - Iy) - re * Ixz;
+    FF(R_, V_) = d.NV;
     FF(R_, B_) = Nb;
     FF(R_, P_) = qe * (Ix - Iy) + Np;
     FF(R_, R_) = -qe * Ixz + Nr;

@@ -158,6 +158,26 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
             ;
         assign_best(tmp, cnt, taken, roll, 1, named, NAME_THRESHOLD);
         assign_best(tmp, cnt, taken, spiral, 1, named, SPIRAL_THRESHOLD);
+        if (!named[LHQ_MODE_SPIRAL] && ss->nx > ss->n_aircraft) {
+            /* the spiral may coalesce with a slow control-system root (the A-7D's
+             * yaw integrator delta_r8 at 3 g) into one complex pair: take the
+             * pair with the largest bank-and-speed participation */
+            int bj = -1;
+            double best = SPIRAL_THRESHOLD;
+            for (int j = 0; j < cnt; j++) {
+                const double *pf = tmp[j].participation;
+                double sc = pf[LHQ_X_PHI] + pf[LHQ_X_V];
+                if (!taken[j] && tmp[j].oscillatory && sc > best) {
+                    best = sc;
+                    bj = j;
+                }
+            }
+            if (bj >= 0) {
+                taken[bj] = 1;
+                named[LHQ_MODE_SPIRAL] = 1;
+                tmp[bj].kind = LHQ_MODE_SPIRAL;
+            }
+        }
         if (ss->nx > ss->n_aircraft) {
             static const lhq_mode_kind sf[1] = {LHQ_MODE_SPIRAL_FCS};
             assign_best(tmp, cnt, taken, sf, 1, named, SPIRAL_THRESHOLD);

@@ -8,6 +8,7 @@
  */
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
+#include "loadhq/aero.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -89,6 +90,7 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
                           lhq_trim *out, lhq_error *err)
 {
     memset(out, 0, sizeof *out);
+    out->compat = compat;
     double n = 1.0, sign = 1.0;
     lhq_status st = spec_to_n(ac, spec, &n, &sign, err);
     if (st)
@@ -155,6 +157,14 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
         memcpy(msg, err->msg, sizeof msg);
         return lhq_error_set(err, st, "%s (the trim alpha of eq D30 at n = %g)", msg, n);
     }
+
+    /* trim lift (eq D19) and drag: the drag of the expansion at alpha
+     * (aero.h), or under riemer1984:partials the file's CD as it stands */
+    out->CL_e = n * CW;
+    out->CD_e = out->coeffs.c[LHQ_CD];
+    if (!(compat & LHQ_COMPAT_PARTIALS) &&
+        (st = lhq_aero_cd(ac, alpha, LHQ_TABLES_FILE, &out->CD_e, err)))
+        return st;
 
     /* kinematics */
     const double ca = cos(alpha), sa = sin(alpha);

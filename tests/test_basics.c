@@ -102,11 +102,11 @@ static void test_compat_names(void **state)
     assert_int_equal(c, LHQ_COMPAT_LR_IN_NDA | LHQ_COMPAT_THETA_ALPHA);
     assert_string_equal(lhq_compat_name(c), "riemer1984:lr,riemer1984:kinematics");
     assert_int_equal(lhq_compat_parse("riemer1984:lr,riemer1984:round,riemer1984:kinematics,"
-                                      "riemer1984:sensor", &c, &e), LHQ_OK);
+                                      "riemer1984:sensor,riemer1984:partials", &c, &e), LHQ_OK);
     assert_string_equal(lhq_compat_name(c), "riemer1984");
     assert_int_equal(c, LHQ_COMPAT_RIEMER1984);
     /* every combination has a name that parses back to itself */
-    for (lhq_compat m = 0; m < 16; m++) {
+    for (lhq_compat m = 0; m < 32; m++) {
         lhq_compat back;
         assert_int_equal(lhq_compat_parse(lhq_compat_name(m), &back, &e), LHQ_OK);
         assert_int_equal(back, m);

@@ -219,11 +219,13 @@ static void test_against_program_elimination(void **state)
     lhq_point *p = malloc(sizeof *p);
     for (int pro = 0; pro < 2; pro++)
         for (double n = 1.0; n <= 3.0; n += 0.5) {
-            lhq_compat c = pro ? LHQ_COMPAT_RIEMER1984 : LHQ_COMPAT_NONE;
+            /* the program eliminates eqs B78-B86 as printed: riemer1984:partials */
+            lhq_compat c = (pro ? LHQ_COMPAT_RIEMER1984 : LHQ_COMPAT_NONE) | LHQ_COMPAT_PARTIALS;
             lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, n};
             lhq_error e;
             assert_int_equal(lhq_trim_solve(ac, &s, c, &p->trim, &e), LHQ_OK);
-            assert_int_equal(lhq_linearize(ac, &p->trim, LHQ_COMPAT_NONE, &p->model, &e), LHQ_OK);
+            assert_int_equal(lhq_linearize(ac, &p->trim, LHQ_COMPAT_PARTIALS, &p->model, &e),
+                             LHQ_OK);
             double A[8][8], B[8][3];
             program_matrices(ac, &p->trim, A, B);
             for (int i = 0; i < 8; i++) {

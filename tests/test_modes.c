@@ -167,15 +167,15 @@ static void test_compat_elements(void **state)
     lhq_aircraft *ac = malloc(sizeof *ac);
     lhq_point *p = malloc(sizeof *p), *d = malloc(sizeof *d);
     load_a7d(ac);
-    static const lhq_compat el[3] = {LHQ_COMPAT_LR_IN_NDA, LHQ_COMPAT_ROUND5,
-                                     LHQ_COMPAT_THETA_ALPHA};
+    static const lhq_compat el[4] = {LHQ_COMPAT_LR_IN_NDA, LHQ_COMPAT_ROUND5,
+                                     LHQ_COMPAT_THETA_ALPHA, LHQ_COMPAT_PARTIALS};
     puts("  relative move of each basic root from the default, per profile element:");
     for (int g = 2; g <= 3; g++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
         lhq_error e;
         if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, d, &e))
             fail_msg("%s", e.msg);
-        for (int k = 0; k < 3; k++) {
+        for (int k = 0; k < 4; k++) {
             if (lhq_point_run(ac, &s, el[k], LHQ_FCS_BASIC, p, &e))
                 fail_msg("%s", e.msg);
             printf("  %d g %-22s", g, lhq_compat_name(el[k]));

@@ -70,6 +70,13 @@ typedef struct {
     int extrapolate;         /* allow tables to be extrapolated */
     lhq_table deriv[LHQ_DERIV_COUNT];
 
+    /* surface travel (optional section surface_limits), order delta_e,
+     * delta_r, delta_a; rad.  The non-linear model saturates there. */
+    struct {
+        int has[3];
+        double lo[3], hi[3];
+    } limits;
+
     lhq_fcs fcs;             /* flight control system (fcs.present = 0: none) */
 } lhq_aircraft;
 

@@ -13,14 +13,21 @@
  *      which holds only wings level;
  *   4. an accelerometer off the cg senses only the lever arm of the angular
  *      acceleration (eq C38: a_y + 7 rdot), without the terms of the turn's
- *      own rates in omega x (omega x r).
+ *      own rates in omega x (omega x r);
+ *   5. the dimensional derivatives and inertial terms of eqs B78-B86 as
+ *      printed: no speed dependence of the rate terms (q c/2V, p b/2V at
+ *      the trim rates) or of the trim side force and moments, the drag of
+ *      the data package's CD without its alpha increment, and the sign of
+ *      the beta-dot term of B78 (+m V cos a sin b, where d(V cos a cos b)/dt
+ *      gives -).  The default is the exact Jacobian of the non-linear model
+ *      of docs/nonlinear-model.md.
  */
 #ifndef LOADHQ_COMPAT_H
 #define LOADHQ_COMPAT_H
 
 #include "loadhq/error.h"
 
-/* A profile is a set of named deviations; riemer1984 is all three.  The
+/* A profile is a set of named deviations; riemer1984 is all five.  The
  * elements can be asked for one at a time to see what each one moves. */
 typedef unsigned lhq_compat;
 #define LHQ_COMPAT_NONE 0u
@@ -28,7 +35,8 @@ typedef unsigned lhq_compat;
 #define LHQ_COMPAT_ROUND5 2u       /* "riemer1984:round"      item 2 */
 #define LHQ_COMPAT_THETA_ALPHA 4u  /* "riemer1984:kinematics" item 3 */
 #define LHQ_COMPAT_SENSOR 8u       /* "riemer1984:sensor"     item 4 */
-#define LHQ_COMPAT_RIEMER1984 15u  /* "riemer1984" */
+#define LHQ_COMPAT_PARTIALS 16u    /* "riemer1984:partials"   item 5 */
+#define LHQ_COMPAT_RIEMER1984 31u  /* "riemer1984" */
 
 /* A comma-separated list of "none", "riemer1984" and the element names;
  * LHQ_EVALUE naming the bad word otherwise. */

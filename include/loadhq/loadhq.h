@@ -21,6 +21,9 @@
 #include "loadhq/sim.h"
 #include "loadhq/milspec.h"
 #include "loadhq/flighttest.h"
+#include "loadhq/aero.h"
+#include "loadhq/nlmodel.h"
+#include "loadhq/nlsim.h"
 
 #define LOADHQ_VERSION "0.1.0"
 

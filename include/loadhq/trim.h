@@ -34,8 +34,10 @@ typedef struct {
     double turn_rate;     /* psi-dot, rad/s */
     double p, q, r;       /* body-axis rates, rad/s */
     double beta, dr, da;  /* lateral trim, rad */
+    double CL_e, CD_e;    /* trim lift and drag coefficients (CL_e = n W/(qbar S), eq D19) */
     int iterations;       /* alpha-table re-reads until converged */
     lhq_coeffs coeffs;    /* stability-axis derivatives at alpha */
+    lhq_compat compat;    /* profile the trim was solved under */
 } lhq_trim;
 
 /* Largest load factor accepted before the tables are even consulted. */

@@ -1,0 +1,68 @@
+/* loadhq — the non-linear aerodynamic model of a data package
+ * (docs/nonlinear-model.md, section 2).
+ *
+ * Forces and moments are a derivative expansion about the reference (1 g)
+ * condition of the file, every derivative read from its alpha table at the
+ * instantaneous angle of attack:
+ *
+ *   CL = W/(qbar_e S) + int_{alpha0}^{alpha} CL_alpha + CL_V (V/Ve - 1)
+ *        + CL_de (de - de0) + (CL_q q + CL_alphadot alphadot) cbar/(2V)
+ *   Cm = int_{alpha0}^{alpha} Cm_alpha + Cm_V (V/Ve - 1) + Cm_de (de - de0)
+ *        + (Cm_q q + Cm_alphadot alphadot) cbar/(2V)
+ *   CD = CD(alpha) [a table of CD is its value at alpha (beyond a clamped
+ *        table, the end value extended by CD_alpha); a constant CD is the
+ *        1 g value, extended by int_{alpha0}^{alpha} CD_alpha]
+ *        + CD_V (V/Ve - 1) + CD_de (de - de0)
+ *   CY, Cl, Cn = the stability-axis derivatives times beta, the stability-axis
+ *        rates p_s b/(2V), r_s b/(2V), dr, da, rotated to body axes at
+ *        alpha_ref (the stability axes of the reference trim, program lines
+ *        330-470)
+ *
+ * with qbar = rho V^2 / 2 at the instantaneous airspeed.  Lift and drag are
+ * resolved into body axes by the instantaneous alpha (eq B37).  The
+ * alpha-dot terms are returned separately (X_ad, Z_ad, M_ad) because the
+ * equations of motion are implicit in alpha-dot.
+ */
+#ifndef LOADHQ_AERO_H
+#define LOADHQ_AERO_H
+
+#include "loadhq/aircraft.h"
+
+/* What a derivative table does at an alpha outside its breakpoints. */
+typedef enum {
+    LHQ_TABLES_FILE = 0,     /* as the file says (extrapolate: true/false) */
+    LHQ_TABLES_CLAMP,        /* hold the end value */
+    LHQ_TABLES_EXTRAPOLATE   /* extend the end segment */
+} lhq_tables_mode;
+
+/* "file", "clamp", "extrapolate" -> mode; LHQ_EVALUE otherwise. */
+lhq_status lhq_tables_mode_parse(const char *s, lhq_tables_mode *out, lhq_error *err);
+
+typedef struct {
+    double V, alpha, beta;   /* ft/s, rad, rad */
+    double p, q, r;          /* body rates, rad/s */
+    double de, dr, da;       /* surface deflections, rad (absolute) */
+    double alpha_ref;        /* rad: axes of the lateral stability derivatives */
+} lhq_aero_in;
+
+typedef struct {
+    double qbar;                  /* lb/ft^2 */
+    double CL, CD, Cm;            /* stability axes, alpha-dot terms excluded */
+    double CY, Cl, Cn;            /* body axes */
+    double X, Y, Z;               /* body-axis aerodynamic force, lb */
+    double L, M, N;               /* body-axis aerodynamic moment, ft lb */
+    double X_ad, Z_ad, M_ad;      /* d(X, Z, M)/d(alphadot): lb s, ft lb s */
+} lhq_aero_out;
+
+/* Forces and moments at one state.  An alpha outside a table under
+ * LHQ_TABLES_FILE with a file that does not extrapolate is LHQ_ERANGE
+ * naming the derivative and the alpha. */
+lhq_status lhq_aero_eval(const lhq_aircraft *ac, const lhq_aero_in *in, lhq_tables_mode mode,
+                         lhq_aero_out *out, lhq_error *err);
+
+/* The drag coefficient of the expansion at alpha, V = Ve, de = de0 (the
+ * trim drag the analytic linear model uses). */
+lhq_status lhq_aero_cd(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode, double *cd,
+                       lhq_error *err);
+
+#endif

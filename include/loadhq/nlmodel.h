@@ -1,0 +1,105 @@
+/* loadhq — non-linear 6-DOF rigid-body model, its trim in a steady level
+ * turn and its numerical linearization (docs/nonlinear-model.md).
+ *
+ * Body-axis equations of the seed (eqs 2.1-2.9, B17-B33) without any small
+ * angle or small perturbation assumption: forces with the full omega x v
+ * terms, moments with Ixz, Euler-angle kinematics including psi, and the
+ * position over a flat earth.  The translational state is written as
+ * airspeed, angle of attack and sideslip, so that the first eight states are
+ * those of the analytic linear model (linmodel.h):
+ *
+ *   V, alpha, q, theta, beta, p, r, phi, psi, x_north, y_east, h
+ *   (ft/s, rad, rad/s, rad, rad, rad/s, rad/s, rad, rad, ft, ft, ft)
+ *
+ * with u = V cos(alpha) cos(beta), v = V sin(beta), w = V sin(alpha) cos(beta).
+ * Aerodynamics are those of aero.h; thrust acts along the body x axis
+ * through the centre of gravity.
+ */
+#ifndef LOADHQ_NLMODEL_H
+#define LOADHQ_NLMODEL_H
+
+#include "loadhq/aero.h"
+#include "loadhq/trim.h"
+#include "loadhq/linmodel.h"
+
+enum { LHQ_NL_V, LHQ_NL_ALPHA, LHQ_NL_Q, LHQ_NL_THETA, LHQ_NL_BETA, LHQ_NL_P, LHQ_NL_R,
+       LHQ_NL_PHI, LHQ_NL_PSI, LHQ_NL_XN, LHQ_NL_YE, LHQ_NL_H, LHQ_NL_NX };
+
+/* Names and units of the non-linear states, in order. */
+const char *lhq_nl_state_name(int i);
+const char *lhq_nl_state_unit(int i);
+
+typedef struct {
+    const lhq_aircraft *ac;
+    lhq_tables_mode tables;  /* alpha outside a table: file / clamp / extrapolate */
+    double alpha_ref;        /* rad: axes of the lateral derivatives (the trim alpha) */
+    int no_aero;             /* 1: aerodynamic forces and moments off (tests) */
+    int no_gravity;          /* 1: gravity off (tests) */
+} lhq_nl_model;
+
+typedef struct {
+    double de, dr, da;       /* surface deflections, rad (absolute) */
+    double thrust;           /* lb, along body x */
+} lhq_nl_controls;
+
+typedef struct {
+    double xdot[LHQ_NL_NX];
+    double alphadot;         /* rad/s (also xdot[LHQ_NL_ALPHA]) */
+    double a_x, a_y, a_z;    /* specific force of aerodynamics and thrust, body axes, ft/s^2 */
+    double n_z;              /* normal load factor -a_z/g, g */
+    lhq_aero_out aero;
+} lhq_nl_eval;
+
+/* State derivative at x under controls u.  A state with V <= 0 or
+ * |beta| >= 90 deg is LHQ_EVALUE; an alpha outside a table under
+ * LHQ_TABLES_FILE is LHQ_ERANGE. */
+lhq_status lhq_nl_derivs(const lhq_nl_model *m, const double x[LHQ_NL_NX],
+                         const lhq_nl_controls *u, lhq_nl_eval *out, lhq_error *err);
+
+/* Lateral condition of a non-linear trim. */
+typedef enum {
+    LHQ_NLTRIM_COORDINATED = 0,  /* zero lateral acceleration a_y */
+    LHQ_NLTRIM_ZERO_AILERON = 1  /* no roll control: delta_a = 0, a_y free */
+} lhq_nltrim_lateral;
+
+#define LHQ_NLTRIM_NU 7          /* unknowns alpha beta de da dr thrust phi */
+
+typedef struct {
+    double n, turn_rate;         /* load factor (stability axes), psi-dot rad/s */
+    double alpha, beta, theta, phi;   /* rad */
+    double p, q, r;              /* rad/s */
+    lhq_nl_controls u;           /* de, dr, da (rad), thrust (lb) */
+    double a_y, n_z;             /* ft/s^2, g */
+    double residual[LHQ_NLTRIM_NU];   /* scaled residuals at the solution */
+    int iterations;
+} lhq_nltrim;
+
+/* Steady level turn of the non-linear model: the turn rate from the spec as
+ * the linear trim (n = 1/cos phi_s, psi-dot = g tan phi_s / V), theta for
+ * zero flight-path angle, p, q, r = psi-dot times the local vertical in body
+ * axes, and alpha, beta, de, da, dr, thrust, phi from gsl_multiroot (hybrids)
+ * so that Vdot = alphadot = betadot = pdot = qdot = rdot = 0 and the lateral
+ * condition holds.  Starts from the linear trim.  On failure the message
+ * names the residuals that remain and their size, and any unknown beyond a
+ * surface limit of the file. */
+lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                            lhq_nltrim_lateral lateral, lhq_tables_mode tables,
+                            lhq_nltrim *out, lhq_error *err);
+
+/* The non-linear state vector of a trim (psi and position zero, h the
+ * file's altitude). */
+void lhq_nltrim_state(const lhq_aircraft *ac, const lhq_nltrim *t, double x[LHQ_NL_NX]);
+
+/* An lhq_trim describing the non-linear trim point (for the analytic model
+ * and the flight control system at that point): derivatives at its alpha,
+ * CL_e and CD_e of the expansion. */
+lhq_status lhq_nltrim_as_trim(const lhq_aircraft *ac, const lhq_nltrim *t,
+                              lhq_tables_mode tables, lhq_trim *out, lhq_error *err);
+
+/* A and B of the first eight states and the surface inputs at a trim, by
+ * central differences (step eps^(1/3) times the variable's scale: V, 1 rad,
+ * 1 rad/s), in the state and input order of lhq_linearize. */
+lhq_status lhq_nl_linearize(const lhq_nl_model *m, const lhq_nltrim *t, lhq_ss *out,
+                            lhq_error *err);
+
+#endif

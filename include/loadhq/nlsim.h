@@ -1,0 +1,47 @@
+/* loadhq — non-linear time response (docs/nonlinear-model.md, section 4).
+ *
+ * The 12-state model of nlmodel.h integrated with GSL's embedded
+ * Runge-Kutta Prince-Dormand 8(9) pair under error control.  Inputs are the
+ * linear simulation's excitations (sim.h) held over each output interval
+ * [kT, (k+1)T): the integrator runs to every sample time and restarts there,
+ * so each input discontinuity is a step boundary, never smeared.  Surface
+ * commands are saturated at the file's surface_limits.
+ */
+#ifndef LOADHQ_NLSIM_H
+#define LOADHQ_NLSIM_H
+
+#include "loadhq/nlmodel.h"
+#include "loadhq/sim.h"
+
+/* Columns of one output row. */
+enum { LHQ_NLSIM_T = 0, LHQ_NLSIM_X0 = 1, LHQ_NLSIM_NZ = 1 + LHQ_NL_NX, LHQ_NLSIM_AY,
+       LHQ_NLSIM_DE, LHQ_NLSIM_DR, LHQ_NLSIM_DA, LHQ_NLSIM_NCOL };
+
+typedef struct {
+    lhq_nl_model model;
+    lhq_nl_controls u0;          /* trim controls, held throughout */
+    const lhq_excitation *exc;   /* NULL: none; input 0, 1, 2 = delta_e, delta_r, delta_a
+                                    (rad, added to u0) */
+    double release_at;           /* s: the excitation ends here (<= 0: never) */
+    double dt;                   /* output interval, s */
+    int nsteps;
+    double eps_rel, eps_abs;     /* integrator tolerances (0: 1e-10, 1e-12) */
+} lhq_nlsim_spec;
+
+typedef struct {
+    long evaluations;            /* right-hand-side calls */
+    double alpha_min, alpha_max; /* rad, over the samples */
+    int saturated_samples;       /* samples with a surface at a limit */
+} lhq_nlsim_stats;
+
+/* Column name ("t_s", states as nlmodel.h, "n_z_g", "a_y_ft_s2",
+ * "delta_e_rad", "delta_r_rad", "delta_a_rad"). */
+const char *lhq_nlsim_column(int col);
+
+/* Run from x0 and write nsteps+1 rows of LHQ_NLSIM_NCOL values to out.
+ * An excitation of kind LHQ_EXC_IMPULSE is refused (a non-linear model has
+ * no B to jump by). */
+lhq_status lhq_nlsim_run(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], double *out,
+                         lhq_nlsim_stats *stats, lhq_error *err);
+
+#endif

@@ -1,0 +1,167 @@
+/* loadhq — non-linear aerodynamic model (see include/loadhq/aero.h). */
+#include "loadhq/aero.h"
+#include "loadhq/linmodel.h"
+
+#include <math.h>
+#include <string.h>
+
+lhq_status lhq_tables_mode_parse(const char *s, lhq_tables_mode *out, lhq_error *err)
+{
+    if (!strcmp(s, "file"))
+        *out = LHQ_TABLES_FILE;
+    else if (!strcmp(s, "clamp"))
+        *out = LHQ_TABLES_CLAMP;
+    else if (!strcmp(s, "extrapolate"))
+        *out = LHQ_TABLES_EXTRAPOLATE;
+    else
+        return lhq_error_set(err, LHQ_EVALUE, "--alpha-tables: '%.40s' is not file, clamp or "
+                             "extrapolate", s);
+    return LHQ_OK;
+}
+
+static lhq_status range_error(const lhq_aircraft *ac, lhq_deriv_id id, double alpha,
+                              lhq_error *err)
+{
+    const lhq_table *t = &ac->deriv[id];
+    return lhq_error_set(err, LHQ_ERANGE,
+                         "%s: alpha %.4g deg is outside the table of derivatives.%s (%.4g to "
+                         "%.4g deg) and the file does not allow extrapolation",
+                         ac->source, alpha / LHQ_DEG, lhq_deriv_key(id), t->x[0] / LHQ_DEG,
+                         t->x[t->n - 1] / LHQ_DEG);
+}
+
+/* A derivative at alpha under the table mode. */
+static lhq_status deriv_at(const lhq_aircraft *ac, lhq_deriv_id id, double alpha,
+                           lhq_tables_mode mode, double *y, lhq_error *err)
+{
+    const lhq_table *t = &ac->deriv[id];
+    if (t->n <= 1) {
+        *y = t->y[0];
+        return LHQ_OK;
+    }
+    if (mode == LHQ_TABLES_CLAMP)
+        alpha = fmin(fmax(alpha, t->x[0]), t->x[t->n - 1]);
+    int ext = mode == LHQ_TABLES_EXTRAPOLATE || (mode == LHQ_TABLES_FILE && ac->extrapolate);
+    if (lhq_table_eval(t, alpha, ext, y) != LHQ_OK)
+        return range_error(ac, id, alpha, err);
+    return LHQ_OK;
+}
+
+/* Integral of a derivative from alpha0 to alpha under the table mode
+ * (a clamped table is constant beyond its ends). */
+static lhq_status deriv_integral(const lhq_aircraft *ac, lhq_deriv_id id, double alpha,
+                                 lhq_tables_mode mode, double *y, lhq_error *err)
+{
+    const lhq_table *t = &ac->deriv[id];
+    const double a0 = ac->alpha0;
+    if (t->n <= 1) {
+        *y = t->y[0] * (alpha - a0);
+        return LHQ_OK;
+    }
+    if (mode != LHQ_TABLES_CLAMP) {
+        int ext = mode == LHQ_TABLES_EXTRAPOLATE || (mode == LHQ_TABLES_FILE && ac->extrapolate);
+        double mean;
+        if (lhq_table_mean(t, a0, alpha, ext, &mean) != LHQ_OK)
+            return range_error(ac, id, lhq_table_contains(t, alpha) ? a0 : alpha, err);
+        *y = mean * (alpha - a0);
+        return LHQ_OK;
+    }
+    /* clamp: inside part by the exact mean, outside parts at the end values */
+    const double lo = t->x[0], hi = t->x[t->n - 1];
+    double a = fmin(a0, alpha), b = fmax(a0, alpha), sum = 0.0;
+    if (a < lo) {
+        sum += t->y[0] * (fmin(b, lo) - a);
+        a = fmin(b, lo);
+    }
+    if (b > hi) {
+        sum += t->y[t->n - 1] * (b - fmax(a, hi));
+        b = fmax(a, hi);
+    }
+    if (b > a) {
+        double mean;
+        lhq_table_mean(t, a, b, 1, &mean);
+        sum += mean * (b - a);
+    }
+    *y = alpha >= a0 ? sum : -sum;
+    return LHQ_OK;
+}
+
+lhq_status lhq_aero_cd(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode, double *cd,
+                       lhq_error *err)
+{
+    const lhq_table *t = &ac->deriv[LHQ_CD];
+    if (t->n > 1 && mode == LHQ_TABLES_CLAMP && !lhq_table_contains(t, alpha)) {
+        /* beyond a table of CD values, its end value extended by CD_alpha */
+        double end = alpha < t->x[0] ? t->x[0] : t->x[t->n - 1], c0, slope;
+        lhq_status s2;
+        if ((s2 = deriv_at(ac, LHQ_CD, end, mode, &c0, err)) ||
+            (s2 = deriv_at(ac, LHQ_CD_ALPHA, end, mode, &slope, err)))
+            return s2;
+        *cd = c0 + slope * (alpha - end);
+        return LHQ_OK;
+    }
+    if (t->n > 1)
+        return deriv_at(ac, LHQ_CD, alpha, mode, cd, err);
+    double inc;
+    lhq_status st = deriv_integral(ac, LHQ_CD_ALPHA, alpha, mode, &inc, err);
+    if (st)
+        return st;
+    *cd = ac->deriv[LHQ_CD].y[0] + inc;
+    return LHQ_OK;
+}
+
+lhq_status lhq_aero_eval(const lhq_aircraft *ac, const lhq_aero_in *in, lhq_tables_mode mode,
+                         lhq_aero_out *o, lhq_error *err)
+{
+    lhq_coeffs co;
+    co.alpha = in->alpha;
+    lhq_status st;
+    for (int id = 0; id < LHQ_DERIV_COUNT; id++)
+        if ((st = deriv_at(ac, (lhq_deriv_id)id, in->alpha, mode, &co.c[id], err)))
+            return st;
+    const double *c = co.c;
+    const double V = in->V, S = ac->S, b = ac->b, cb = ac->cbar;
+    const double dV = V / ac->V - 1.0, dde = in->de - ac->de0;
+    const double qh = in->q * cb / (2.0 * V);
+    double iCL, iCm, CD;
+    if ((st = deriv_integral(ac, LHQ_CL_ALPHA, in->alpha, mode, &iCL, err)) ||
+        (st = deriv_integral(ac, LHQ_CM_ALPHA, in->alpha, mode, &iCm, err)) ||
+        (st = lhq_aero_cd(ac, in->alpha, mode, &CD, err)))
+        return st;
+
+    o->qbar = 0.5 * ac->rho * V * V;
+    const double qS = o->qbar * S;
+    /* the 1 g lift coefficient W/(qbar_e S): L = W at alpha0, de0 (eq D23) */
+    o->CL = ac->weight / (ac->qbar * S) + iCL + c[LHQ_CL_V] * dV + c[LHQ_CL_DE] * dde +
+            c[LHQ_CL_Q] * qh;
+    o->CD = CD + c[LHQ_CD_V] * dV + c[LHQ_CD_DE] * dde;
+    o->Cm = iCm + c[LHQ_CM_V] * dV + c[LHQ_CM_DE] * dde + c[LHQ_CM_Q] * qh;
+
+    /* lateral: stability-axis derivatives of the reference axes (lines 330-470) */
+    lhq_body_lateral bl;
+    lhq_lateral_to_body(&co, in->alpha_ref, &bl);
+    const double ph = in->p * b / (2.0 * V), rh = in->r * b / (2.0 * V);
+    o->CY = bl.CY_beta * in->beta + bl.CY_p * ph + bl.CY_r * rh + bl.CY_dr * in->dr +
+            bl.CY_da * in->da;
+    o->Cl = bl.Cl_beta * in->beta + bl.Cl_p * ph + bl.Cl_r * rh + bl.Cl_dr * in->dr +
+            bl.Cl_da * in->da;
+    o->Cn = bl.Cn_beta * in->beta + bl.Cn_p * ph + bl.Cn_r * rh + bl.Cn_dr * in->dr +
+            bl.Cn_da * in->da;
+
+    const double ca = cos(in->alpha), sa = sin(in->alpha);
+    const double L = qS * o->CL, D = qS * o->CD;
+    o->X = -D * ca + L * sa; /* eq B37 */
+    o->Z = -D * sa - L * ca;
+    o->Y = qS * o->CY;
+    o->L = qS * b * o->Cl;
+    o->M = qS * cb * o->Cm;
+    o->N = qS * b * o->Cn;
+    const double Lad = qS * cb / (2.0 * V) * c[LHQ_CL_ALPHADOT];
+    o->X_ad = Lad * sa;
+    o->Z_ad = -Lad * ca;
+    o->M_ad = qS * cb * cb / (2.0 * V) * c[LHQ_CM_ALPHADOT];
+    if (!isfinite(o->X + o->Y + o->Z + o->L + o->M + o->N))
+        return lhq_error_set(err, LHQ_EVALUE, "%s: aerodynamics: non-finite force or moment at "
+                             "V = %g ft/s, alpha = %g deg", ac->source, V, in->alpha / LHQ_DEG);
+    return LHQ_OK;
+}

@@ -1,0 +1,424 @@
+/* loadhq — non-linear 6-DOF model, trim and numerical linearization (see
+ * include/loadhq/nlmodel.h and docs/nonlinear-model.md). */
+#include "loadhq/nlmodel.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_multiroots.h>
+#include <gsl/gsl_vector.h>
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+static const char *const state_names[LHQ_NL_NX] = {"V", "alpha", "q", "theta", "beta", "p",
+                                                   "r", "phi", "psi", "x_north", "y_east",
+                                                   "h"};
+static const char *const state_units[LHQ_NL_NX] = {"ft/s", "rad", "rad/s", "rad", "rad",
+                                                   "rad/s", "rad/s", "rad", "rad", "ft", "ft",
+                                                   "ft"};
+
+const char *lhq_nl_state_name(int i)
+{
+    return i >= 0 && i < LHQ_NL_NX ? state_names[i] : "?";
+}
+
+const char *lhq_nl_state_unit(int i)
+{
+    return i >= 0 && i < LHQ_NL_NX ? state_units[i] : "?";
+}
+
+lhq_status lhq_nl_derivs(const lhq_nl_model *m, const double x[LHQ_NL_NX],
+                         const lhq_nl_controls *u, lhq_nl_eval *o, lhq_error *err)
+{
+    const lhq_aircraft *ac = m->ac;
+    const double V = x[LHQ_NL_V], al = x[LHQ_NL_ALPHA], be = x[LHQ_NL_BETA];
+    const double p = x[LHQ_NL_P], q = x[LHQ_NL_Q], r = x[LHQ_NL_R];
+    const double th = x[LHQ_NL_THETA], ph = x[LHQ_NL_PHI], ps = x[LHQ_NL_PSI];
+    if (!(V > 0.0) || !(fabs(be) < 0.5 * LHQ_PI) || !isfinite(al) || !isfinite(th) ||
+        !isfinite(ph) || !isfinite(p + q + r))
+        return lhq_error_set(err, LHQ_EVALUE, "%s: non-linear model: state out of its domain "
+                             "(V = %g ft/s, beta = %g deg)", ac->source, V, be / LHQ_DEG);
+    if (!(fabs(cos(th)) > 1e-9))
+        return lhq_error_set(err, LHQ_EVALUE, "%s: non-linear model: theta = %g deg, the Euler "
+                             "angles are singular (gimbal lock)", ac->source, th / LHQ_DEG);
+    const double m_ = ac->mass, g = m->no_gravity ? 0.0 : ac->g;
+    const double ca = cos(al), sa = sin(al), cb = cos(be), sb = sin(be);
+    const double ub = V * ca * cb, vb = V * sb, wb = V * sa * cb;
+    const double cth = cos(th), sth = sin(th), cph = cos(ph), sph = sin(ph);
+
+    memset(o, 0, sizeof *o);
+    if (!m->no_aero) {
+        lhq_aero_in in = {V, al, be, p, q, r, u->de, u->dr, u->da, m->alpha_ref};
+        lhq_status st = lhq_aero_eval(ac, &in, m->tables, &o->aero, err);
+        if (st)
+            return st;
+    }
+    const lhq_aero_out *a = &o->aero;
+    /* eqs 2.1-2.3 (B17-B19): m (vdot + omega x v) = F_aero + T + m g; the
+     * alpha-dot terms of lift make the force implicit in alpha-dot */
+    const double fx = (a->X + u->thrust) / m_ - g * sth, fy = a->Y / m_ + g * cth * sph;
+    const double fz = a->Z / m_ + g * cth * cph;
+    const double ud0 = fx - q * wb + r * vb, vd = fy - r * ub + p * wb;
+    const double wd0 = fz - p * vb + q * ub;
+    /* alphadot = (u wdot - w udot)/(u^2 + w^2), udot = ud0 + X_ad/m alphadot, ... */
+    const double uw2 = ub * ub + wb * wb;
+    const double den = uw2 - (ub * a->Z_ad - wb * a->X_ad) / m_;
+    if (!(fabs(den) > 1e-12 * uw2))
+        return lhq_error_set(err, LHQ_ESINGULAR, "%s: non-linear model: the alpha-dot terms "
+                             "make the force equations singular (CL_alphadot too large)",
+                             ac->source);
+    const double ad = (ub * wd0 - wb * ud0) / den;
+    const double ud = ud0 + a->X_ad / m_ * ad, wd = wd0 + a->Z_ad / m_ * ad;
+    const double Vd = (ub * ud + vb * vd + wb * wd) / V;
+    const double bd = (vd * V - vb * Vd) / (V * V * cb);
+
+    /* eqs 2.4-2.6 (B20-B22) with Ixz */
+    const double Ix = ac->Ix, Iy = ac->Iy, Iz = ac->Iz, Ixz = ac->Ixz;
+    const double Lt = a->L + (Iy - Iz) * q * r + Ixz * p * q;
+    const double Nt = a->N + (Ix - Iy) * p * q - Ixz * q * r;
+    const double Mt = a->M + a->M_ad * ad + (Iz - Ix) * p * r + Ixz * (r * r - p * p);
+    const double I1 = Ix * Iz - Ixz * Ixz;
+    o->xdot[LHQ_NL_P] = (Iz * Lt + Ixz * Nt) / I1;
+    o->xdot[LHQ_NL_R] = (Ixz * Lt + Ix * Nt) / I1;
+    o->xdot[LHQ_NL_Q] = Mt / Iy;
+    o->xdot[LHQ_NL_V] = Vd;
+    o->xdot[LHQ_NL_ALPHA] = ad;
+    o->xdot[LHQ_NL_BETA] = bd;
+
+    /* eqs 2.7-2.9 (B31-B33): Euler angles */
+    o->xdot[LHQ_NL_PHI] = p + (q * sph + r * cph) * sth / cth;
+    o->xdot[LHQ_NL_THETA] = q * cph - r * sph;
+    o->xdot[LHQ_NL_PSI] = (q * sph + r * cph) / cth;
+
+    /* position over a flat earth: body velocity rotated to north-east-down */
+    const double cps = cos(ps), sps = sin(ps);
+    o->xdot[LHQ_NL_XN] = ub * cth * cps + vb * (sph * sth * cps - cph * sps) +
+                         wb * (cph * sth * cps + sph * sps);
+    o->xdot[LHQ_NL_YE] = ub * cth * sps + vb * (sph * sth * sps + cph * cps) +
+                         wb * (cph * sth * sps - sph * cps);
+    o->xdot[LHQ_NL_H] = ub * sth - vb * sph * cth - wb * cph * cth;
+
+    o->alphadot = ad;
+    o->a_x = (a->X + a->X_ad * ad + u->thrust) / m_;
+    o->a_y = a->Y / m_;
+    o->a_z = (a->Z + a->Z_ad * ad) / m_;
+    o->n_z = ac->g > 0.0 ? -o->a_z / ac->g : NAN;
+    for (int i = 0; i < LHQ_NL_NX; i++)
+        if (!isfinite(o->xdot[i]))
+            return lhq_error_set(err, LHQ_EVALUE, "%s: non-linear model: d%s/dt is not finite",
+                                 ac->source, state_names[i]);
+    return LHQ_OK;
+}
+
+/* ---- trim ---------------------------------------------------------- */
+
+typedef struct {
+    lhq_nl_model m;
+    double psid;                 /* turn rate */
+    lhq_nltrim_lateral lateral;
+    lhq_error *err;
+    lhq_status st;
+} trim_ctx;
+
+static const char *const unknown_names[LHQ_NLTRIM_NU] = {"alpha", "beta", "delta_e", "delta_a",
+                                                         "delta_r", "thrust", "phi"};
+static const char *const residual_names[LHQ_NLTRIM_NU] = {
+    "Vdot/g", "alphadot V/g", "betadot V/g", "pdot (rad/s^2)", "qdot (rad/s^2)",
+    "rdot (rad/s^2)", "lateral condition"};
+
+/* Attitude and rates of a level turn at alpha, beta, phi: theta for zero
+ * flight-path angle, omega = psi-dot times the local vertical. */
+static void turn_state(const lhq_aircraft *ac, double psid, double al, double be, double ph,
+                       double x[LHQ_NL_NX])
+{
+    memset(x, 0, sizeof(double) * LHQ_NL_NX);
+    /* sin(gamma) = a sin(theta) - b cos(theta) = 0 */
+    double a = cos(al) * cos(be), b = sin(be) * sin(ph) + sin(al) * cos(be) * cos(ph);
+    double th = atan2(b, a);
+    x[LHQ_NL_V] = ac->V;
+    x[LHQ_NL_ALPHA] = al;
+    x[LHQ_NL_BETA] = be;
+    x[LHQ_NL_THETA] = th;
+    x[LHQ_NL_PHI] = ph;
+    x[LHQ_NL_P] = -psid * sin(th);
+    x[LHQ_NL_Q] = psid * sin(ph) * cos(th);
+    x[LHQ_NL_R] = psid * cos(ph) * cos(th);
+    x[LHQ_NL_H] = ac->altitude;
+}
+
+static void unpack(const lhq_aircraft *ac, const gsl_vector *v, double *al, double *be,
+                   double *ph, lhq_nl_controls *u)
+{
+    *al = gsl_vector_get(v, 0);
+    *be = gsl_vector_get(v, 1);
+    u->de = gsl_vector_get(v, 2);
+    u->da = gsl_vector_get(v, 3);
+    u->dr = gsl_vector_get(v, 4);
+    u->thrust = gsl_vector_get(v, 5) * ac->weight; /* unknown: thrust/weight */
+    *ph = gsl_vector_get(v, 6);
+}
+
+static int trim_f(const gsl_vector *v, void *params, gsl_vector *f)
+{
+    trim_ctx *c = params;
+    const lhq_aircraft *ac = c->m.ac;
+    double al, be, ph, x[LHQ_NL_NX];
+    lhq_nl_controls u;
+    unpack(ac, v, &al, &be, &ph, &u);
+    if (!(fabs(be) < 1.2) || !(fabs(al) < 1.2) || !(fabs(ph) < 1.5))
+        return GSL_EDOM;
+    turn_state(ac, c->psid, al, be, ph, x);
+    c->m.alpha_ref = al; /* the stability axes of this condition */
+    lhq_nl_eval e;
+    c->st = lhq_nl_derivs(&c->m, x, &u, &e, c->err);
+    if (c->st)
+        return GSL_EDOM;
+    const double s = ac->V / ac->g;
+    gsl_vector_set(f, 0, e.xdot[LHQ_NL_V] / ac->g);
+    gsl_vector_set(f, 1, e.xdot[LHQ_NL_ALPHA] * s);
+    gsl_vector_set(f, 2, e.xdot[LHQ_NL_BETA] * s);
+    gsl_vector_set(f, 3, e.xdot[LHQ_NL_P]);
+    gsl_vector_set(f, 4, e.xdot[LHQ_NL_Q]);
+    gsl_vector_set(f, 5, e.xdot[LHQ_NL_R]);
+    gsl_vector_set(f, 6, c->lateral == LHQ_NLTRIM_COORDINATED ? e.a_y / ac->g : u.da);
+    return GSL_SUCCESS;
+}
+
+#define NLTRIM_MAX_ITER 200
+#define NLTRIM_TOL 1e-11
+
+static lhq_status trim_fail(const lhq_aircraft *ac, const char *why, double n,
+                            const gsl_vector *v, const gsl_vector *f, lhq_error *err)
+{
+    char buf[LHQ_ERRMSG_MAX];
+    size_t len = 0;
+    buf[0] = 0;
+    for (int i = 0; i < LHQ_NLTRIM_NU && f; i++) {
+        double r = gsl_vector_get(f, i);
+        if (fabs(r) > NLTRIM_TOL && len < sizeof buf - 64)
+            len += (size_t)snprintf(buf + len, sizeof buf - len, "%s%s %.3g", len ? ", " : "",
+                                    residual_names[i], r);
+    }
+    double al = gsl_vector_get(v, 0), be = gsl_vector_get(v, 1), ph = gsl_vector_get(v, 6);
+    return lhq_error_set(err, LHQ_ENOCONV,
+                         "%s: nltrim: at n = %g %s; residuals left: %s (at alpha %.3g deg, "
+                         "beta %.3g deg, phi %.3g deg, delta_e %.3g deg, delta_a %.3g deg, "
+                         "delta_r %.3g deg, thrust %.4g lb)",
+                         ac->source, n, why, len ? buf : "none beyond the tolerance",
+                         al / LHQ_DEG, be / LHQ_DEG, ph / LHQ_DEG,
+                         gsl_vector_get(v, 2) / LHQ_DEG, gsl_vector_get(v, 3) / LHQ_DEG,
+                         gsl_vector_get(v, 4) / LHQ_DEG, gsl_vector_get(v, 5) * ac->weight);
+}
+
+lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                            lhq_nltrim_lateral lateral, lhq_tables_mode tables,
+                            lhq_nltrim *out, lhq_error *err)
+{
+    memset(out, 0, sizeof *out);
+    /* the turn, and a starting point, from the linear trim */
+    lhq_trim lt;
+    lhq_status st = lhq_trim_solve(ac, spec, LHQ_COMPAT_NONE, &lt, err);
+    if (st)
+        return st;
+    out->n = lt.n;
+    out->turn_rate = lt.turn_rate;
+
+    trim_ctx c;
+    memset(&c, 0, sizeof c);
+    c.m.ac = ac;
+    /* iterate with the tables extended; the answer is checked under `tables` */
+    c.m.tables = tables == LHQ_TABLES_FILE ? LHQ_TABLES_EXTRAPOLATE : tables;
+    c.psid = lt.turn_rate;
+    c.lateral = lateral;
+    lhq_error scratch;
+    c.err = &scratch;
+
+    double x0[LHQ_NLTRIM_NU] = {lt.alpha, lt.beta, lt.de, lateral == LHQ_NLTRIM_COORDINATED ?
+                                lt.da : 0.0, lt.dr, lt.CD_e * ac->qbar * ac->S /
+                                ac->weight, lt.phi};
+    gsl_vector_view xv = gsl_vector_view_array(x0, LHQ_NLTRIM_NU);
+    gsl_multiroot_function fn = {trim_f, LHQ_NLTRIM_NU, &c};
+    gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids,
+                                                           LHQ_NLTRIM_NU);
+    if (!s)
+        return lhq_error_set(err, LHQ_ENOMEM, "nltrim: cannot allocate the GSL solver");
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    int gs = gsl_multiroot_fsolver_set(s, &fn, &xv.vector);
+    int it = 0, done = 0;
+    while (gs == GSL_SUCCESS && it < NLTRIM_MAX_ITER) {
+        it++;
+        gs = gsl_multiroot_fsolver_iterate(s);
+        if (gsl_multiroot_test_residual(s->f, NLTRIM_TOL) == GSL_SUCCESS) {
+            done = 1;
+            break;
+        }
+        if (gs == GSL_ENOPROG || gs == GSL_ENOPROGJ)
+            break;
+    }
+    gsl_set_error_handler(old);
+    if (!done) {
+        lhq_status r;
+        if (c.st)
+            r = lhq_error_set(err, c.st, "%s (nltrim at n = %g)", scratch.msg, lt.n);
+        else
+            r = trim_fail(ac, gs == GSL_SUCCESS ? "the solver reached its iteration limit"
+                          : "the solver made no progress", lt.n, s->x, s->f, err);
+        gsl_multiroot_fsolver_free(s);
+        return r;
+    }
+    double al, be, ph, x[LHQ_NL_NX];
+    lhq_nl_controls u;
+    unpack(ac, s->x, &al, &be, &ph, &u);
+    for (int i = 0; i < LHQ_NLTRIM_NU; i++)
+        out->residual[i] = gsl_vector_get(s->f, i);
+    gsl_multiroot_fsolver_free(s);
+
+    turn_state(ac, c.psid, al, be, ph, x);
+    out->alpha = al;
+    out->beta = be;
+    out->phi = ph;
+    out->theta = x[LHQ_NL_THETA];
+    out->p = x[LHQ_NL_P];
+    out->q = x[LHQ_NL_Q];
+    out->r = x[LHQ_NL_R];
+    out->u = u;
+    out->iterations = it;
+    /* the answer under the caller's table rule, and the limits of the file */
+    lhq_nl_model m = {ac, tables, al, 0, 0};
+    lhq_nl_eval e;
+    if ((st = lhq_nl_derivs(&m, x, &u, &e, &scratch)) != LHQ_OK)
+        return lhq_error_set(err, st, "%s (the non-linear trim at n = %g)", scratch.msg, lt.n);
+    out->a_y = e.a_y;
+    out->n_z = e.n_z;
+    const double val[3] = {u.de, u.dr, u.da};
+    for (int k = 0; k < 3; k++)
+        if (ac->limits.has[k] && (val[k] < ac->limits.lo[k] || val[k] > ac->limits.hi[k]))
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: nltrim: at n = %g the trim needs %s = %.3g deg, beyond its "
+                                 "travel %.4g to %.4g deg (surface_limits)", ac->source, lt.n,
+                                 unknown_names[k == 0 ? 2 : k == 1 ? 4 : 3], val[k] / LHQ_DEG,
+                                 ac->limits.lo[k] / LHQ_DEG, ac->limits.hi[k] / LHQ_DEG);
+    if (u.thrust < 0.0)
+        return lhq_error_set(err, LHQ_ERANGE, "%s: nltrim: at n = %g the trim needs negative "
+                             "thrust (%.4g lb): the turn cannot be held level", ac->source,
+                             lt.n, u.thrust);
+    return LHQ_OK;
+}
+
+void lhq_nltrim_state(const lhq_aircraft *ac, const lhq_nltrim *t, double x[LHQ_NL_NX])
+{
+    turn_state(ac, t->turn_rate, t->alpha, t->beta, t->phi, x);
+}
+
+lhq_status lhq_nltrim_as_trim(const lhq_aircraft *ac, const lhq_nltrim *t,
+                              lhq_tables_mode tables, lhq_trim *o, lhq_error *err)
+{
+    memset(o, 0, sizeof *o);
+    o->n = t->n;
+    o->alpha = t->alpha;
+    o->dalpha = t->alpha - ac->alpha0;
+    o->de = t->u.de;
+    o->dde = t->u.de - ac->de0;
+    o->phi_s = acos(1.0 / t->n) * (t->turn_rate < 0 ? -1.0 : 1.0);
+    o->phi = t->phi;
+    o->theta = t->theta;
+    o->turn_rate = t->turn_rate;
+    o->p = t->p;
+    o->q = t->q;
+    o->r = t->r;
+    o->beta = t->beta;
+    o->dr = t->u.dr;
+    o->da = t->u.da;
+    o->n_body = t->n_z;
+    o->compat = LHQ_COMPAT_NONE;
+    lhq_aero_in in = {ac->V, t->alpha, t->beta, t->p, t->q, t->r, t->u.de, t->u.dr, t->u.da,
+                      t->alpha};
+    lhq_aero_out a;
+    lhq_status st = lhq_aero_eval(ac, &in, tables, &a, err);
+    if (st)
+        return st;
+    o->CL_e = a.CL;
+    o->CD_e = a.CD;
+    o->coeffs.alpha = t->alpha;
+    /* derivatives at the trim alpha under the same table rule */
+    for (int id = 0; id < LHQ_DERIV_COUNT; id++) {
+        const lhq_table *tb = &ac->deriv[id];
+        double al = t->alpha;
+        if (tables == LHQ_TABLES_CLAMP && tb->n > 1)
+            al = fmin(fmax(al, tb->x[0]), tb->x[tb->n - 1]);
+        int ext = tables == LHQ_TABLES_EXTRAPOLATE || (tables == LHQ_TABLES_FILE &&
+                                                       ac->extrapolate);
+        if (lhq_table_eval(tb, al, ext, &o->coeffs.c[id]) != LHQ_OK)
+            return lhq_error_set(err, LHQ_ERANGE, "%s: the non-linear trim alpha %.4g deg is "
+                                 "outside the table of derivatives.%s", ac->source,
+                                 t->alpha / LHQ_DEG, lhq_deriv_key((lhq_deriv_id)id));
+    }
+    return LHQ_OK;
+}
+
+/* ---- numerical linearization --------------------------------------- */
+
+lhq_status lhq_nl_linearize(const lhq_nl_model *m0, const lhq_nltrim *t, lhq_ss *out,
+                            lhq_error *err)
+{
+    const lhq_aircraft *ac = m0->ac;
+    lhq_nl_model m = *m0;
+    m.alpha_ref = t->alpha;
+    double x0[LHQ_NL_NX];
+    lhq_nltrim_state(ac, t, x0);
+    enum { NX = LHQ_NX_AIRCRAFT, NU = LHQ_NU_AIRCRAFT };
+    const double h0 = cbrt(DBL_EPSILON);
+    double scale[NX];
+    for (int j = 0; j < NX; j++)
+        scale[j] = 1.0;
+    scale[LHQ_X_V] = ac->V;
+    memset(out, 0, sizeof *out);
+    out->nx = NX;
+    out->nu = NU;
+    out->n_aircraft = NX;
+    lhq_nl_eval ep, em;
+    lhq_status st;
+    for (int j = 0; j < NX + NU; j++) {
+        double xp[LHQ_NL_NX], xm[LHQ_NL_NX];
+        lhq_nl_controls up = t->u, um = t->u;
+        memcpy(xp, x0, sizeof xp);
+        memcpy(xm, x0, sizeof xm);
+        double h;
+        if (j < NX) {
+            h = h0 * fmax(fabs(x0[j]), scale[j]);
+            xp[j] += h;
+            xm[j] -= h;
+        } else {
+            double *vp = j - NX == LHQ_U_DE ? &up.de : j - NX == LHQ_U_DR ? &up.dr : &up.da;
+            double *vm = j - NX == LHQ_U_DE ? &um.de : j - NX == LHQ_U_DR ? &um.dr : &um.da;
+            h = h0 * fmax(fabs(*vp), 1.0);
+            *vp += h;
+            *vm -= h;
+        }
+        if ((st = lhq_nl_derivs(&m, xp, &up, &ep, err)) ||
+            (st = lhq_nl_derivs(&m, xm, &um, &em, err)))
+            return st;
+        for (int i = 0; i < NX; i++) {
+            double d = (ep.xdot[i] - em.xdot[i]) / (2.0 * h);
+            if (j < NX)
+                out->A[i * NX + j] = d;
+            else
+                out->B[i * NU + (j - NX)] = d;
+        }
+    }
+    static const char *const un[NU] = {"delta_e", "delta_r", "delta_a"};
+    for (int i = 0; i < NX; i++) {
+        snprintf(out->x[i].name, sizeof out->x[i].name, "%s", state_names[i]);
+        snprintf(out->x[i].unit, sizeof out->x[i].unit, "%s", state_units[i]);
+        out->xscale[i] = 1.0;
+    }
+    for (int j = 0; j < NU; j++) {
+        snprintf(out->u[j].name, sizeof out->u[j].name, "%s", un[j]);
+        snprintf(out->u[j].unit, sizeof out->u[j].unit, "rad");
+    }
+    out->xscale[LHQ_X_V] = 1.0 / ac->V;
+    out->xscale[LHQ_X_Q] = ac->cbar / (2.0 * ac->V);
+    out->xscale[LHQ_X_P] = ac->b / (2.0 * ac->V);
+    out->xscale[LHQ_X_R] = ac->b / (2.0 * ac->V);
+    return LHQ_OK;
+}

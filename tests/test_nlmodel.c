@@ -1,0 +1,347 @@
+/* Non-linear model: invariants of the rigid-body equations and the
+ * integrator, trim against the linear trim, numerical against analytic
+ * linearization (issue 6 acceptance; docs/nonlinear-model.md). */
+#include "ref.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static lhq_aircraft *load(const char *name)
+{
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    assert_non_null(ac);
+    if (name)
+        load_data(name, ac);
+    else
+        load_a7d(ac);
+    return ac;
+}
+
+/* Body-axis angular momentum I omega (Ixz = integral x z dm). */
+static void ang_mom(const lhq_aircraft *ac, double p, double q, double r, double h[3])
+{
+    h[0] = ac->Ix * p - ac->Ixz * r;
+    h[1] = ac->Iy * q;
+    h[2] = ac->Iz * r - ac->Ixz * p;
+}
+
+/* Body -> north-east-down of a vector (transpose of the Euler 3-2-1 matrix). */
+static void body_to_ned(double ph, double th, double ps, const double b[3], double o[3])
+{
+    double cf = cos(ph), sf = sin(ph), ct = cos(th), st = sin(th), cp = cos(ps), sp = sin(ps);
+    double C[3][3] = {{ct * cp, ct * sp, -st},
+                      {sf * st * cp - cf * sp, sf * st * sp + cf * cp, sf * ct},
+                      {cf * st * cp + sf * sp, cf * st * sp - sf * cp, cf * ct}};
+    for (int i = 0; i < 3; i++)
+        o[i] = C[0][i] * b[0] + C[1][i] * b[1] + C[2][i] * b[2];
+}
+
+static double *run(const lhq_nl_model *m, const lhq_nl_controls *u, const double *x0,
+                   double dt, int nsteps)
+{
+    lhq_nlsim_spec s;
+    memset(&s, 0, sizeof s);
+    s.model = *m;
+    s.u0 = *u;
+    s.dt = dt;
+    s.nsteps = nsteps;
+    s.eps_rel = 1e-13;
+    s.eps_abs = 1e-13;
+    double *out = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_NLSIM_NCOL);
+    assert_non_null(out);
+    lhq_error e;
+    lhq_nlsim_stats st;
+    if (lhq_nlsim_run(&s, x0, out, &st, &e) != LHQ_OK)
+        fail_msg("nlsim: %s", e.msg);
+    return out;
+}
+
+/* With aerodynamics and gravity off, a tumbling body keeps its kinetic
+ * energy, its angular momentum (magnitude in body axes and vector in the
+ * earth frame) and its speed: 100 s with Ixz != 0, to 1e-9 relative. */
+static void test_tumbling_conservation(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load("twin-english.yaml");
+    lhq_nl_model m = {ac, LHQ_TABLES_FILE, ac->alpha0, 1, 1};
+    lhq_nl_controls u = {0, 0, 0, 0};
+    double x0[LHQ_NL_NX] = {0};
+    x0[LHQ_NL_V] = 500.0;
+    x0[LHQ_NL_ALPHA] = 0.05;
+    x0[LHQ_NL_BETA] = 0.02;
+    x0[LHQ_NL_P] = 0.3;
+    x0[LHQ_NL_Q] = 0.2;
+    x0[LHQ_NL_R] = 1.0;
+    const int ns = 1000;
+    double *o = run(&m, &u, x0, 0.1, ns);
+    double h0[3], H0[3];
+    ang_mom(ac, x0[LHQ_NL_P], x0[LHQ_NL_Q], x0[LHQ_NL_R], h0);
+    body_to_ned(0, 0, 0, h0, H0);
+    const double T0 = 0.5 * (x0[LHQ_NL_P] * h0[0] + x0[LHQ_NL_Q] * h0[1] + x0[LHQ_NL_R] * h0[2]);
+    const double hm0 = sqrt(h0[0] * h0[0] + h0[1] * h0[1] + h0[2] * h0[2]);
+    double worst_T = 0, worst_h = 0, worst_H = 0, worst_V = 0, max_th = 0;
+    for (int k = 0; k <= ns; k++) {
+        const double *x = o + (size_t)k * LHQ_NLSIM_NCOL + LHQ_NLSIM_X0;
+        double h[3], H[3];
+        ang_mom(ac, x[LHQ_NL_P], x[LHQ_NL_Q], x[LHQ_NL_R], h);
+        body_to_ned(x[LHQ_NL_PHI], x[LHQ_NL_THETA], x[LHQ_NL_PSI], h, H);
+        double T = 0.5 * (x[LHQ_NL_P] * h[0] + x[LHQ_NL_Q] * h[1] + x[LHQ_NL_R] * h[2]);
+        double hm = sqrt(h[0] * h[0] + h[1] * h[1] + h[2] * h[2]);
+        worst_T = fmax(worst_T, fabs(T - T0) / T0);
+        worst_h = fmax(worst_h, fabs(hm - hm0) / hm0);
+        for (int i = 0; i < 3; i++)
+            worst_H = fmax(worst_H, fabs(H[i] - H0[i]) / hm0);
+        worst_V = fmax(worst_V, fabs(x[LHQ_NL_V] - 500.0) / 500.0);
+        max_th = fmax(max_th, fabs(x[LHQ_NL_THETA]));
+    }
+    printf("  tumbling 100 s: |dT|/T %.2e, |d|H||/|H| %.2e, |dH_earth|/|H| %.2e, |dV|/V %.2e, "
+           "max |theta| %.1f deg\n", worst_T, worst_h, worst_H, worst_V, max_th / LHQ_DEG);
+    assert_true(worst_T < 1e-9);
+    assert_true(worst_h < 1e-9);
+    assert_true(worst_H < 1e-9);
+    assert_true(worst_V < 1e-9);
+    free(o);
+    free(ac);
+}
+
+/* Gravity only: the body keeps its attitude (no moments, no rates) and the
+ * centre of gravity follows x = V0 t, h = h0 - g t^2 / 2; in body axes
+ * w = g t, so alpha = atan(g t / V0). */
+static void test_free_fall(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load("twin-english.yaml");
+    lhq_nl_model m = {ac, LHQ_TABLES_FILE, ac->alpha0, 1, 0};
+    lhq_nl_controls u = {0, 0, 0, 0};
+    double x0[LHQ_NL_NX] = {0};
+    x0[LHQ_NL_V] = 500.0;
+    x0[LHQ_NL_H] = 20000.0;
+    const int ns = 100;
+    double *o = run(&m, &u, x0, 0.1, ns);
+    const double g = ac->g;
+    double worst = 0;
+    for (int k = 0; k <= ns; k++) {
+        const double *x = o + (size_t)k * LHQ_NLSIM_NCOL + LHQ_NLSIM_X0;
+        double t = 0.1 * k;
+        double want_h = 20000.0 - 0.5 * g * t * t, want_x = 500.0 * t;
+        double want_a = atan2(g * t, 500.0), want_V = hypot(500.0, g * t);
+        worst = fmax(worst, fabs(x[LHQ_NL_H] - want_h) / 20000.0);
+        worst = fmax(worst, fabs(x[LHQ_NL_XN] - want_x) / (want_x + 1.0));
+        worst = fmax(worst, fabs(x[LHQ_NL_ALPHA] - want_a));
+        worst = fmax(worst, fabs(x[LHQ_NL_V] - want_V) / want_V);
+        worst = fmax(worst, fabs(x[LHQ_NL_YE]) + fabs(x[LHQ_NL_THETA]) + fabs(x[LHQ_NL_PHI]));
+    }
+    printf("  free fall 10 s: worst relative error %.2e\n", worst);
+    assert_true(worst < 1e-10);
+    free(o);
+    free(ac);
+}
+
+/* Largest element difference of two models, relative to the element or, for
+ * an element below 1e-4 of the largest of its row (analytically zero ones,
+ * where the differences are rounding), to that 1e-4. */
+static double compare(const lhq_ss *a, const lhq_ss *b, const char *what, int verbose)
+{
+    double worst = 0;
+    for (int i = 0; i < a->nx; i++) {
+        double rowmax = 0;
+        for (int j = 0; j < a->nx; j++)
+            rowmax = fmax(rowmax, fabs(LHQ_A(a, i, j)));
+        for (int j = 0; j < a->nx + a->nu; j++) {
+            double x = j < a->nx ? LHQ_A(a, i, j) : LHQ_B(a, i, j - a->nx);
+            double y = j < a->nx ? LHQ_A(b, i, j) : LHQ_B(b, i, j - b->nx);
+            double rel = fabs(x - y) / fmax(fabs(x), 1e-4 * rowmax);
+            if (verbose && rel > 1e-6)
+                printf("    %s %s(%d,%d): analytic %.9g numerical %.9g (%.2e)\n", what,
+                       j < a->nx ? "A" : "B", i + 1, j < a->nx ? j + 1 : j - a->nx + 1, x, y,
+                       rel);
+            worst = fmax(worst, rel);
+        }
+    }
+    return worst;
+}
+
+/* For a file of scalar derivatives the numerical linearization of the
+ * non-linear model at its trim is the analytic model (default profile) at
+ * that point, to 1e-6 relative on every element of A and B. */
+static void test_linearize_scalar(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load("twin-english.yaml");
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_trim *lt = malloc(sizeof *lt);
+    lhq_ss *an = malloc(sizeof *an), *nu = malloc(sizeof *nu);
+    for (int n = 1; n <= 3; n++) {
+        lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n};
+        lhq_error e;
+        if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_FILE, t, &e))
+            fail_msg("%s", e.msg);
+        if (lhq_nltrim_as_trim(ac, t, LHQ_TABLES_FILE, lt, &e) ||
+            lhq_linearize(ac, lt, LHQ_COMPAT_NONE, an, &e))
+            fail_msg("%s", e.msg);
+        lhq_nl_model m = {ac, LHQ_TABLES_FILE, t->alpha, 0, 0};
+        if (lhq_nl_linearize(&m, t, nu, &e))
+            fail_msg("%s", e.msg);
+        double w = compare(an, nu, "scalar", 1);
+        printf("  scalar-derivative aircraft, n = %d: largest relative difference %.2e\n", n, w);
+        assert_true(w < 1e-6);
+    }
+    free(t);
+    free(lt);
+    free(an);
+    free(nu);
+    free(ac);
+}
+
+/* The A-7D non-linear trim against the linear trim (default profile). */
+static void test_trim_a7d(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    for (int n = 1; n <= 3; n++) {
+        lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n};
+        lhq_error e;
+        lhq_nltrim t;
+        lhq_trim lt;
+        if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &t, &e))
+            fail_msg("%s", e.msg);
+        assert_int_equal(lhq_trim_solve(ac, &sp, LHQ_COMPAT_NONE, &lt, &e), LHQ_OK);
+        const char *nm[] = {"alpha", "phi", "theta", "beta", "delta_e", "delta_r", "delta_a",
+                            "p", "q", "r"};
+        double a[] = {t.alpha, t.phi, t.theta, t.beta, t.u.de, t.u.dr, t.u.da, t.p, t.q, t.r};
+        double b[] = {lt.alpha, lt.phi, lt.theta, lt.beta, lt.de, lt.dr, lt.da, lt.p, lt.q, lt.r};
+        /* The seed's trim (eqs D23-D24) balances lift against n W alone; the
+         * non-linear trim also carries the thrust's component T sin(alpha)
+         * normal to the flight path.  Moved into D24 it predicts alpha and
+         * delta_e; theta follows from zero flight-path angle, which with the
+         * trim sideslip (the linear trim's kinematics take beta = 0) is
+         * tan(theta) = (sin b sin phi + sin a cos b cos phi)/(cos a cos b). */
+        const double *c = lt.coeffs.c, qS = ac->qbar * ac->S;
+        const double CW = ac->weight / qS, qh = t.q * ac->cbar / (2.0 * ac->V);
+        double r1 = -c[LHQ_CM_Q] * qh;
+        double r2 = (n - 1.0) * CW - c[LHQ_CL_Q] * qh - t.u.thrust * sin(t.alpha) / qS;
+        double det = c[LHQ_CM_ALPHA] * c[LHQ_CL_DE] - c[LHQ_CM_DE] * c[LHQ_CL_ALPHA];
+        double pa = ac->alpha0 + (r1 * c[LHQ_CL_DE] - c[LHQ_CM_DE] * r2) / det;
+        double pde = ac->de0 + (c[LHQ_CM_ALPHA] * r2 - c[LHQ_CL_ALPHA] * r1) / det;
+        double pth = atan2(sin(t.beta) * sin(t.phi) + sin(pa) * cos(t.beta) * cos(t.phi),
+                           cos(pa) * cos(t.beta));
+        printf("  n = %d: thrust %.1f lb, %d iterations\n", n, t.u.thrust, t.iterations);
+        for (int i = 0; i < 10; i++) {
+            double tol = fmax(0.02 * fabs(b[i]), 0.05 * LHQ_DEG);
+            int within = fabs(a[i] - b[i]) <= tol;
+            printf("    %-8s non-linear %9.4f  linear %9.4f deg%s  %s\n", nm[i], a[i] / LHQ_DEG,
+                   b[i] / LHQ_DEG, i >= 7 ? "/s" : "  ", within ? "within 2 % or 0.05 deg" :
+                   "beyond: D23 has L = n W (no thrust term), theta has beta = 0");
+            if (!within) {
+                /* only the longitudinal attitude may differ, and the thrust term explains it */
+                assert_true(i == 0 || i == 2 || i == 4);
+            }
+        }
+        printf("    with T sin(alpha) in D24: alpha %.4f, delta_e %.4f, theta %.4f deg\n",
+               pa / LHQ_DEG, pde / LHQ_DEG, pth / LHQ_DEG);
+        check_close("alpha: D24 with thrust vs non-linear", pa, t.alpha, 0.005 * LHQ_DEG);
+        check_close("delta_e: D24 with thrust vs non-linear", pde, t.u.de, 0.005 * LHQ_DEG);
+        check_close("theta: D24 with thrust vs non-linear", pth, t.theta, 0.005 * LHQ_DEG);
+        /* the trim is a steady level turn of the non-linear model */
+        for (int i = 0; i < LHQ_NLTRIM_NU; i++)
+            assert_true(fabs(t.residual[i]) < 1e-10);
+        check_close("coordinated: a_y", t.a_y, 0.0, 1e-9);
+    }
+    free(ac);
+}
+
+/* The A-7D copy whose tables are frozen at the trim alpha: every derivative a
+ * constant, CD a short table of slope CD_alpha through its trim value. */
+static void freeze_tables(lhq_aircraft *ac, double alpha)
+{
+    lhq_error e;
+    lhq_coeffs c;
+    ac->extrapolate = 1;
+    double cd;
+    assert_int_equal(lhq_aero_cd(ac, alpha, LHQ_TABLES_CLAMP, &cd, &e), LHQ_OK);
+    for (int id = 0; id < LHQ_DERIV_COUNT; id++) {
+        lhq_table *t = &ac->deriv[id];
+        double a = t->n > 1 ? fmin(fmax(alpha, t->x[0]), t->x[t->n - 1]) : alpha;
+        assert_int_equal(lhq_table_eval(t, a, 1, &c.c[id]), LHQ_OK);
+    }
+    for (int id = 0; id < LHQ_DERIV_COUNT; id++)
+        if (id != LHQ_CD)
+            lhq_table_const(&ac->deriv[id], c.c[id]);
+    lhq_table *t = &ac->deriv[LHQ_CD];
+    t->n = 2;
+    t->x[0] = alpha - LHQ_DEG;
+    t->x[1] = alpha + LHQ_DEG;
+    t->y[0] = cd - c.c[LHQ_CD_ALPHA] * LHQ_DEG;
+    t->y[1] = cd + c.c[LHQ_CD_ALPHA] * LHQ_DEG;
+}
+
+/* With alpha tables the numerical and analytic models differ only in the
+ * alpha column: the seed's linearization (eqs B75-B81) takes the derivatives
+ * as constants, so it drops d(C_k)/d(alpha) times the trim value of the
+ * variable C_k multiplies (beta_e, p_e, r_e, delta_r_e, delta_a_e in a turn),
+ * and the CD table's own slope where the file's CD_alpha differs from it.
+ * Freezing the tables at the trim alpha removes the whole difference. */
+static void test_linearize_a7d(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_trim *lt = malloc(sizeof *lt);
+    lhq_ss *an = malloc(sizeof *an), *nu = malloc(sizeof *nu);
+    for (int n = 1; n <= 3; n++) {
+        lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n};
+        lhq_error e;
+        if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
+            fail_msg("%s", e.msg);
+        if (lhq_nltrim_as_trim(ac, t, LHQ_TABLES_CLAMP, lt, &e) ||
+            lhq_linearize(ac, lt, LHQ_COMPAT_NONE, an, &e))
+            fail_msg("%s", e.msg);
+        lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+        if (lhq_nl_linearize(&m, t, nu, &e))
+            fail_msg("%s", e.msg);
+        printf("  A-7D, n = %d, numerical vs analytic beyond 1e-6 (all in the alpha column):\n", n);
+        compare(an, nu, "a7d", 1);
+        for (int i = 0; i < 8; i++)
+            for (int j = 0; j < 11; j++)
+                if (j != LHQ_X_ALPHA) {
+                    double x = j < 8 ? LHQ_A(an, i, j) : LHQ_B(an, i, j - 8);
+                    double y = j < 8 ? LHQ_A(nu, i, j) : LHQ_B(nu, i, j - 8);
+                    double rowmax = 0;
+                    for (int k = 0; k < 8; k++)
+                        rowmax = fmax(rowmax, fabs(LHQ_A(an, i, k)));
+                    assert_true(fabs(x - y) <= 1e-6 * fmax(fabs(x), 1e-4 * rowmax));
+                }
+        /* the same with the tables frozen at the trim alpha */
+        lhq_aircraft *fz = malloc(sizeof *fz);
+        memcpy(fz, ac, sizeof *fz);
+        freeze_tables(fz, t->alpha);
+        lhq_nl_model mf = {fz, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+        if (lhq_nltrim_as_trim(fz, t, LHQ_TABLES_CLAMP, lt, &e) ||
+            lhq_linearize(fz, lt, LHQ_COMPAT_NONE, an, &e) || lhq_nl_linearize(&mf, t, nu, &e))
+            fail_msg("%s", e.msg);
+        double w = compare(an, nu, "frozen", 1);
+        printf("  A-7D, n = %d, tables frozen at the trim alpha: largest relative difference "
+               "%.2e\n", n, w);
+        assert_true(w < 1e-6);
+        free(fz);
+    }
+    free(t);
+    free(lt);
+    free(an);
+    free(nu);
+    free(ac);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_tumbling_conservation),
+        cmocka_unit_test(test_free_fall),
+        cmocka_unit_test(test_linearize_scalar),
+        cmocka_unit_test(test_trim_a7d),
+        cmocka_unit_test(test_linearize_a7d),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
