@@ -78,6 +78,7 @@ add_executable(loadhq_cli
   cli/cmd_hq.c
   cli/cmd_flighttest.c
   cli/cmd_report.c
+  cli/cmd_nl.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq)

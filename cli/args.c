@@ -126,6 +126,10 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             o->format = "csv";
             continue;
         }
+        if (strcmp(a, "--overlay-linear") == 0) {
+            o->overlay_linear = 1;
+            continue;
+        }
         if (i + 1 >= argc) {
             cli_error(verb, "%s needs a value", a);
             return -1;
@@ -207,6 +211,15 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
                 o->dt = x;
             } else {
                 o->duration = x;
+            }
+        } else if (strcmp(a, "--lateral") == 0) {
+            o->lateral = v;
+        } else if (strcmp(a, "--alpha-tables") == 0) {
+            o->alpha_tables = v;
+        } else if (strcmp(a, "--release-at") == 0) {
+            if (parse_double(v, &o->release_at) || !(o->release_at > 0)) {
+                cli_error(verb, "--release-at: expected a positive time in s (got '%s')", v);
+                return -1;
             }
         } else if (strcmp(a, "--seed-figure") == 0) {
             o->seed_figure = v;

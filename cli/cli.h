@@ -35,6 +35,10 @@ typedef struct {
     const char *n_arg;          /* --n as given */
     const char *speed_range;    /* hq: MIL-F-8785C speed range */
     int fcs_given;
+    const char *lateral;        /* nltrim: coordinated | zero-aileron */
+    const char *alpha_tables;   /* nl verbs: file | clamp | extrapolate */
+    double release_at;          /* nlsim: excitation ends here, s (0: never) */
+    int overlay_linear;         /* nlsim: draw the linear prediction too */
     int help;
 } cli_opts;
 
@@ -81,7 +85,14 @@ void j_push(struct fy_node *seq, struct fy_node *v);
 struct fy_node *j_pair(jdoc *d, double a, double b);
 int j_emit(jdoc *d, struct fy_node *root, FILE *fp);
 
+void cli_print_model(const char *format, const lhq_aircraft *ac, const char *file,
+                     const char *compat, const char *fcs, const lhq_trim *tr, const lhq_ss *ss,
+                     const char *what);
+
 int cmd_trim(int argc, char **argv);
+int cmd_nltrim(int argc, char **argv);
+int cmd_nllinearize(int argc, char **argv);
+int cmd_nlsim(int argc, char **argv);
 int cmd_linearize(int argc, char **argv);
 int cmd_modes(int argc, char **argv);
 int cmd_gains(int argc, char **argv);

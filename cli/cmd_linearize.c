@@ -41,6 +41,103 @@ static void print_matrix_text(const char *title, const double *M, int rows, int 
     }
 }
 
+/* A model as text, JSON, CSV or an Octave script (shared with nllinearize;
+ * `what` is added to the text title). */
+void cli_print_model(const char *format, const lhq_aircraft *ac, const char *file,
+                     const char *compat, const char *fcs, const lhq_trim *tr, const lhq_ss *ss,
+                     const char *what)
+{
+    if (strcmp(format, "json") == 0) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "file", j_str(jd, file));
+        j_put(jd, root, "compat", j_str(jd, compat));
+        j_put(jd, root, "n", j_num(jd, tr->n));
+        j_put(jd, root, "fcs", j_str(jd, fcs));
+        j_put(jd, root, "alpha_deg", j_num(jd, tr->alpha / LHQ_DEG));
+        struct fy_node *xs = j_seq(jd), *us = j_seq(jd), *A = j_seq(jd), *B = j_seq(jd);
+        for (int i = 0; i < ss->nx; i++) {
+            struct fy_node *s = j_map(jd);
+            j_put(jd, s, "name", j_str(jd, ss->x[i].name));
+            j_put(jd, s, "unit", j_str(jd, ss->x[i].unit));
+            j_push(xs, s);
+            struct fy_node *ra = j_seq(jd), *rb = j_seq(jd);
+            for (int j = 0; j < ss->nx; j++)
+                j_push(ra, j_num(jd, LHQ_A(ss, i, j)));
+            for (int j = 0; j < ss->nu; j++)
+                j_push(rb, j_num(jd, LHQ_B(ss, i, j)));
+            j_push(A, ra);
+            j_push(B, rb);
+        }
+        for (int j = 0; j < ss->nu; j++) {
+            struct fy_node *s = j_map(jd);
+            j_put(jd, s, "name", j_str(jd, ss->u[j].name));
+            j_put(jd, s, "unit", j_str(jd, ss->u[j].unit));
+            j_push(us, s);
+        }
+        j_put(jd, root, "states", xs);
+        j_put(jd, root, "inputs", us);
+        j_put(jd, root, "A", A);
+        j_put(jd, root, "B", B);
+        j_emit(jd, root, stdout);
+    } else if (strcmp(format, "csv") == 0) {
+        printf("matrix,row");
+        for (int j = 0; j < ss->nx; j++)
+            printf(",%s", ss->x[j].name);
+        putchar('\n');
+        for (int i = 0; i < ss->nx; i++) {
+            printf("A,%s", ss->x[i].name);
+            for (int j = 0; j < ss->nx; j++)
+                printf(",%.15g", LHQ_A(ss, i, j) + 0.0);
+            putchar('\n');
+        }
+        printf("matrix,row");
+        for (int j = 0; j < ss->nu; j++)
+            printf(",%s", ss->u[j].name);
+        putchar('\n');
+        for (int i = 0; i < ss->nx; i++) {
+            printf("B,%s", ss->x[i].name);
+            for (int j = 0; j < ss->nu; j++)
+                printf(",%.15g", LHQ_B(ss, i, j) + 0.0);
+            putchar('\n');
+        }
+    } else if (strcmp(format, "m") == 0) {
+        printf("%% %s, n = %g, fcs %s, compat %s (loadhq %s)\n", ac->name, tr->n,
+               fcs, compat, LOADHQ_VERSION);
+        printf("%% states:");
+        for (int i = 0; i < ss->nx; i++)
+            printf(" %s[%s]", ss->x[i].name, ss->x[i].unit);
+        printf("\n%% inputs:");
+        for (int j = 0; j < ss->nu; j++)
+            printf(" %s[%s]", ss->u[j].name, ss->u[j].unit);
+        printf("\nA = [\n");
+        for (int i = 0; i < ss->nx; i++) {
+            for (int j = 0; j < ss->nx; j++)
+                printf(" %.15g", LHQ_A(ss, i, j) + 0.0);
+            printf(";\n");
+        }
+        printf("];\nB = [\n");
+        for (int i = 0; i < ss->nx; i++) {
+            for (int j = 0; j < ss->nu; j++)
+                printf(" %.15g", LHQ_B(ss, i, j) + 0.0);
+            printf(";\n");
+        }
+        printf("];\n");
+    } else {
+        printf("%s — A and B matrices%s at n = %g g, fcs %s (compat: %s)\n", ac->name, what,
+               tr->n, fcs, compat);
+        printf("trim: alpha %.3f deg, theta %.3f deg, phi %.3f deg, beta %.3f deg\n\n",
+               tr->alpha / LHQ_DEG, tr->theta / LHQ_DEG, tr->phi / LHQ_DEG,
+               tr->beta / LHQ_DEG);
+        print_matrix_text("A-MATRIX (row: state derivative; column: state, unit)", ss->A, ss->nx,
+                          ss->nx, ss->x, ss->x);
+        putchar('\n');
+        print_matrix_text("B-MATRIX (row: state derivative; column: input, unit)", ss->B, ss->nx,
+                          ss->nu, ss->x, ss->u);
+    }
+}
+
 int cmd_linearize(int argc, char **argv)
 {
     cli_opts o;
@@ -75,96 +172,8 @@ int cmd_linearize(int argc, char **argv)
         fprintf(stderr, "loadhq: %s\n", e.msg);
         goto out;
     }
-    const lhq_ss *ss = &pt->model;
-    if (strcmp(o.format, "json") == 0) {
-        jdoc *jd = j_new();
-        struct fy_node *root = j_map(jd);
-        j_put(jd, root, "aircraft", j_str(jd, ac->name));
-        j_put(jd, root, "file", j_str(jd, o.file));
-        j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
-        j_put(jd, root, "n", j_num(jd, pt->trim.n));
-        j_put(jd, root, "fcs", j_str(jd, fnames[0]));
-        j_put(jd, root, "alpha_deg", j_num(jd, pt->trim.alpha / LHQ_DEG));
-        struct fy_node *xs = j_seq(jd), *us = j_seq(jd), *A = j_seq(jd), *B = j_seq(jd);
-        for (int i = 0; i < ss->nx; i++) {
-            struct fy_node *s = j_map(jd);
-            j_put(jd, s, "name", j_str(jd, ss->x[i].name));
-            j_put(jd, s, "unit", j_str(jd, ss->x[i].unit));
-            j_push(xs, s);
-            struct fy_node *ra = j_seq(jd), *rb = j_seq(jd);
-            for (int j = 0; j < ss->nx; j++)
-                j_push(ra, j_num(jd, LHQ_A(ss, i, j)));
-            for (int j = 0; j < ss->nu; j++)
-                j_push(rb, j_num(jd, LHQ_B(ss, i, j)));
-            j_push(A, ra);
-            j_push(B, rb);
-        }
-        for (int j = 0; j < ss->nu; j++) {
-            struct fy_node *s = j_map(jd);
-            j_put(jd, s, "name", j_str(jd, ss->u[j].name));
-            j_put(jd, s, "unit", j_str(jd, ss->u[j].unit));
-            j_push(us, s);
-        }
-        j_put(jd, root, "states", xs);
-        j_put(jd, root, "inputs", us);
-        j_put(jd, root, "A", A);
-        j_put(jd, root, "B", B);
-        j_emit(jd, root, stdout);
-    } else if (strcmp(o.format, "csv") == 0) {
-        printf("matrix,row");
-        for (int j = 0; j < ss->nx; j++)
-            printf(",%s", ss->x[j].name);
-        putchar('\n');
-        for (int i = 0; i < ss->nx; i++) {
-            printf("A,%s", ss->x[i].name);
-            for (int j = 0; j < ss->nx; j++)
-                printf(",%.15g", LHQ_A(ss, i, j) + 0.0);
-            putchar('\n');
-        }
-        printf("matrix,row");
-        for (int j = 0; j < ss->nu; j++)
-            printf(",%s", ss->u[j].name);
-        putchar('\n');
-        for (int i = 0; i < ss->nx; i++) {
-            printf("B,%s", ss->x[i].name);
-            for (int j = 0; j < ss->nu; j++)
-                printf(",%.15g", LHQ_B(ss, i, j) + 0.0);
-            putchar('\n');
-        }
-    } else if (strcmp(o.format, "m") == 0) {
-        printf("%% %s, n = %g, fcs %s, compat %s (loadhq %s)\n", ac->name, pt->trim.n,
-               fnames[0], lhq_compat_name(o.compat), LOADHQ_VERSION);
-        printf("%% states:");
-        for (int i = 0; i < ss->nx; i++)
-            printf(" %s[%s]", ss->x[i].name, ss->x[i].unit);
-        printf("\n%% inputs:");
-        for (int j = 0; j < ss->nu; j++)
-            printf(" %s[%s]", ss->u[j].name, ss->u[j].unit);
-        printf("\nA = [\n");
-        for (int i = 0; i < ss->nx; i++) {
-            for (int j = 0; j < ss->nx; j++)
-                printf(" %.15g", LHQ_A(ss, i, j) + 0.0);
-            printf(";\n");
-        }
-        printf("];\nB = [\n");
-        for (int i = 0; i < ss->nx; i++) {
-            for (int j = 0; j < ss->nu; j++)
-                printf(" %.15g", LHQ_B(ss, i, j) + 0.0);
-            printf(";\n");
-        }
-        printf("];\n");
-    } else {
-        printf("%s — A and B matrices at n = %g g, fcs %s (compat: %s)\n", ac->name,
-               pt->trim.n, fnames[0], lhq_compat_name(o.compat));
-        printf("trim: alpha %.3f deg, theta %.3f deg, phi %.3f deg, beta %.3f deg\n\n",
-               pt->trim.alpha / LHQ_DEG, pt->trim.theta / LHQ_DEG, pt->trim.phi / LHQ_DEG,
-               pt->trim.beta / LHQ_DEG);
-        print_matrix_text("A-MATRIX (row: state derivative; column: state, unit)", ss->A, ss->nx,
-                          ss->nx, ss->x, ss->x);
-        putchar('\n');
-        print_matrix_text("B-MATRIX (row: state derivative; column: input, unit)", ss->B, ss->nx,
-                          ss->nu, ss->x, ss->u);
-    }
+    cli_print_model(o.format, ac, o.file, lhq_compat_name(o.compat), fnames[0], &pt->trim,
+                    &pt->model, "");
     rc = CLI_OK;
 out:
     free(ac);

@@ -22,6 +22,9 @@ static void usage(FILE *fp)
           "  sim        linear time response (exact ZOH), the seed's excitation presets\n"
           "  bode       frequency response, table, CSV or figure (seed Figures F1-F46)\n"
           "  gains      static pilot-input-to-surface gains of the flight control system\n"
+          "  nltrim     steady level turn of the non-linear 6-DOF model\n"
+          "  nllinearize  A and B of the non-linear model by central differences\n"
+          "  nlsim      non-linear time response (step rolls, doublets) beside the linear\n"
           "\n"
           "loadhq <verb> --help shows the options of a verb; loadhq --version the version.\n"
           "Example: loadhq modes data/a7d.yaml --n 1,2,3\n",
@@ -67,6 +70,12 @@ int main(int argc, char **argv)
         return cmd_eigvec(argc, argv);
     if (strcmp(verb, "gains") == 0)
         return cmd_gains(argc, argv);
+    if (strcmp(verb, "nltrim") == 0)
+        return cmd_nltrim(argc, argv);
+    if (strcmp(verb, "nllinearize") == 0)
+        return cmd_nllinearize(argc, argv);
+    if (strcmp(verb, "nlsim") == 0)
+        return cmd_nlsim(argc, argv);
     fprintf(stderr, "loadhq: unknown verb '%s'\n", verb);
     usage(stderr);
     return CLI_EUSAGE;

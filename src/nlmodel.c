@@ -422,3 +422,55 @@ lhq_status lhq_nl_linearize(const lhq_nl_model *m0, const lhq_nltrim *t, lhq_ss 
     out->xscale[LHQ_X_R] = ac->b / (2.0 * ac->V);
     return LHQ_OK;
 }
+
+lhq_status lhq_nl_accel_rows(const lhq_nl_model *m0, const lhq_nltrim *t, lhq_accel_rows *o,
+                             lhq_error *err)
+{
+    const lhq_aircraft *ac = m0->ac;
+    double x0[LHQ_NL_NX];
+    lhq_nltrim_state(ac, t, x0);
+    memset(o, 0, sizeof *o);
+    const double h0 = cbrt(DBL_EPSILON), mass = ac->mass;
+    for (int j = 0; j < LHQ_NX_AIRCRAFT + LHQ_NU_AIRCRAFT; j++) {
+        lhq_aero_in ip = {x0[LHQ_NL_V], x0[LHQ_NL_ALPHA], x0[LHQ_NL_BETA], x0[LHQ_NL_P],
+                          x0[LHQ_NL_Q], x0[LHQ_NL_R], t->u.de, t->u.dr, t->u.da, t->alpha};
+        lhq_aero_in im = ip;
+        double *vp, *vm, scale = 1.0;
+        switch (j) {
+        case LHQ_X_V: vp = &ip.V; vm = &im.V; scale = ac->V; break;
+        case LHQ_X_ALPHA: vp = &ip.alpha; vm = &im.alpha; break;
+        case LHQ_X_BETA: vp = &ip.beta; vm = &im.beta; break;
+        case LHQ_X_P: vp = &ip.p; vm = &im.p; break;
+        case LHQ_X_Q: vp = &ip.q; vm = &im.q; break;
+        case LHQ_X_R: vp = &ip.r; vm = &im.r; break;
+        case LHQ_NX_AIRCRAFT + LHQ_U_DE: vp = &ip.de; vm = &im.de; break;
+        case LHQ_NX_AIRCRAFT + LHQ_U_DR: vp = &ip.dr; vm = &im.dr; break;
+        case LHQ_NX_AIRCRAFT + LHQ_U_DA: vp = &ip.da; vm = &im.da; break;
+        default: continue; /* theta, phi: no aerodynamic force */
+        }
+        double h = h0 * fmax(fabs(*vp), scale);
+        *vp += h;
+        *vm -= h;
+        lhq_aero_out ap, am;
+        lhq_status st;
+        if ((st = lhq_aero_eval(ac, &ip, m0->tables, &ap, err)) ||
+            (st = lhq_aero_eval(ac, &im, m0->tables, &am, err)))
+            return st;
+        double dz = (ap.Z - am.Z) / (2.0 * h * mass), dy = (ap.Y - am.Y) / (2.0 * h * mass);
+        if (j < LHQ_NX_AIRCRAFT) {
+            o->az_x[j] = dz;
+            o->ay_x[j] = dy;
+        } else {
+            o->az_u[j - LHQ_NX_AIRCRAFT] = dz;
+            o->ay_u[j - LHQ_NX_AIRCRAFT] = dy;
+        }
+    }
+    lhq_aero_in in = {x0[LHQ_NL_V], x0[LHQ_NL_ALPHA], x0[LHQ_NL_BETA], x0[LHQ_NL_P],
+                      x0[LHQ_NL_Q], x0[LHQ_NL_R], t->u.de, t->u.dr, t->u.da, t->alpha};
+    lhq_aero_out a;
+    lhq_status st = lhq_aero_eval(ac, &in, m0->tables, &a, err);
+    if (st)
+        return st;
+    o->az_alphadot = a.Z_ad / mass;
+    return LHQ_OK;
+}

@@ -262,6 +262,16 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int np,
                           const char *const *names, const char *const *units, int npts,
                           const double *t, const double *const *y, lhq_error *err)
 {
+    return lhq_plot_strip_overlay(path, title, np, names, units, npts, t, y, NULL, NULL, NULL,
+                                  err);
+}
+
+lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int np,
+                                  const char *const *names, const char *const *units, int npts,
+                                  const double *t, const double *const *y,
+                                  const double *const *y2, const char *label1,
+                                  const char *label2, lhq_error *err)
+{
     if (np < 1 || np > LHQ_PLOT_MAX_STRIPS || npts < 2)
         return lhq_error_set(err, LHQ_EINVAL, "plot: 1 to %d strips of 2 or more points",
                              LHQ_PLOT_MAX_STRIPS);
@@ -274,11 +284,16 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int np,
     int n = npts > 8192 ? 8192 : npts;
     for (int k = 0; k < np; k++) {
         double lo = 1e300, hi = -1e300;
-        for (int i = 0; i < n; i++)
+        for (int i = 0; i < n; i++) {
             if (isfinite(y[k][i])) {
                 lo = fmin(lo, y[k][i]);
                 hi = fmax(hi, y[k][i]);
             }
+            if (y2 && isfinite(y2[k][i])) {
+                lo = fmin(lo, y2[k][i]);
+                hi = fmax(hi, y2[k][i]);
+            }
+        }
         if (!(hi >= lo))
             lo = hi = 0.0;
         double pad = 0.08 * (hi - lo) + 1e-12 * (fabs(hi) + 1e-300);
@@ -295,17 +310,33 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int np,
         snprintf(lab, sizeof lab, "%s (%s)", names[k], units[k]);
         plmtex("l", 5.0, 0.5, 0.5, lab);
         if (k == 0)
-            plmtex("t", 1.5, 0.5, 0.5, title);
+            plmtex("t", y2 ? 2.2 : 1.5, 0.5, 0.5, title);
         if (k == np - 1)
             plmtex("b", 3.0, 0.5, 0.5, "time (s)");
         for (int i = 0; i < n; i++) {
             xs[i] = t[i];
             ys[i] = y[k][i];
         }
-        plcol0(2 + k % 9);
+        plcol0(y2 ? 1 : 2 + k % 9);
         plwidth(2.0);
         plline(n, xs, ys);
+        if (y2) {
+            /* the second set dashed in red */
+            PLINT mark = 1500, space = 1000;
+            for (int i = 0; i < n; i++)
+                ys[i] = y2[k][i];
+            plcol0(2);
+            plstyl(1, &mark, &space);
+            plline(n, xs, ys);
+            plstyl(0, NULL, NULL);
+        }
         plwidth(1.0);
+        if (y2 && k == 0 && label1 && label2) {
+            char leg[160];
+            snprintf(leg, sizeof leg, "solid: %s; dashed: %s", label1, label2);
+            plschr(0, 0.6);
+            plmtex("t", 0.4, 0.98, 1.0, leg);
+        }
     }
     plend();
     return LHQ_OK;

@@ -6,7 +6,7 @@ bin=$1; a7d=$2
 fails=0; n=0
 check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
-for v in trim linearize modes gains eigvec tf bode hqparams sim hq flighttest report; do
+for v in trim linearize modes gains eigvec tf bode hqparams sim hq flighttest report nltrim nllinearize nlsim; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
 done
 check "top-level --help" "\"$bin\" --help | grep -q verbs"
@@ -65,6 +65,14 @@ assert p.h2==9 and len(p.imgs)>=60, (p.h2,len(p.imgs))
 missing=[i for i in p.imgs if not os.path.getsize(sys.argv[1]+'/'+i)]
 assert not missing, missing
 \" $tmp/rep"
+# non-linear verbs (issue 6)
+check "nltrim --json fields" "\"$bin\" nltrim \"$a7d\" --n 1,3 --json | pyjson \"c=d['cases']; assert len(c)==2; [c[1][k] for k in ['alpha_deg','beta_deg','theta_deg','phi_deg','p_deg_s','q_deg_s','r_deg_s','delta_e_deg','delta_r_deg','delta_a_deg','thrust_lb','a_y_ft_s2','n_z_g','residuals']]; assert abs(c[1]['alpha_deg']-c[1]['linear']['alpha_deg'])<0.02*c[1]['linear']['alpha_deg']; assert max(abs(r) for r in c[1]['residuals'])<1e-10; assert d['lateral']=='coordinated'\""
+check "nltrim zero-aileron has delta_a 0" "\"$bin\" nltrim \"$a7d\" --n 2 --lateral zero-aileron --json | pyjson \"c=d['cases'][0]; assert abs(c['delta_a_deg'])<1e-9 and abs(c['a_y_ft_s2'])>1e-6\""
+check "nllinearize json: 8 states, same order as linearize" "\"$bin\" nllinearize \"$a7d\" --n 2 --format json | pyjson \"assert [s['name'] for s in d['states']]==['V','alpha','q','theta','beta','p','r','phi'] and len(d['B'][0])==3\""
+check "nllinearize --fcs full: 17 states" "\"$bin\" nllinearize \"$a7d\" --n 3 --fcs full --format json | pyjson \"assert len(d['A'])==17 and d['inputs'][0]['name']=='delta_ep'\""
+check "nlsim csv header and rows" "[ \"\$(\"$bin\" nlsim \"$a7d\" --n 1 --preset roll-half --duration 2 --csv | head -1)\" = 't_s,V,alpha,q,theta,beta,p,r,phi,psi,x_north,y_east,h,n_z_g,a_y_ft_s2,delta_e_rad,delta_r_rad,delta_a_rad' ] && [ \$(\"$bin\" nlsim \"$a7d\" --n 1 --preset roll-half --duration 2 --csv | wc -l) -eq 202 ]"
+check "nlsim never exceeds the aileron travel" "\"$bin\" nlsim \"$a7d\" --n 3 --input step --on delta_a --magnitude -40 --duration 3 --csv | python3 -c \"import csv,sys,math; r=list(csv.DictReader(sys.stdin)); assert all(abs(float(x['delta_a_rad']))<=25*math.pi/180*(1+1e-9) for x in r); assert min(float(x['delta_a_rad']) for x in r) < -24.9*math.pi/180\""
+check "nlsim --json summary and overlay figure" "\"$bin\" nlsim \"$a7d\" --n 3 --preset roll-full --duration 4 --release-at 1.5 --json --plot $tmp/nl.svg --overlay-linear | pyjson \"s=d['summary']; assert 0.1<s['roll_time_constant_s']<1 and s['t_bank_90_s']>0 and s['peak_beta_deg']>1 and 'linear' in s\" && svgok $tmp/nl.svg"
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"

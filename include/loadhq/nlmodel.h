@@ -21,6 +21,7 @@
 #include "loadhq/aero.h"
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
+#include "loadhq/augment.h"
 
 enum { LHQ_NL_V, LHQ_NL_ALPHA, LHQ_NL_Q, LHQ_NL_THETA, LHQ_NL_BETA, LHQ_NL_P, LHQ_NL_R,
        LHQ_NL_PHI, LHQ_NL_PSI, LHQ_NL_XN, LHQ_NL_YE, LHQ_NL_H, LHQ_NL_NX };
@@ -101,5 +102,12 @@ lhq_status lhq_nltrim_as_trim(const lhq_aircraft *ac, const lhq_nltrim *t,
  * 1 rad/s), in the state and input order of lhq_linearize. */
 lhq_status lhq_nl_linearize(const lhq_nl_model *m, const lhq_nltrim *t, lhq_ss *out,
                             lhq_error *err);
+
+/* The accelerometer rows (a_z, a_y at the cg: aerodynamic specific force,
+ * augment.h) of the non-linear model at a trim, by the same central
+ * differences, for closing the linear part of a flight control system
+ * around the numerical model. */
+lhq_status lhq_nl_accel_rows(const lhq_nl_model *m, const lhq_nltrim *t, lhq_accel_rows *out,
+                             lhq_error *err);
 
 #endif

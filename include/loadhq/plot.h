@@ -59,6 +59,15 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int npanels,
                           const char *const *names, const char *const *units, int npts,
                           const double *t, const double *const *y, lhq_error *err);
 
+/* The same with a second set of curves y2 drawn dashed on each panel (e.g.
+ * the linear prediction over the non-linear response), labelled in the
+ * first panel. */
+lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int npanels,
+                                  const char *const *names, const char *const *units, int npts,
+                                  const double *t, const double *const *y,
+                                  const double *const *y2, const char *label1,
+                                  const char *label2, lhq_error *err);
+
 /* The short-period chart of MIL-F-8785C Figures 1-3: omega_nsp (rad/s)
  * against n/alpha (g/rad) on log-log axes, the Level 1 and 2 regions (CAP
  * lines and omega floors) and the Level 3 CAP floor, and the computed

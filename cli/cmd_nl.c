@@ -1,0 +1,629 @@
+/* loadhq nltrim, nllinearize, nlsim — the non-linear 6-DOF model
+ * (docs/nonlinear-model.md): its steady-turn trim beside the linear trim,
+ * its numerical linearization, and its time response beside the linear
+ * prediction (the seed's recommendation R1). */
+#include "cli.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static double d(double rad)
+{
+    return cli_nz(rad / LHQ_DEG);
+}
+
+static int nl_modes(const char *verb, const cli_opts *o, lhq_tables_mode *tm,
+                    lhq_nltrim_lateral *lat)
+{
+    lhq_error e;
+    *tm = LHQ_TABLES_CLAMP;
+    if (o->alpha_tables && lhq_tables_mode_parse(o->alpha_tables, tm, &e)) {
+        cli_error(verb, "%s", e.msg);
+        return -1;
+    }
+    *lat = LHQ_NLTRIM_COORDINATED;
+    if (o->lateral) {
+        if (strcmp(o->lateral, "coordinated") == 0)
+            *lat = LHQ_NLTRIM_COORDINATED;
+        else if (strcmp(o->lateral, "zero-aileron") == 0)
+            *lat = LHQ_NLTRIM_ZERO_AILERON;
+        else {
+            cli_error(verb, "--lateral: expected coordinated or zero-aileron (got '%s')",
+                      o->lateral);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* ---- nltrim ---------------------------------------------------------- */
+
+static const char *const nltrim_opts[] = {"--n", "--bank", "--turn-rate", "--json", "--csv",
+                                          "--format", "--lateral", "--alpha-tables", NULL};
+
+static void nltrim_help(void)
+{
+    puts("usage: loadhq nltrim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
+         "                     [--lateral coordinated|zero-aileron]\n"
+         "                     [--alpha-tables clamp|file|extrapolate] [--json | --csv]\n"
+         "\n"
+         "Steady level turn of the non-linear model (gsl_multiroot): alpha, beta,\n"
+         "delta_e, delta_a, delta_r, thrust and phi such that every rate of the\n"
+         "12-state model is zero, beside the linear trim of `loadhq trim`.\n"
+         "  --lateral      coordinated: zero lateral acceleration (default);\n"
+         "                 zero-aileron: no roll control, as flown in the mechanical mode\n"
+         "  --alpha-tables beyond a derivative table: hold the end value (clamp, default),\n"
+         "                 as the file says (file), or extend the end segment\n"
+         "Angles in deg, rates in deg/s, thrust in lb.");
+}
+
+int cmd_nltrim(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "nltrim", nltrim_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        nltrim_help();
+        return CLI_OK;
+    }
+    lhq_tables_mode tm;
+    lhq_nltrim_lateral lat;
+    if (nl_modes("nltrim", &o, &tm, &lat))
+        return CLI_EUSAGE;
+    if (strcmp(o.format, "m") == 0) {
+        cli_error("nltrim", "--format m is for linearize only");
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_nltrim *nt = malloc(sizeof *nt * (size_t)o.ncases);
+    lhq_trim *lt = malloc(sizeof *lt * (size_t)o.ncases);
+    int rc = CLI_EDATA;
+    if (!ac || !nt || !lt || cli_load(&o, ac))
+        goto out;
+    for (int i = 0; i < o.ncases; i++) {
+        lhq_error e;
+        if (lhq_nltrim_solve(ac, &o.cases[i], lat, tm, &nt[i], &e) != LHQ_OK ||
+            lhq_trim_solve(ac, &o.cases[i], LHQ_COMPAT_NONE, &lt[i], &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+    }
+    static const char *const keys[] = {"alpha_deg", "beta_deg", "theta_deg", "phi_deg",
+                                       "p_deg_s", "q_deg_s", "r_deg_s", "delta_e_deg",
+                                       "delta_r_deg", "delta_a_deg"};
+    if (strcmp(o.format, "json") == 0) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd), *cases = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "file", j_str(jd, o.file));
+        j_put(jd, root, "lateral", j_str(jd, lat == LHQ_NLTRIM_COORDINATED ? "coordinated"
+                                                                           : "zero-aileron"));
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_nltrim *t = &nt[i];
+            const lhq_trim *l = &lt[i];
+            double a[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
+                            t->u.dr, t->u.da};
+            double b[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de,
+                            l->dr, l->da};
+            struct fy_node *c = j_map(jd), *lin = j_map(jd), *res = j_seq(jd);
+            j_put(jd, c, "n", j_num(jd, t->n));
+            j_put(jd, c, "turn_rate_deg_s", j_num(jd, d(t->turn_rate)));
+            for (int k = 0; k < 10; k++) {
+                j_put(jd, c, keys[k], j_num(jd, d(a[k])));
+                j_put(jd, lin, keys[k], j_num(jd, d(b[k])));
+            }
+            j_put(jd, c, "thrust_lb", j_num(jd, t->u.thrust));
+            j_put(jd, c, "a_y_ft_s2", j_num(jd, cli_nz(t->a_y)));
+            j_put(jd, c, "n_z_g", j_num(jd, t->n_z));
+            j_put(jd, c, "iterations", j_int(jd, t->iterations));
+            for (int k = 0; k < LHQ_NLTRIM_NU; k++)
+                j_push(res, j_num(jd, t->residual[k]));
+            j_put(jd, c, "residuals", res);
+            j_put(jd, c, "linear", lin);
+            j_push(cases, c);
+        }
+        j_put(jd, root, "cases", cases);
+        j_emit(jd, root, stdout);
+    } else if (strcmp(o.format, "csv") == 0) {
+        printf("n,turn_rate_deg_s");
+        for (int k = 0; k < 10; k++)
+            printf(",%s", keys[k]);
+        printf(",thrust_lb,a_y_ft_s2,n_z_g,iterations");
+        for (int k = 0; k < 10; k++)
+            printf(",linear_%s", keys[k]);
+        putchar('\n');
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_nltrim *t = &nt[i];
+            const lhq_trim *l = &lt[i];
+            double a[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
+                            t->u.dr, t->u.da};
+            double b[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de,
+                            l->dr, l->da};
+            printf("%.10g,%.10g", t->n, d(t->turn_rate));
+            for (int k = 0; k < 10; k++)
+                printf(",%.10g", d(a[k]));
+            printf(",%.10g,%.10g,%.10g,%d", t->u.thrust, cli_nz(t->a_y), t->n_z, t->iterations);
+            for (int k = 0; k < 10; k++)
+                printf(",%.10g", d(b[k]));
+            putchar('\n');
+        }
+    } else {
+        printf("%s — non-linear steady level turn trim (%s; alpha tables: %s)\n", ac->name,
+               lat == LHQ_NLTRIM_COORDINATED ? "coordinated, a_y = 0" : "zero aileron",
+               tm == LHQ_TABLES_CLAMP ? "clamp" : tm == LHQ_TABLES_FILE ? "file" : "extrapolate");
+        static const char *const lab[] = {"alpha (deg)", "beta (deg)", "theta (deg)",
+                                          "phi, body (deg)", "p (deg/s)", "q (deg/s)",
+                                          "r (deg/s)", "delta_e (deg)", "delta_r (deg)",
+                                          "delta_a (deg)"};
+        for (int i = 0; i < o.ncases; i++) {
+            const lhq_nltrim *t = &nt[i];
+            const lhq_trim *l = &lt[i];
+            double a[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
+                            t->u.dr, t->u.da};
+            double b[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de,
+                            l->dr, l->da};
+            printf("\nn = %g g, turn rate %.3f deg/s, thrust %.1f lb, n_z %.4f g, %d iterations\n",
+                   t->n, d(t->turn_rate), t->u.thrust, t->n_z, t->iterations);
+            printf("  %-18s %12s %12s %12s\n", "quantity", "non-linear", "linear", "difference");
+            for (int k = 0; k < 10; k++)
+                printf("  %-18s %12.4f %12.4f %12.4f\n", lab[k], d(a[k]), d(b[k]),
+                       cli_nz(d(a[k]) - d(b[k])));
+        }
+        puts("\nThe linear trim (eqs D23-D55) balances lift against n W and takes beta = 0 in the\n"
+             "attitude; the non-linear one carries the thrust and the trim sideslip\n"
+             "(docs/nonlinear-model.md).");
+    }
+    rc = CLI_OK;
+out:
+    free(ac);
+    free(nt);
+    free(lt);
+    return rc;
+}
+
+/* ---- nllinearize ------------------------------------------------------ */
+
+static const char *const nllin_opts[] = {"--n", "--bank", "--turn-rate", "--format", "--json",
+                                         "--csv", "--fcs", "--lateral", "--alpha-tables", NULL};
+
+static void nllin_help(void)
+{
+    puts("usage: loadhq nllinearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
+         "                          [--lateral coordinated|zero-aileron]\n"
+         "                          [--alpha-tables clamp|file|extrapolate]\n"
+         "                          [--format text|json|csv|m]\n"
+         "\n"
+         "A and B of the non-linear model at its trim by central differences, in the state\n"
+         "and input order of `loadhq linearize` (V, alpha, q, theta, beta, p, r, phi;\n"
+         "delta_e, delta_r, delta_a).  With --fcs the linear part of the flight control\n"
+         "system is closed around it as in linearize.");
+}
+
+int cmd_nllinearize(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "nllinearize", nllin_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        nllin_help();
+        return CLI_OK;
+    }
+    lhq_tables_mode tm;
+    lhq_nltrim_lateral lat;
+    if (nl_modes("nllinearize", &o, &tm, &lat))
+        return CLI_EUSAGE;
+    if (o.ncases != 1) {
+        cli_error("nllinearize", "give a single operating point (got %d)", o.ncases);
+        return CLI_EUSAGE;
+    }
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_point *pt = malloc(sizeof *pt);
+    lhq_nltrim *t = malloc(sizeof *t);
+    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    lhq_error e;
+    if (!ac || !pt || !t || cli_load(&o, ac))
+        goto out;
+    if (cli_fcs_list("nllinearize", &o, ac, cfg, fnames, &nf) || nf != 1) {
+        if (nf > 1)
+            cli_error("nllinearize", "--fcs: give a single configuration (got %d)", nf);
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    lhq_nl_model m = {ac, tm, 0.0, 0, 0};
+    if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e) ||
+        lhq_nltrim_as_trim(ac, t, tm, &pt->trim, &e) || lhq_nl_linearize(&m, t, &pt->basic, &e))
+        goto fail;
+    if (cfg[0] == LHQ_FCS_BASIC) {
+        pt->model = pt->basic;
+    } else {
+        lhq_accel_rows acc;
+        if (lhq_nl_accel_rows(&m, t, &acc, &e) ||
+            lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], LHQ_COMPAT_NONE,
+                             &pt->work, &pt->model, &pt->surf, &e))
+            goto fail;
+    }
+    cli_print_model(o.format, ac, o.file, "none", fnames[0], &pt->trim, &pt->model,
+                    " (numerical, non-linear model)");
+    rc = CLI_OK;
+    goto out;
+fail:
+    fprintf(stderr, "loadhq: %s\n", e.msg);
+out:
+    free(ac);
+    free(pt);
+    free(t);
+    return rc;
+}
+
+/* ---- nlsim ------------------------------------------------------------- */
+
+static const char *const nlsim_opts[] = {"--n", "--bank", "--turn-rate", "--fcs", "--input",
+                                         "--on", "--magnitude", "--period", "--dt",
+                                         "--duration", "--release-at", "--csv", "--json",
+                                         "--plot", "--overlay-linear", "--preset", "--lateral",
+                                         "--alpha-tables", NULL};
+
+static void nlsim_help(void)
+{
+    puts("usage: loadhq nlsim FILE [--n N] [--fcs basic]\n"
+         "        (--preset NAME | --input step|pulse|doublet --on delta_e|delta_r|delta_a\n"
+         "         --magnitude DEG [--period S])\n"
+         "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
+         "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
+         "\n"
+         "Time response of the non-linear model from its trim (GSL rk8pd under error\n"
+         "control, restarted at every input change), surfaces saturated at the file's\n"
+         "surface_limits.  The input is held over each --dt (default 0.01 s) and ends at\n"
+         "--release-at (an abrupt roll termination).  Presets, the seed's Table 4-1 test\n"
+         "matrix: roll-quarter, roll-half, roll-full (step aileron of 1/4, 1/2, all of its\n"
+         "travel, rolling into the turn), pitch-doublet, rudder-doublet (--magnitude deg).\n"
+         "The summary gives the peak sideslip, the roll-mode time constant fitted to the\n"
+         "initial roll rate (63 % of its peak), the time to bank through 30, 50 and 90 deg,\n"
+         "and the same from the linear model.  --overlay-linear draws the linear prediction\n"
+         "dashed on the figure.  The flight control system in the non-linear loop is not\n"
+         "yet available: --fcs basic only.");
+}
+
+typedef struct {
+    double peak_beta, tau, t_bank[3], peak_p;
+} roll_summary;
+
+/* From rows of (t, phi, p, beta) relative to the trim. */
+static void summarize(int n, const double *t, const double *phi, const double *p,
+                      const double *beta, double t_end, roll_summary *s)
+{
+    static const double marks[3] = {30, 50, 90};
+    s->peak_beta = 0;
+    s->peak_p = 0;
+    for (int k = 0; k < n; k++) {
+        s->peak_beta = fmax(s->peak_beta, fabs(beta[k]));
+        if (t[k] <= t_end)
+            s->peak_p = fmax(s->peak_p, fabs(p[k]));
+    }
+    s->tau = NAN;
+    for (int k = 1; k < n && t[k] <= t_end; k++)
+        if (fabs(p[k]) >= 0.632 * s->peak_p && s->peak_p > 0) {
+            double f = (0.632 * s->peak_p - fabs(p[k - 1])) / (fabs(p[k]) - fabs(p[k - 1]));
+            s->tau = t[k - 1] + f * (t[k] - t[k - 1]);
+            break;
+        }
+    for (int m = 0; m < 3; m++) {
+        s->t_bank[m] = NAN;
+        double target = marks[m] * LHQ_DEG;
+        for (int k = 1; k < n; k++)
+            if (fabs(phi[k]) >= target) {
+                double f = (target - fabs(phi[k - 1])) / (fabs(phi[k]) - fabs(phi[k - 1]));
+                s->t_bank[m] = t[k - 1] + f * (t[k] - t[k - 1]);
+                break;
+            }
+    }
+}
+
+int cmd_nlsim(int argc, char **argv)
+{
+    cli_opts o;
+    if (cli_parse(argc, argv, 2, "nlsim", nlsim_opts, &o))
+        return CLI_EUSAGE;
+    if (o.help) {
+        nlsim_help();
+        return CLI_OK;
+    }
+    lhq_tables_mode tm;
+    lhq_nltrim_lateral lat;
+    if (nl_modes("nlsim", &o, &tm, &lat))
+        return CLI_EUSAGE;
+    int dt_given = 0;
+    for (int i = 2; i < argc; i++)
+        if (strcmp(argv[i], "--dt") == 0)
+            dt_given = 1;
+    if (!dt_given)
+        o.dt = 0.01;
+    if (o.ncases != 1) {
+        cli_error("nlsim", "give a single operating point");
+        return CLI_EUSAGE;
+    }
+    if (!(o.dt > 0) || !(o.duration > 0) || o.duration / o.dt > 1e6) {
+        cli_error("nlsim", "--dt and --duration must be positive, at most 1e6 steps");
+        return CLI_EUSAGE;
+    }
+    if (strcmp(o.fcs, "basic") != 0) {
+        cli_error("nlsim", "--fcs %s: the flight control system in the non-linear loop "
+                  "(saturations, feel spring, a_y switch) is not implemented yet; only "
+                  "--fcs basic (surface inputs)", o.fcs);
+        return CLI_EUSAGE;
+    }
+    /* the excitation */
+    lhq_excitation ex = {LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
+    double frac = 0.0;
+    if (o.preset) {
+        if (strcmp(o.preset, "roll-quarter") == 0)
+            frac = 0.25;
+        else if (strcmp(o.preset, "roll-half") == 0)
+            frac = 0.5;
+        else if (strcmp(o.preset, "roll-full") == 0)
+            frac = 1.0;
+        else if (strcmp(o.preset, "pitch-doublet") == 0) {
+            ex.kind = LHQ_EXC_DOUBLET;
+            ex.input = LHQ_U_DE;
+            ex.magnitude = (o.have_magnitude ? o.magnitude : 1.0) * LHQ_DEG;
+            ex.period = o.have_period ? o.period : 2.5;
+        } else if (strcmp(o.preset, "rudder-doublet") == 0) {
+            ex.kind = LHQ_EXC_DOUBLET;
+            ex.input = LHQ_U_DR;
+            ex.magnitude = (o.have_magnitude ? o.magnitude : 2.0) * LHQ_DEG;
+            ex.period = o.have_period ? o.period : 2.5;
+        } else {
+            cli_error("nlsim", "--preset: '%s' is not roll-quarter, roll-half, roll-full, "
+                      "pitch-doublet or rudder-doublet", o.preset);
+            return CLI_EUSAGE;
+        }
+        if (frac > 0)
+            ex.kind = LHQ_EXC_STEP, ex.input = LHQ_U_DA;
+    } else if (o.input) {
+        if (strcmp(o.input, "step") == 0)
+            ex.kind = LHQ_EXC_STEP;
+        else if (strcmp(o.input, "pulse") == 0)
+            ex.kind = LHQ_EXC_PULSE;
+        else if (strcmp(o.input, "doublet") == 0)
+            ex.kind = LHQ_EXC_DOUBLET;
+        else {
+            cli_error("nlsim", "--input: '%s' is not step, pulse or doublet", o.input);
+            return CLI_EUSAGE;
+        }
+        if (!o.on || (strcmp(o.on, "delta_e") && strcmp(o.on, "delta_r") &&
+                      strcmp(o.on, "delta_a"))) {
+            cli_error("nlsim", "--on: give delta_e, delta_r or delta_a (the surfaces; pilot "
+                      "inputs need the flight control system)");
+            return CLI_EUSAGE;
+        }
+        if (!o.have_magnitude) {
+            cli_error("nlsim", "--magnitude: give the surface deflection in deg");
+            return CLI_EUSAGE;
+        }
+        ex.input = o.on[6] == 'e' ? LHQ_U_DE : o.on[6] == 'r' ? LHQ_U_DR : LHQ_U_DA;
+        ex.magnitude = o.magnitude * LHQ_DEG;
+        if (ex.kind != LHQ_EXC_STEP) {
+            if (!o.have_period || !(o.period > 0)) {
+                cli_error("nlsim", "--period: a %s needs a positive period in s", o.input);
+                return CLI_EUSAGE;
+            }
+            ex.period = o.period;
+        }
+    } else {
+        cli_error("nlsim", "give --preset or --input (see loadhq nlsim --help)");
+        return CLI_EUSAGE;
+    }
+    const int nsteps = (int)floor(o.duration / o.dt + 0.5);
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_point *pt = malloc(sizeof *pt);
+    lhq_expm_work *w = malloc(sizeof *w);
+    double *rows = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_NLSIM_NCOL);
+    double *tab = malloc(sizeof(double) * (size_t)(nsteps + 1) * 3);
+    double *lx = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_NX_AIRCRAFT);
+    double *buf = malloc(sizeof(double) * (size_t)(nsteps + 1) * 16);
+    int rc = CLI_EDATA;
+    lhq_error e;
+    if (!ac || !t || !pt || !w || !rows || !tab || !lx || !buf || cli_load(&o, ac))
+        goto out;
+    if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e))
+        goto fail;
+    if (frac > 0) {
+        /* roll into the turn: the aileron sign whose rolling moment has the sign
+         * of the turn (Cl_da at the 1 g alpha, inside every table) */
+        lhq_coeffs c;
+        if (lhq_aircraft_coeffs(ac, ac->alpha0, &c, &e))
+            goto fail;
+        double dir = (c.c[LHQ_CLL_DA] < 0 ? -1.0 : 1.0) * (t->turn_rate < 0 ? -1.0 : 1.0);
+        if (!ac->limits.has[2]) {
+            lhq_error_set(&e, LHQ_EMISSING, "%s: surface_limits.delta_a_deg: the roll presets "
+                          "need the aileron travel", ac->source);
+            goto fail;
+        }
+        double travel = dir > 0 ? ac->limits.hi[2] : -ac->limits.lo[2];
+        /* a fraction of the travel from neutral, as a step from the trim aileron */
+        ex.magnitude = dir * frac * travel - t->u.da;
+    }
+    /* the input history both models fly: saturated, then relative to the trim */
+    const double trim_u[3] = {t->u.de, t->u.dr, t->u.da};
+    int saturated = 0;
+    for (int k = 0; k <= nsteps; k++) {
+        double v = (o.release_at > 0 && k * o.dt >= o.release_at - 1e-9 * o.dt)
+                       ? 0.0 : lhq_exc_value(&ex, o.dt, k);
+        for (int j = 0; j < 3; j++) {
+            double u = trim_u[j] + (j == ex.input ? v : 0.0);
+            if (ac->limits.has[j] && (u < ac->limits.lo[j] || u > ac->limits.hi[j])) {
+                u = fmin(fmax(u, ac->limits.lo[j]), ac->limits.hi[j]);
+                saturated++;
+            }
+            tab[3 * k + j] = u - trim_u[j];
+        }
+    }
+    lhq_excitation hist = {LHQ_EXC_TABLE, 0, 0.0, 0.0, tab, nsteps + 1};
+    lhq_nlsim_spec s;
+    memset(&s, 0, sizeof s);
+    s.model = (lhq_nl_model){ac, tm, t->alpha, 0, 0};
+    s.u0 = t->u;
+    s.exc = &hist;
+    s.dt = o.dt;
+    s.nsteps = nsteps;
+    double x0[LHQ_NL_NX];
+    lhq_nltrim_state(ac, t, x0);
+    lhq_nlsim_stats st;
+    if (lhq_nlsim_run(&s, x0, rows, &st, &e))
+        goto fail;
+    /* the linear prediction: the analytic model at the linear trim, same inputs */
+    if (lhq_point_run(ac, &o.cases[0], LHQ_COMPAT_NONE, LHQ_FCS_BASIC, pt, &e) ||
+        lhq_sim_run(&pt->model, &hist, NULL, o.dt, nsteps, NULL, 0, lx, NULL, w, &e))
+        goto fail;
+    const double limit_end = o.release_at > 0 ? o.release_at : o.duration;
+    double *tt = buf, *nphi = buf + (nsteps + 1), *np = buf + 2 * (nsteps + 1);
+    double *nb = buf + 3 * (nsteps + 1), *lphi = buf + 4 * (nsteps + 1);
+    double *lp = buf + 5 * (nsteps + 1), *lb = buf + 6 * (nsteps + 1);
+    for (int k = 0; k <= nsteps; k++) {
+        const double *r = rows + (size_t)k * LHQ_NLSIM_NCOL;
+        tt[k] = r[LHQ_NLSIM_T];
+        nphi[k] = r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI];
+        np[k] = r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P];
+        nb[k] = r[LHQ_NLSIM_X0 + LHQ_NL_BETA] - x0[LHQ_NL_BETA];
+        lphi[k] = lx[k * LHQ_NX_AIRCRAFT + LHQ_X_PHI];
+        lp[k] = lx[k * LHQ_NX_AIRCRAFT + LHQ_X_P];
+        lb[k] = lx[k * LHQ_NX_AIRCRAFT + LHQ_X_BETA];
+    }
+    roll_summary sn, sl;
+    summarize(nsteps + 1, tt, nphi, np, nb, limit_end, &sn);
+    summarize(nsteps + 1, tt, lphi, lp, lb, limit_end, &sl);
+
+    if (o.plot) {
+        /* panels: phi, p, r, beta, alpha (deg, deg/s) and the input surface */
+        static const char *const names[6] = {"phi", "p", "r", "beta", "alpha", "surface"};
+        static const char *const units[6] = {"deg", "deg/s", "deg/s", "deg", "deg", "deg"};
+        static const int cols[5] = {LHQ_NL_PHI, LHQ_NL_P, LHQ_NL_R, LHQ_NL_BETA, LHQ_NL_ALPHA};
+        static const int lcols[5] = {LHQ_X_PHI, LHQ_X_P, LHQ_X_R, LHQ_X_BETA, LHQ_X_ALPHA};
+        double *y[6], *y2[6];
+        for (int pnl = 0; pnl < 6; pnl++) {
+            y[pnl] = malloc(sizeof(double) * (size_t)(nsteps + 1));
+            y2[pnl] = malloc(sizeof(double) * (size_t)(nsteps + 1));
+        }
+        const double ltrim[5] = {pt->trim.phi, pt->trim.p, pt->trim.r, pt->trim.beta,
+                                 pt->trim.alpha};
+        for (int k = 0; k <= nsteps; k++) {
+            const double *r = rows + (size_t)k * LHQ_NLSIM_NCOL;
+            for (int pnl = 0; pnl < 5; pnl++) {
+                if (!y[pnl] || !y2[pnl])
+                    continue;
+                y[pnl][k] = r[LHQ_NLSIM_X0 + cols[pnl]] / LHQ_DEG;
+                y2[pnl][k] = (ltrim[pnl] + lx[k * LHQ_NX_AIRCRAFT + lcols[pnl]]) / LHQ_DEG;
+            }
+            if (y[5] && y2[5]) {
+                y[5][k] = r[LHQ_NLSIM_DE + ex.input] / LHQ_DEG;
+                y2[5][k] = (trim_u[ex.input] + tab[3 * k + ex.input]) / LHQ_DEG;
+            }
+        }
+        char title[320];
+        snprintf(title, sizeof title, "%s: non-linear response, n = %g g, %s on %s", ac->name,
+                 t->n, o.preset ? o.preset : o.input,
+                 ex.input == LHQ_U_DE ? "delta_e" : ex.input == LHQ_U_DR ? "delta_r" : "delta_a");
+        int ok = 1;
+        for (int pnl = 0; pnl < 6; pnl++)
+            ok = ok && y[pnl] && y2[pnl];
+        lhq_status ps = ok ? lhq_plot_strip_overlay(o.plot, title, 6, names, units, nsteps + 1,
+                                                    tt, (const double *const *)y,
+                                                    o.overlay_linear ? (const double *const *)y2
+                                                                     : NULL,
+                                                    "non-linear", "linear (basic model)", &e)
+                           : LHQ_ENOMEM;
+        for (int pnl = 0; pnl < 6; pnl++) {
+            free(y[pnl]);
+            free(y2[pnl]);
+        }
+        if (ps) {
+            if (ps == LHQ_ENOMEM)
+                lhq_error_set(&e, ps, "out of memory");
+            goto fail;
+        }
+    }
+
+    if (strcmp(o.format, "csv") == 0) {
+        for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
+            printf("%s%s", c ? "," : "", lhq_nlsim_column(c));
+        putchar('\n');
+        for (int k = 0; k <= nsteps; k++) {
+            const double *r = rows + (size_t)k * LHQ_NLSIM_NCOL;
+            for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
+                printf("%s%.10g", c ? "," : "", r[c] + 0.0);
+            putchar('\n');
+        }
+    } else if (strcmp(o.format, "json") == 0) {
+        jdoc *jd = j_new();
+        struct fy_node *root = j_map(jd), *cols = j_seq(jd), *data = j_seq(jd);
+        j_put(jd, root, "aircraft", j_str(jd, ac->name));
+        j_put(jd, root, "n", j_num(jd, t->n));
+        j_put(jd, root, "fcs", j_str(jd, "basic"));
+        j_put(jd, root, "dt_s", j_num(jd, o.dt));
+        struct fy_node *sum = j_map(jd), *lin = j_map(jd);
+        j_put(jd, sum, "peak_beta_deg", j_num(jd, sn.peak_beta / LHQ_DEG));
+        j_put(jd, sum, "roll_time_constant_s", j_num(jd, sn.tau));
+        j_put(jd, sum, "t_bank_30_s", j_num(jd, sn.t_bank[0]));
+        j_put(jd, sum, "t_bank_50_s", j_num(jd, sn.t_bank[1]));
+        j_put(jd, sum, "t_bank_90_s", j_num(jd, sn.t_bank[2]));
+        j_put(jd, sum, "saturated_samples", j_int(jd, saturated));
+        j_put(jd, lin, "peak_beta_deg", j_num(jd, sl.peak_beta / LHQ_DEG));
+        j_put(jd, lin, "roll_time_constant_s", j_num(jd, sl.tau));
+        j_put(jd, lin, "t_bank_30_s", j_num(jd, sl.t_bank[0]));
+        j_put(jd, lin, "t_bank_50_s", j_num(jd, sl.t_bank[1]));
+        j_put(jd, lin, "t_bank_90_s", j_num(jd, sl.t_bank[2]));
+        j_put(jd, sum, "linear", lin);
+        j_put(jd, root, "summary", sum);
+        for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
+            j_push(cols, j_str(jd, lhq_nlsim_column(c)));
+        for (int k = 0; k <= nsteps; k++) {
+            struct fy_node *row = j_seq(jd);
+            for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
+                j_push(row, j_num(jd, rows[(size_t)k * LHQ_NLSIM_NCOL + c]));
+            j_push(data, row);
+        }
+        j_put(jd, root, "columns", cols);
+        j_put(jd, root, "rows", data);
+        j_emit(jd, root, stdout);
+    } else {
+        printf("%s — non-linear time response at n = %g g (basic aircraft, surfaces saturated at "
+               "surface_limits)\n", ac->name, t->n);
+        printf("input: %s on %s, %.3f deg%s; dt %g s, %g s; %d samples at a surface limit; "
+               "%ld right-hand-side evaluations\n",
+               o.preset ? o.preset : o.input,
+               ex.input == LHQ_U_DE ? "delta_e" : ex.input == LHQ_U_DR ? "delta_r" : "delta_a",
+               ex.magnitude / LHQ_DEG, o.release_at > 0 ? " (released)" : "", o.dt, o.duration,
+               saturated, st.evaluations);
+        printf("alpha visited %.2f to %.2f deg\n\n", st.alpha_min / LHQ_DEG,
+               st.alpha_max / LHQ_DEG);
+        printf("  %-34s %12s %12s\n", "quantity (from the trim)", "non-linear", "linear");
+        printf("  %-34s %12.3f %12.3f\n", "peak |beta| (deg)", sn.peak_beta / LHQ_DEG,
+               sl.peak_beta / LHQ_DEG);
+        printf("  %-34s %12.3f %12.3f\n", "peak |p| (deg/s)", sn.peak_p / LHQ_DEG,
+               sl.peak_p / LHQ_DEG);
+        printf("  %-34s %12.3f %12.3f\n", "roll time constant, 63 % of p (s)", sn.tau, sl.tau);
+        static const char *const bl[3] = {"time to bank 30 deg (s)", "time to bank 50 deg (s)",
+                                          "time to bank 90 deg (s)"};
+        for (int m = 0; m < 3; m++)
+            printf("  %-34s %12.3f %12.3f\n", bl[m], sn.t_bank[m], sl.t_bank[m]);
+        puts("\n(nan: not reached.  The linear model is the basic aircraft's analytic model at the\n"
+             "linear trim, flown with the same saturated surface history.)");
+    }
+    rc = CLI_OK;
+    goto out;
+fail:
+    fprintf(stderr, "loadhq: %s\n", e.msg);
+out:
+    free(ac);
+    free(t);
+    free(pt);
+    free(w);
+    free(rows);
+    free(tab);
+    free(lx);
+    free(buf);
+    return rc;
+}
