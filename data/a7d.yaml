@@ -90,15 +90,22 @@ flight_control:
     The A-7D pitch, roll and yaw paths of Appendix C and program lines 4370-5820
     (Augmented AMAT BMAT/Ver 2), constants as reconciled in docs/a7d-data.md.  As in the
     seed, every element of bandwidth 20 rad/s or more (the actuators, 20/(s+20)) is
-    omitted, and the limiters (CAS authority +-.084 rad, surface travel) and the second
-    gradient of the feel spring (2.909 lb/in beyond 0.25 in) are left out: the model
-    holds for small inputs only.  Gains connect signals in loadhq's units (rad, rad/s,
-    ft/s^2) and pilot forces in lb.
+    omitted.  The non-linear elements -- the CAS authority limiter (+-.084 rad), the
+    mechanical aileron travel (+-16 deg), the dual-gradient feel spring (32 lb/in to
+    0.25 in, 2.909 lb/in beyond) and the a_y switch (open while the pedal commands more
+    than .02 rad of rudder) -- act in the non-linear model (nlsim); the linear model
+    takes each at its small-signal gain, which is the seed's model.  Surface travel is
+    in surface_limits.  Gains connect signals in loadhq's units (rad, rad/s, ft/s^2)
+    and pilot forces in lb.
   inputs:                    # eq 2.41: pilot inputs in pounds
     delta_ep: lb             # elevator stick force
     delta_rp: lb             # rudder pedal force
     delta_ap: lb             # aileron stick force
-  switches: [yaw_stab, cas, ay_feedback]
+  switches:
+    - yaw_stab
+    - cas
+    - ay_feedback:           # cut while the rudder pedal exceeds .02 rad (Chapter III, Table 3-7)
+        open_while: {signal: delta_rp, gain: 0.001, above: 0.02}
   configurations:            # the program's options (lines 4410-4520)
     full: [yaw_stab, cas, ay_feedback]    # 1: CAS on, with a_y feedback
     cas-no-ay: [yaw_stab, cas]            # 2: CAS on, a_y loop open (rudder pedal > .02 rad)
@@ -115,7 +122,8 @@ flight_control:
   blocks:
     # pitch, mechanical: eq C4 / 2.31, feel spring K_fs = 32 lb/in (first 0.25 in) ->
     # a = .5 K_fs; bob-weights 9.6 (prose; the code prints 9.8, 9.6 reproduces the short period)
-    - {name: delta_em2, type: lag, k: 0.5, a: 16, unit: in,
+    - {name: delta_em2, type: spring_lag, k: 0.5, unit: in,   # eq C5: 0.5/(s + 0.5*32)
+       gradient: 32, breakout: 0.25, gradient2: 2.909,        # dual-gradient feel spring, lb/in
        in: {delta_ep: 1, qdot: 9.6, a_z: -0.0855}}
     # pitch CAS: eq 2.32, stick gain K_s .0054 rad/lb (.31 deg/lb, prose; the code has .0852)
     - {name: delta_e2, type: lag, k: 1.8182, a: 1.8182, unit: rad,
@@ -137,10 +145,14 @@ flight_control:
        in: {a_y_fwd: {gain: 1, when: ay_feedback}}}
     - {name: delta_r8, type: integrator, k: 0.0009, unit: rad, in: {delta_r6: 1}}
     # surfaces: eq C11 (2.30), eq C26 (2.33), eq C45
-    - {name: delta_e, type: sum,
-       in: {delta_em2: K_T, delta_e2: 1, q: {gain: 0.25, when: cas}}}
+    - {name: delta_e_cas, type: saturation, limits: [-0.084, 0.084], unit: rad,  # eq C9, CAS authority
+       in: {delta_e2: 1, q: {gain: 0.25, when: cas}}}
+    - {name: delta_e, type: sum,                               # eq C10
+       in: {delta_em2: K_T, delta_e_cas: 1}}
+    - {name: delta_a_mech, type: saturation, limits_deg: [-16, 16], unit: rad,  # mechanical travel (Appendix C)
+       in: {delta_am3: 1}}
     - {name: delta_a, type: sum,
-       in: {delta_am3: 1, delta_a3: 1, p: {gain: 0.1, when: cas}}}
+       in: {delta_a_mech: 1, delta_a3: 1, p: {gain: 0.1, when: cas}}}
     - {name: delta_r, type: sum,
        in: {delta_rp: 0.001, delta_a: {gain: 0.2, when: yaw_stab}, delta_r3: 1,
             delta_r8: 1, delta_r6: 0.003}}

@@ -3,6 +3,7 @@
  * undefined signal, an unknown switch or a lag without a pole is refused on
  * load with the field that says so. */
 #include "fcs_read.h"
+#include "loadhq/table.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -178,6 +179,114 @@ static lhq_status read_matrix(rd *r, struct fy_node *n, const char *field, int r
     return LHQ_OK;
 }
 
+/* limits / limits_deg of a saturation (or any sum), and the spring of a
+ * spring_lag: a limiter of zero width or an inverted range is refused. */
+static lhq_status read_nonlinear(rd *r, struct fy_node *n, const char *field, const char *type,
+                                 int want_limits, lhq_fcs_block *b)
+{
+    lhq_status st;
+    struct fy_node *lr = lhq_yr_lookup(n, "limits"), *ld = lhq_yr_lookup(n, "limits_deg");
+    if (lr && ld)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: give limits or limits_deg, not both",
+                             r->file, field);
+    if ((lr || ld) && b->kind != LHQ_BLK_SUM)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: limits belong to sum and saturation "
+                             "blocks (a %s)", r->file, field, type);
+    if (want_limits && !lr && !ld)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.limits: required for a saturation "
+                             "([lower, upper] in the block's unit, or limits_deg)", r->file,
+                             field);
+    if (lr || ld) {
+        char sub[128];
+        snprintf(sub, sizeof sub, "%s.%s", field, lr ? "limits" : "limits_deg");
+        struct fy_node *v = lr ? lr : ld;
+        if (fy_node_is_sequence(v) && fy_node_sequence_item_count(v) != 2)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: expected [lower, upper] (got %d "
+                                 "values)", r->file, sub, fy_node_sequence_item_count(v));
+        double x[LHQ_TABLE_MAX];
+        int cnt = 0;
+        if ((st = lhq_yr_get_vector(r, v, sub, lr ? 1.0 : LHQ_DEG, x, &cnt)))
+            return st;
+        if (!(x[0] < x[1]))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: the lower limit %g must be below "
+                                 "the upper %g (zero width or inverted range)", r->file, sub,
+                                 lr ? x[0] : x[0] / LHQ_DEG, lr ? x[1] : x[1] / LHQ_DEG);
+        b->has_limits = 1;
+        b->lo = x[0];
+        b->hi = x[1];
+    }
+    int hg = 0, hb = 0, h2 = 0;
+    if ((st = lhq_yr_get_number(r, n, field, "gradient", OPTIONAL, LHQ_Q_NONE, &b->k1, &hg)) ||
+        (st = lhq_yr_get_number(r, n, field, "breakout", OPTIONAL, LHQ_Q_NONE, &b->breakout,
+                                &hb)) ||
+        (st = lhq_yr_get_number(r, n, field, "gradient2", OPTIONAL, LHQ_Q_NONE, &b->k2, &h2)))
+        return st;
+    if (!b->spring && (hg || hb || h2))
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: gradient, breakout, gradient2 belong "
+                             "to spring_lag blocks (a %s)", r->file, field, type);
+    if (b->spring) {
+        if (!hg || !(b->k1 > 0.0))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.gradient: a spring_lag needs a "
+                                 "positive spring gradient (got %g)", r->file, field,
+                                 hg ? b->k1 : 0.0);
+        if (!hb) {
+            b->breakout = INFINITY; /* one gradient */
+            b->k2 = b->k1;
+        } else {
+            if (!(b->breakout > 0.0))
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.breakout: must be positive "
+                                     "(got %g)", r->file, field, b->breakout);
+            if (!h2 || !(b->k2 > 0.0))
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.gradient2: a spring with a "
+                                     "breakout needs a positive second gradient (got %g)",
+                                     r->file, field, h2 ? b->k2 : 0.0);
+        }
+    }
+    return LHQ_OK;
+}
+
+/* switches: - NAME: {open_while: {signal: PILOT_INPUT, gain: G, above: X}} */
+static lhq_status read_open_while(rd *r, lhq_fcs *f, int i, struct fy_node *v)
+{
+    char field[96], sub[128];
+    snprintf(field, sizeof field, "flight_control.switches.%s", f->switches[i]);
+    static const char *const k1[] = {"open_while", NULL};
+    static const char *const k2[] = {"signal", "gain", "above", NULL};
+    lhq_status st;
+    if (!v || !fy_node_is_mapping(v))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected {open_while: {signal, gain, above}}", v);
+    if ((st = lhq_yr_check_keys(r, v, field, k1)))
+        return st;
+    struct fy_node *ow = lhq_yr_lookup(v, "open_while");
+    snprintf(sub, sizeof sub, "%s.open_while", field);
+    if (!ow || !fy_node_is_mapping(ow))
+        return lhq_yr_fail(r, LHQ_ETYPE, sub, "expected {signal, gain, above}", ow);
+    if ((st = lhq_yr_check_keys(r, ow, sub, k2)))
+        return st;
+    char sig[LHQ_FCS_NAME] = "";
+    if ((st = lhq_yr_get_string(r, ow, sub, "signal", REQUIRED, sig, sizeof sig)))
+        return st;
+    lhq_fcs_open_while *o = &f->open_while[i];
+    o->input = -1;
+    for (int k = 0; k < f->ninputs; k++)
+        if (strcmp(f->inputs[k].name, sig) == 0)
+            o->input = k;
+    if (o->input < 0)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.signal: '%s' is not a pilot input (a "
+                             "switch condition must not depend on the loop it opens)", r->file,
+                             sub, sig);
+    int hg = 0;
+    o->gain = 1.0;
+    if ((st = lhq_yr_get_number(r, ow, sub, "gain", OPTIONAL, LHQ_Q_NONE, &o->gain, &hg)) ||
+        (st = lhq_yr_get_number(r, ow, sub, "above", REQUIRED, LHQ_Q_NONE, &o->above, NULL)))
+        return st;
+    if (!(o->above > 0.0) || o->gain == 0.0)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: needs above > 0 and a non-zero gain "
+                             "(got above %g, gain %g)", r->file, sub, o->above, o->gain);
+    o->active = 1;
+    return LHQ_OK;
+}
+
 static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
 {
     char field[96];
@@ -185,7 +294,8 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     if (!n || !fy_node_is_mapping(n))
         return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a mapping", n);
     static const char *const keys[] = {"name", "type", "k", "a", "in", "when", "A", "B", "C",
-                                       "D", "unit", "note", NULL};
+                                       "D", "unit", "note", "limits", "limits_deg",
+                                       "gradient", "breakout", "gradient2", NULL};
     lhq_status st = lhq_yr_check_keys(r, n, field, keys);
     if (st)
         return st;
@@ -221,8 +331,13 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     snprintf(sub, sizeof sub, "%s.type", field);
     if ((st = lhq_yr_get_string(r, n, field, "type", REQUIRED, type, sizeof type)))
         return st;
+    int want_limits = 0;
     if (strcmp(type, "sum") == 0 || strcmp(type, "gain") == 0)
         b->kind = LHQ_BLK_SUM;
+    else if (strcmp(type, "saturation") == 0)
+        b->kind = LHQ_BLK_SUM, want_limits = 1;
+    else if (strcmp(type, "spring_lag") == 0)
+        b->kind = LHQ_BLK_LAG, b->spring = 1;
     else if (strcmp(type, "lag") == 0)
         b->kind = LHQ_BLK_LAG;
     else if (strcmp(type, "washout") == 0)
@@ -232,8 +347,10 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     else if (strcmp(type, "state_space") == 0)
         b->kind = LHQ_BLK_STATE_SPACE;
     else
-        return lhq_yr_fail(r, LHQ_EVALUE, sub, "expected sum, gain, lag, washout, integrator or "
-                           "state_space", lhq_yr_lookup(n, "type"));
+        return lhq_yr_fail(r, LHQ_EVALUE, sub, "expected sum, gain, saturation, lag, spring_lag, "
+                           "washout, integrator or state_space", lhq_yr_lookup(n, "type"));
+    if ((st = read_nonlinear(r, n, field, type, want_limits, b)))
+        return st;
 
     b->k = 1.0;
     b->a = 0.0;
@@ -242,7 +359,15 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
         return st;
     if ((st = lhq_yr_get_number(r, n, field, "a", OPTIONAL, LHQ_Q_NONE, &b->a, &have_a)))
         return st;
-    if (b->kind == LHQ_BLK_LAG || b->kind == LHQ_BLK_WASHOUT) {
+    if (b->spring) {
+        if (have_a)
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.a: a spring_lag takes its pole from "
+                                 "k * gradient, not a", r->file, field);
+        if (!have_k || !(b->k > 0.0))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.k: a spring_lag needs a positive k "
+                                 "(got %g)", r->file, field, have_k ? b->k : 0.0);
+        b->a = b->k * b->k1; /* the small-signal lag k/(s + k k1) */
+    } else if (b->kind == LHQ_BLK_LAG || b->kind == LHQ_BLK_WASHOUT) {
         if (!have_a)
             return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.a: required for a %s (k/(s+a))",
                                  r->file, field, type);
@@ -435,6 +560,7 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
                              "one pilot input", r->file);
 
     /* switches */
+    struct fy_node *pending_ow[LHQ_FCS_MAX_SWITCHES] = {0};
     struct fy_node *sw = lhq_yr_lookup(sec, "switches");
     if (sw) {
         if (!fy_node_is_sequence(sw))
@@ -447,7 +573,20 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
         for (int i = 0; i < cnt; i++) {
             char sf[64];
             snprintf(sf, sizeof sf, "flight_control.switches[%d]", i);
-            if ((st = name_of(r, fy_node_sequence_get_by_index(sw, i), sf, f->switches[i])))
+            struct fy_node *sn = fy_node_sequence_get_by_index(sw, i);
+            if (sn && fy_node_is_mapping(sn)) {
+                /* NAME: {open_while: {signal: INPUT, gain: G, above: X}} */
+                if (fy_node_mapping_item_count(sn) != 1)
+                    return lhq_yr_fail(r, LHQ_EVALUE, sf, "expected one NAME: {open_while: ...}",
+                                       sn);
+                struct fy_node_pair *pr = fy_node_mapping_get_by_index(sn, 0);
+                if ((st = name_of(r, fy_node_pair_key(pr), sf, f->switches[i])))
+                    return st;
+                f->open_while[i].active = 1;
+                pending_ow[i] = fy_node_pair_value(pr);
+                continue;
+            }
+            if ((st = name_of(r, sn, sf, f->switches[i])))
                 return st;
             for (int j = 0; j < i; j++)
                 if (strcmp(f->switches[j], f->switches[i]) == 0)
@@ -455,6 +594,9 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
                                          r->file, sf, f->switches[i]);
         }
         f->nswitches = cnt;
+        for (int i = 0; i < cnt; i++)
+            if (pending_ow[i] && (st = read_open_while(r, f, i, pending_ow[i])))
+                return st;
     }
 
     /* configurations: name: [switches on] */

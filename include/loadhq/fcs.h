@@ -63,6 +63,15 @@ typedef struct {
     double ssB[LHQ_FCS_MAX_SS * LHQ_FCS_MAX_TERMS];
     double ssC[LHQ_FCS_MAX_SS];
     double ssD[LHQ_FCS_MAX_TERMS];
+    /* non-linear elements (docs/nonlinear-model.md); the linear model takes
+     * each at its small-signal gain */
+    int has_limits;           /* sum: output saturated to [lo, hi] (gain 1 inside) */
+    double lo, hi;
+    int spring;               /* lag: ydot = k (u - F(y)), F a dual-gradient spring:
+                                 F = k1 y for |y| <= breakout, else
+                                 sign(y) (k1 breakout + k2 (|y| - breakout));
+                                 small-signal a = k k1 */
+    double k1, breakout, k2;
 } lhq_fcs_block;
 
 typedef enum { LHQ_SCHED_BY_N = 0, LHQ_SCHED_BY_DE_TRIM = 1 } lhq_sched_by;
@@ -92,9 +101,19 @@ typedef struct {
     unsigned switches;        /* bit i: switch i on */
 } lhq_fcs_config;
 
+/* A switch that opens while |gain * pilot input| exceeds `above` (the A-7D's
+ * a_y loop, cut while the rudder pedal command exceeds .02 rad); in the
+ * linear model it stays as the configuration sets it (small signal). */
+typedef struct {
+    int active;
+    int input;                /* index into inputs */
+    double gain, above;
+} lhq_fcs_open_while;
+
 typedef struct {
     int present;
     int ninputs, nswitches, nconfigs, nschedules, nsensors, nblocks;
+    lhq_fcs_open_while open_while[LHQ_FCS_MAX_SWITCHES];
     lhq_fcs_input inputs[LHQ_FCS_MAX_INPUTS];
     char switches[LHQ_FCS_MAX_SWITCHES][LHQ_FCS_NAME];
     lhq_fcs_config configs[LHQ_FCS_MAX_CONFIGS];
