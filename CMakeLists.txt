@@ -47,6 +47,7 @@ add_library(loadhq
   src/aero.c
   src/nlmodel.c
   src/nlsim.c
+  src/nlfcs.c
   src/modes.c
   src/eigvec.c
   src/tf.c

@@ -267,9 +267,9 @@ static const char *const nlsim_opts[] = {"--n", "--bank", "--turn-rate", "--fcs"
 
 static void nlsim_help(void)
 {
-    puts("usage: loadhq nlsim FILE [--n N] [--fcs basic]\n"
+    puts("usage: loadhq nlsim FILE [--n N] [--fcs NAME]\n"
          "        (--preset NAME | --input step|pulse|doublet --on delta_e|delta_r|delta_a\n"
-         "         --magnitude DEG [--period S])\n"
+         "         --magnitude M [--period S])\n"
          "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
          "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
          "\n"
@@ -282,8 +282,10 @@ static void nlsim_help(void)
          "The summary gives the peak sideslip, the roll-mode time constant fitted to the\n"
          "initial roll rate (63 % of its peak), the time to bank through 30, 50 and 90 deg,\n"
          "and the same from the linear model.  --overlay-linear draws the linear prediction\n"
-         "dashed on the figure.  The flight control system in the non-linear loop is not\n"
-         "yet available: --fcs basic only.");
+         "dashed on the figure.  With --fcs NAME the control system flies in the loop with\n"
+         "its limiters, feel spring and a_y switch, the inputs are the pilot's (lb), and the\n"
+         "roll presets take a fraction of --magnitude (the full-deflection stick force) or,\n"
+         "without it, of the force whose static gain commands the full aileron travel.");
 }
 
 typedef struct {
@@ -321,6 +323,22 @@ static void summarize(int n, const double *t, const double *phi, const double *p
     }
 }
 
+/* The pilot input (or surface, basic) that drives a surface hardest. */
+static int main_input(const lhq_aircraft *ac, const lhq_trim *t, int cfg, int surface)
+{
+    if (cfg == LHQ_FCS_BASIC)
+        return surface;
+    double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
+    lhq_error e;
+    if (lhq_fcs_static_gains(ac, t, cfg, g, &e))
+        return 0;
+    int best = 0;
+    for (int k = 1; k < ac->fcs.ninputs; k++)
+        if (fabs(g[surface][k]) > fabs(g[surface][best]))
+            best = k;
+    return best;
+}
+
 int cmd_nlsim(int argc, char **argv)
 {
     cli_opts o;
@@ -348,15 +366,9 @@ int cmd_nlsim(int argc, char **argv)
         cli_error("nlsim", "--dt and --duration must be positive, at most 1e6 steps");
         return CLI_EUSAGE;
     }
-    if (strcmp(o.fcs, "basic") != 0) {
-        cli_error("nlsim", "--fcs %s: the flight control system in the non-linear loop "
-                  "(saturations, feel spring, a_y switch) is not implemented yet; only "
-                  "--fcs basic (surface inputs)", o.fcs);
-        return CLI_EUSAGE;
-    }
-    /* the excitation */
-    lhq_excitation ex = {LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
+    int kind = LHQ_EXC_NONE;
     double frac = 0.0;
+    int preset_surface = -1;
     if (o.preset) {
         if (strcmp(o.preset, "roll-quarter") == 0)
             frac = 0.25;
@@ -364,52 +376,36 @@ int cmd_nlsim(int argc, char **argv)
             frac = 0.5;
         else if (strcmp(o.preset, "roll-full") == 0)
             frac = 1.0;
-        else if (strcmp(o.preset, "pitch-doublet") == 0) {
-            ex.kind = LHQ_EXC_DOUBLET;
-            ex.input = LHQ_U_DE;
-            ex.magnitude = (o.have_magnitude ? o.magnitude : 1.0) * LHQ_DEG;
-            ex.period = o.have_period ? o.period : 2.5;
-        } else if (strcmp(o.preset, "rudder-doublet") == 0) {
-            ex.kind = LHQ_EXC_DOUBLET;
-            ex.input = LHQ_U_DR;
-            ex.magnitude = (o.have_magnitude ? o.magnitude : 2.0) * LHQ_DEG;
-            ex.period = o.have_period ? o.period : 2.5;
-        } else {
+        else if (strcmp(o.preset, "pitch-doublet") == 0)
+            kind = LHQ_EXC_DOUBLET, preset_surface = LHQ_U_DE;
+        else if (strcmp(o.preset, "rudder-doublet") == 0)
+            kind = LHQ_EXC_DOUBLET, preset_surface = LHQ_U_DR;
+        else {
             cli_error("nlsim", "--preset: '%s' is not roll-quarter, roll-half, roll-full, "
                       "pitch-doublet or rudder-doublet", o.preset);
             return CLI_EUSAGE;
         }
         if (frac > 0)
-            ex.kind = LHQ_EXC_STEP, ex.input = LHQ_U_DA;
+            kind = LHQ_EXC_STEP, preset_surface = LHQ_U_DA;
     } else if (o.input) {
         if (strcmp(o.input, "step") == 0)
-            ex.kind = LHQ_EXC_STEP;
+            kind = LHQ_EXC_STEP;
         else if (strcmp(o.input, "pulse") == 0)
-            ex.kind = LHQ_EXC_PULSE;
+            kind = LHQ_EXC_PULSE;
         else if (strcmp(o.input, "doublet") == 0)
-            ex.kind = LHQ_EXC_DOUBLET;
+            kind = LHQ_EXC_DOUBLET;
         else {
             cli_error("nlsim", "--input: '%s' is not step, pulse or doublet", o.input);
             return CLI_EUSAGE;
         }
-        if (!o.on || (strcmp(o.on, "delta_e") && strcmp(o.on, "delta_r") &&
-                      strcmp(o.on, "delta_a"))) {
-            cli_error("nlsim", "--on: give delta_e, delta_r or delta_a (the surfaces; pilot "
-                      "inputs need the flight control system)");
-            return CLI_EUSAGE;
-        }
         if (!o.have_magnitude) {
-            cli_error("nlsim", "--magnitude: give the surface deflection in deg");
+            cli_error("nlsim", "--magnitude: give the input's size (deg for a surface, the "
+                      "pilot input's unit, e.g. lb, with a control system)");
             return CLI_EUSAGE;
         }
-        ex.input = o.on[6] == 'e' ? LHQ_U_DE : o.on[6] == 'r' ? LHQ_U_DR : LHQ_U_DA;
-        ex.magnitude = o.magnitude * LHQ_DEG;
-        if (ex.kind != LHQ_EXC_STEP) {
-            if (!o.have_period || !(o.period > 0)) {
-                cli_error("nlsim", "--period: a %s needs a positive period in s", o.input);
-                return CLI_EUSAGE;
-            }
-            ex.period = o.period;
+        if (kind != LHQ_EXC_STEP && (!o.have_period || !(o.period > 0))) {
+            cli_error("nlsim", "--period: a %s needs a positive period in s", o.input);
+            return CLI_EUSAGE;
         }
     } else {
         cli_error("nlsim", "give --preset or --input (see loadhq nlsim --help)");
@@ -420,130 +416,240 @@ int cmd_nlsim(int argc, char **argv)
     lhq_nltrim *t = malloc(sizeof *t);
     lhq_point *pt = malloc(sizeof *pt);
     lhq_expm_work *w = malloc(sizeof *w);
+    lhq_nlfcs *fc = NULL;
     double *rows = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_NLSIM_NCOL);
-    double *tab = malloc(sizeof(double) * (size_t)(nsteps + 1) * 3);
-    double *lx = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_NX_AIRCRAFT);
-    double *buf = malloc(sizeof(double) * (size_t)(nsteps + 1) * 16);
-    int rc = CLI_EDATA;
+    double *tab = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_MAX_U);
+    double *lx = malloc(sizeof(double) * (size_t)(nsteps + 1) * LHQ_MAX_X);
+    double *buf = malloc(sizeof(double) * (size_t)(nsteps + 1) * 20);
+    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
     lhq_error e;
     if (!ac || !t || !pt || !w || !rows || !tab || !lx || !buf || cli_load(&o, ac))
         goto out;
+    if (cli_fcs_list("nlsim", &o, ac, cfg, fnames, &nf) || nf != 1) {
+        if (nf > 1)
+            cli_error("nlsim", "--fcs: give a single configuration");
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    const int basic = cfg[0] == LHQ_FCS_BASIC;
     if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e))
         goto fail;
-    if (frac > 0) {
-        /* roll into the turn: the aileron sign whose rolling moment has the sign
-         * of the turn (Cl_da at the 1 g alpha, inside every table) */
-        lhq_coeffs c;
-        if (lhq_aircraft_coeffs(ac, ac->alpha0, &c, &e))
+    /* the linear model (also gives the static gains and input names) */
+    if (lhq_point_run(ac, &o.cases[0], LHQ_COMPAT_NONE, cfg[0], pt, &e))
+        goto fail;
+    const lhq_ss *ss = &pt->model;
+    const int nu = ss->nu;
+    lhq_nl_model m = {ac, tm, t->alpha, 0, 0};
+    if (!basic) {
+        fc = malloc(sizeof *fc);
+        if (!fc)
+            goto out;
+        if (lhq_nlfcs_init(&m, t, cfg[0], fc, &e))
             goto fail;
-        double dir = (c.c[LHQ_CLL_DA] < 0 ? -1.0 : 1.0) * (t->turn_rate < 0 ? -1.0 : 1.0);
+    }
+    lhq_excitation ex = {(lhq_exc_kind)kind, -1, 0.0, 0.0, NULL, 0};
+    if (o.preset) {
+        ex.input = main_input(ac, &pt->trim, cfg[0], preset_surface);
+        if (preset_surface == LHQ_U_DE)
+            ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 1.0 : 5.0;
+        if (preset_surface == LHQ_U_DR)
+            ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 2.0 : 20.0;
+        ex.period = o.have_period ? o.period : 2.5;
+        if (basic)
+            ex.magnitude *= LHQ_DEG;
+    } else {
+        if (!o.on) {
+            cli_error("nlsim", "--on: give the input (%s)", basic ? "delta_e, delta_r, delta_a"
+                      : "a pilot input of the file");
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        for (int j = 0; j < nu; j++)
+            if (strcmp(ss->u[j].name, o.on) == 0)
+                ex.input = j;
+        if (ex.input < 0) {
+            cli_error("nlsim", "--on: '%s' is not an input of this model (%s%s%s%s%s)", o.on,
+                      ss->u[0].name, nu > 1 ? ", " : "", nu > 1 ? ss->u[1].name : "",
+                      nu > 2 ? ", " : "", nu > 2 ? ss->u[2].name : "");
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        ex.magnitude = o.magnitude * (basic ? LHQ_DEG : 1.0);
+        ex.period = o.period;
+    }
+    if (frac > 0) {
+        /* roll into the turn: the aileron sign whose rolling moment has the sign of the
+         * turn (Cl_da at the 1 g alpha, inside every table) */
+        lhq_coeffs cf;
+        if (lhq_aircraft_coeffs(ac, ac->alpha0, &cf, &e))
+            goto fail;
         if (!ac->limits.has[2]) {
             lhq_error_set(&e, LHQ_EMISSING, "%s: surface_limits.delta_a_deg: the roll presets "
                           "need the aileron travel", ac->source);
             goto fail;
         }
+        double dir = (cf.c[LHQ_CLL_DA] < 0 ? -1.0 : 1.0) * (t->turn_rate < 0 ? -1.0 : 1.0);
         double travel = dir > 0 ? ac->limits.hi[2] : -ac->limits.lo[2];
-        /* a fraction of the travel from neutral, as a step from the trim aileron */
-        ex.magnitude = dir * frac * travel - t->u.da;
+        if (basic) {
+            /* a fraction of the travel from neutral, as a step from the trim aileron */
+            ex.magnitude = dir * frac * travel - t->u.da;
+        } else {
+            /* a fraction of the full stick force: --magnitude, or the force whose static
+             * gain through the control system commands the full travel */
+            double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
+            if (lhq_fcs_static_gains(ac, &pt->trim, cfg[0], g, &e))
+                goto fail;
+            double gk = g[LHQ_U_DA][ex.input];
+            if (!(fabs(gk) > 0) || !isfinite(gk)) {
+                lhq_error_set(&e, LHQ_EVALUE, "%s: nlsim: the control system has no finite "
+                              "static gain from %s to delta_a; give --magnitude", ac->source,
+                              ss->u[ex.input].name);
+                goto fail;
+            }
+            double full = o.have_magnitude ? fabs(o.magnitude) : travel / fabs(gk);
+            ex.magnitude = frac * full * dir * (gk > 0 ? 1.0 : -1.0);
+        }
     }
-    /* the input history both models fly: saturated, then relative to the trim */
+    /* the input history both models fly (basic: surfaces saturated here) */
     const double trim_u[3] = {t->u.de, t->u.dr, t->u.da};
-    int saturated = 0;
     for (int k = 0; k <= nsteps; k++) {
         double v = (o.release_at > 0 && k * o.dt >= o.release_at - 1e-9 * o.dt)
                        ? 0.0 : lhq_exc_value(&ex, o.dt, k);
-        for (int j = 0; j < 3; j++) {
-            double u = trim_u[j] + (j == ex.input ? v : 0.0);
-            if (ac->limits.has[j] && (u < ac->limits.lo[j] || u > ac->limits.hi[j])) {
-                u = fmin(fmax(u, ac->limits.lo[j]), ac->limits.hi[j]);
-                saturated++;
-            }
-            tab[3 * k + j] = u - trim_u[j];
+        for (int j = 0; j < nu; j++) {
+            double uj = j == ex.input ? v : 0.0;
+            if (basic && ac->limits.has[j])
+                uj = fmin(fmax(trim_u[j] + uj, ac->limits.lo[j]), ac->limits.hi[j]) - trim_u[j];
+            tab[(size_t)nu * k + j] = uj;
         }
     }
     lhq_excitation hist = {LHQ_EXC_TABLE, 0, 0.0, 0.0, tab, nsteps + 1};
     lhq_nlsim_spec s;
     memset(&s, 0, sizeof s);
-    s.model = (lhq_nl_model){ac, tm, t->alpha, 0, 0};
+    s.model = m;
     s.u0 = t->u;
     s.exc = &hist;
     s.dt = o.dt;
     s.nsteps = nsteps;
+    s.fcs = fc;
     double x0[LHQ_NL_NX];
     lhq_nltrim_state(ac, t, x0);
     lhq_nlsim_stats st;
     if (lhq_nlsim_run(&s, x0, rows, &st, &e))
         goto fail;
     /* the linear prediction: the analytic model at the linear trim, same inputs */
-    if (lhq_point_run(ac, &o.cases[0], LHQ_COMPAT_NONE, LHQ_FCS_BASIC, pt, &e) ||
-        lhq_sim_run(&pt->model, &hist, NULL, o.dt, nsteps, NULL, 0, lx, NULL, w, &e))
+    if (lhq_sim_run(ss, &hist, NULL, o.dt, nsteps, NULL, 0, lx, NULL, w, &e))
         goto fail;
+    const int lnx = ss->nx;
+    const int sj = preset_surface >= 0 ? preset_surface : basic ? ex.input : LHQ_U_DA;
     const double limit_end = o.release_at > 0 ? o.release_at : o.duration;
     double *tt = buf, *nphi = buf + (nsteps + 1), *np = buf + 2 * (nsteps + 1);
     double *nb = buf + 3 * (nsteps + 1), *lphi = buf + 4 * (nsteps + 1);
     double *lp = buf + 5 * (nsteps + 1), *lb = buf + 6 * (nsteps + 1);
+    double *lsurf = buf + 7 * (nsteps + 1);
+    int saturated = 0, over = 0;
     for (int k = 0; k <= nsteps; k++) {
         const double *r = rows + (size_t)k * LHQ_NLSIM_NCOL;
+        const double *xk = lx + (size_t)k * lnx;
         tt[k] = r[LHQ_NLSIM_T];
         nphi[k] = r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI];
         np[k] = r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P];
         nb[k] = r[LHQ_NLSIM_X0 + LHQ_NL_BETA] - x0[LHQ_NL_BETA];
-        lphi[k] = lx[k * LHQ_NX_AIRCRAFT + LHQ_X_PHI];
-        lp[k] = lx[k * LHQ_NX_AIRCRAFT + LHQ_X_P];
-        lb[k] = lx[k * LHQ_NX_AIRCRAFT + LHQ_X_BETA];
+        lphi[k] = xk[LHQ_X_PHI];
+        lp[k] = xk[LHQ_X_P];
+        lb[k] = xk[LHQ_X_BETA];
+        double sv = 0.0; /* linear surface deflection, C x + D u */
+        for (int i = 0; i < lnx; i++)
+            sv += pt->surf.c[sj][i] * xk[i];
+        for (int j = 0; j < nu; j++)
+            sv += pt->surf.d[sj][j] * tab[(size_t)nu * k + j];
+        lsurf[k] = trim_u[sj] + sv;
+        int at = 0;
+        for (int j = 0; j < 3; j++)
+            if (ac->limits.has[j]) {
+                double a = r[LHQ_NLSIM_DE + j];
+                if (a < ac->limits.lo[j] - 1e-12 || a > ac->limits.hi[j] + 1e-12)
+                    over++;
+                if (a <= ac->limits.lo[j] + 1e-12 || a >= ac->limits.hi[j] - 1e-12)
+                    at = 1;
+            }
+        saturated += at;
+    }
+    if (over) {
+        lhq_error_set(&e, LHQ_EVALUE, "nlsim: internal error: a surface exceeded its travel in "
+                      "%d samples", over);
+        goto fail;
+    }
+    double lin_peak_surf = 0.0, lin_peak_dr = 0.0, nl_peak_dr = 0.0;
+    for (int k = 0; k <= nsteps; k++) {
+        lin_peak_surf = fmax(lin_peak_surf, fabs(lsurf[k]));
+        const double *xk = lx + (size_t)k * lnx;
+        double rv = 0.0; /* the rudder the linear model commands: no limit */
+        for (int i = 0; i < lnx; i++)
+            rv += pt->surf.c[LHQ_U_DR][i] * xk[i];
+        for (int j = 0; j < nu; j++)
+            rv += pt->surf.d[LHQ_U_DR][j] * tab[(size_t)nu * k + j];
+        lin_peak_dr = fmax(lin_peak_dr, fabs(trim_u[LHQ_U_DR] + rv));
+        nl_peak_dr = fmax(nl_peak_dr, fabs(rows[(size_t)k * LHQ_NLSIM_NCOL + LHQ_NLSIM_DR]));
     }
     roll_summary sn, sl;
     summarize(nsteps + 1, tt, nphi, np, nb, limit_end, &sn);
     summarize(nsteps + 1, tt, lphi, lp, lb, limit_end, &sl);
+    static const char *const snames[3] = {"delta_e", "delta_r", "delta_a"};
 
     if (o.plot) {
-        /* panels: phi, p, r, beta, alpha (deg, deg/s) and the input surface */
-        static const char *const names[6] = {"phi", "p", "r", "beta", "alpha", "surface"};
-        static const char *const units[6] = {"deg", "deg/s", "deg/s", "deg", "deg", "deg"};
+        /* panels: phi, p, r, beta, alpha (deg, deg/s), a surface, and delta_r */
+        static const char *const names[7] = {"phi", "p", "r", "beta", "alpha", "surface",
+                                             "delta_r"};
+        static const char *const units[7] = {"deg", "deg/s", "deg/s", "deg", "deg", "deg",
+                                             "deg"};
         static const int cols[5] = {LHQ_NL_PHI, LHQ_NL_P, LHQ_NL_R, LHQ_NL_BETA, LHQ_NL_ALPHA};
         static const int lcols[5] = {LHQ_X_PHI, LHQ_X_P, LHQ_X_R, LHQ_X_BETA, LHQ_X_ALPHA};
-        double *y[6], *y2[6];
-        for (int pnl = 0; pnl < 6; pnl++) {
+        const int npan = sj == LHQ_U_DR ? 6 : 7;
+        double *y[7], *y2[7];
+        int ok = 1;
+        for (int pnl = 0; pnl < 7; pnl++) {
             y[pnl] = malloc(sizeof(double) * (size_t)(nsteps + 1));
             y2[pnl] = malloc(sizeof(double) * (size_t)(nsteps + 1));
+            ok = ok && y[pnl] && y2[pnl];
         }
         const double ltrim[5] = {pt->trim.phi, pt->trim.p, pt->trim.r, pt->trim.beta,
                                  pt->trim.alpha};
-        for (int k = 0; k <= nsteps; k++) {
+        for (int k = 0; ok && k <= nsteps; k++) {
             const double *r = rows + (size_t)k * LHQ_NLSIM_NCOL;
+            const double *xk = lx + (size_t)k * lnx;
             for (int pnl = 0; pnl < 5; pnl++) {
-                if (!y[pnl] || !y2[pnl])
-                    continue;
                 y[pnl][k] = r[LHQ_NLSIM_X0 + cols[pnl]] / LHQ_DEG;
-                y2[pnl][k] = (ltrim[pnl] + lx[k * LHQ_NX_AIRCRAFT + lcols[pnl]]) / LHQ_DEG;
+                y2[pnl][k] = (ltrim[pnl] + xk[lcols[pnl]]) / LHQ_DEG;
             }
-            if (y[5] && y2[5]) {
-                y[5][k] = r[LHQ_NLSIM_DE + ex.input] / LHQ_DEG;
-                y2[5][k] = (trim_u[ex.input] + tab[3 * k + ex.input]) / LHQ_DEG;
-            }
+            y[5][k] = r[LHQ_NLSIM_DE + sj] / LHQ_DEG;
+            y2[5][k] = lsurf[k] / LHQ_DEG;
+            double rv = 0.0;
+            for (int i = 0; i < lnx; i++)
+                rv += pt->surf.c[LHQ_U_DR][i] * xk[i];
+            for (int j = 0; j < nu; j++)
+                rv += pt->surf.d[LHQ_U_DR][j] * tab[(size_t)nu * k + j];
+            y[6][k] = r[LHQ_NLSIM_DR] / LHQ_DEG;
+            y2[6][k] = (trim_u[LHQ_U_DR] + rv) / LHQ_DEG;
         }
+        const char *pn[7];
+        for (int pnl = 0; pnl < 7; pnl++)
+            pn[pnl] = pnl == 5 ? snames[sj] : names[pnl];
         char title[320];
-        snprintf(title, sizeof title, "%s: non-linear response, n = %g g, %s on %s", ac->name,
-                 t->n, o.preset ? o.preset : o.input,
-                 ex.input == LHQ_U_DE ? "delta_e" : ex.input == LHQ_U_DR ? "delta_r" : "delta_a");
-        int ok = 1;
-        for (int pnl = 0; pnl < 6; pnl++)
-            ok = ok && y[pnl] && y2[pnl];
-        lhq_status ps = ok ? lhq_plot_strip_overlay(o.plot, title, 6, names, units, nsteps + 1,
+        snprintf(title, sizeof title, "non-linear response, n = %g g, fcs %s, %s on %s", t->n,
+                 fnames[0], o.preset ? o.preset : o.input, ss->u[ex.input].name);
+        lhq_status ps = ok ? lhq_plot_strip_overlay(o.plot, title, npan, pn, units, nsteps + 1,
                                                     tt, (const double *const *)y,
                                                     o.overlay_linear ? (const double *const *)y2
                                                                      : NULL,
-                                                    "non-linear", "linear (basic model)", &e)
-                           : LHQ_ENOMEM;
-        for (int pnl = 0; pnl < 6; pnl++) {
+                                                    "non-linear", "linear model", &e)
+                           : lhq_error_set(&e, LHQ_ENOMEM, "out of memory");
+        for (int pnl = 0; pnl < 7; pnl++) {
             free(y[pnl]);
             free(y2[pnl]);
         }
-        if (ps) {
-            if (ps == LHQ_ENOMEM)
-                lhq_error_set(&e, ps, "out of memory");
+        if (ps)
             goto fail;
-        }
     }
 
     if (strcmp(o.format, "csv") == 0) {
@@ -558,59 +664,79 @@ int cmd_nlsim(int argc, char **argv)
         }
     } else if (strcmp(o.format, "json") == 0) {
         jdoc *jd = j_new();
-        struct fy_node *root = j_map(jd), *cols = j_seq(jd), *data = j_seq(jd);
+        struct fy_node *root = j_map(jd), *jc = j_seq(jd), *data = j_seq(jd);
         j_put(jd, root, "aircraft", j_str(jd, ac->name));
         j_put(jd, root, "n", j_num(jd, t->n));
-        j_put(jd, root, "fcs", j_str(jd, "basic"));
+        j_put(jd, root, "fcs", j_str(jd, fnames[0]));
+        j_put(jd, root, "input", j_str(jd, ss->u[ex.input].name));
+        j_put(jd, root, "magnitude", j_num(jd, basic ? ex.magnitude / LHQ_DEG : ex.magnitude));
         j_put(jd, root, "dt_s", j_num(jd, o.dt));
         struct fy_node *sum = j_map(jd), *lin = j_map(jd);
         j_put(jd, sum, "peak_beta_deg", j_num(jd, sn.peak_beta / LHQ_DEG));
+        j_put(jd, sum, "peak_p_deg_s", j_num(jd, sn.peak_p / LHQ_DEG));
         j_put(jd, sum, "roll_time_constant_s", j_num(jd, sn.tau));
         j_put(jd, sum, "t_bank_30_s", j_num(jd, sn.t_bank[0]));
         j_put(jd, sum, "t_bank_50_s", j_num(jd, sn.t_bank[1]));
         j_put(jd, sum, "t_bank_90_s", j_num(jd, sn.t_bank[2]));
         j_put(jd, sum, "saturated_samples", j_int(jd, saturated));
+        j_put(jd, sum, "limit_events", j_int(jd, st.events));
         j_put(jd, lin, "peak_beta_deg", j_num(jd, sl.peak_beta / LHQ_DEG));
+        j_put(jd, lin, "peak_p_deg_s", j_num(jd, sl.peak_p / LHQ_DEG));
         j_put(jd, lin, "roll_time_constant_s", j_num(jd, sl.tau));
         j_put(jd, lin, "t_bank_30_s", j_num(jd, sl.t_bank[0]));
         j_put(jd, lin, "t_bank_50_s", j_num(jd, sl.t_bank[1]));
         j_put(jd, lin, "t_bank_90_s", j_num(jd, sl.t_bank[2]));
+        j_put(jd, lin, "peak_surface_deg", j_num(jd, lin_peak_surf / LHQ_DEG));
+        j_put(jd, lin, "peak_delta_r_deg", j_num(jd, lin_peak_dr / LHQ_DEG));
+        j_put(jd, sum, "peak_delta_r_deg", j_num(jd, nl_peak_dr / LHQ_DEG));
         j_put(jd, sum, "linear", lin);
         j_put(jd, root, "summary", sum);
         for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
-            j_push(cols, j_str(jd, lhq_nlsim_column(c)));
+            j_push(jc, j_str(jd, lhq_nlsim_column(c)));
         for (int k = 0; k <= nsteps; k++) {
             struct fy_node *row = j_seq(jd);
             for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
                 j_push(row, j_num(jd, rows[(size_t)k * LHQ_NLSIM_NCOL + c]));
             j_push(data, row);
         }
-        j_put(jd, root, "columns", cols);
+        j_put(jd, root, "columns", jc);
         j_put(jd, root, "rows", data);
         j_emit(jd, root, stdout);
     } else {
-        printf("%s — non-linear time response at n = %g g (basic aircraft, surfaces saturated at "
-               "surface_limits)\n", ac->name, t->n);
-        printf("input: %s on %s, %.3f deg%s; dt %g s, %g s; %d samples at a surface limit; "
-               "%ld right-hand-side evaluations\n",
-               o.preset ? o.preset : o.input,
-               ex.input == LHQ_U_DE ? "delta_e" : ex.input == LHQ_U_DR ? "delta_r" : "delta_a",
-               ex.magnitude / LHQ_DEG, o.release_at > 0 ? " (released)" : "", o.dt, o.duration,
-               saturated, st.evaluations);
+        printf("%s — non-linear time response at n = %g g, fcs %s (surfaces within "
+               "surface_limits)\n", ac->name, t->n, fnames[0]);
+        printf("input: %s on %s, %.4g %s%s; dt %g s, %g s; %d samples at a surface limit, %d "
+               "limit events; %ld right-hand-side evaluations\n",
+               o.preset ? o.preset : o.input, ss->u[ex.input].name,
+               basic ? ex.magnitude / LHQ_DEG : ex.magnitude, basic ? "deg" : ss->u[ex.input].unit,
+               o.release_at > 0 ? " (released)" : "", o.dt, o.duration, saturated, st.events,
+               st.evaluations);
         printf("alpha visited %.2f to %.2f deg\n\n", st.alpha_min / LHQ_DEG,
                st.alpha_max / LHQ_DEG);
-        printf("  %-34s %12s %12s\n", "quantity (from the trim)", "non-linear", "linear");
-        printf("  %-34s %12.3f %12.3f\n", "peak |beta| (deg)", sn.peak_beta / LHQ_DEG,
+        printf("  %-38s %12s %12s\n", "quantity (from the trim)", "non-linear", "linear");
+        printf("  %-38s %12.3f %12.3f\n", "peak |beta| (deg)", sn.peak_beta / LHQ_DEG,
                sl.peak_beta / LHQ_DEG);
-        printf("  %-34s %12.3f %12.3f\n", "peak |p| (deg/s)", sn.peak_p / LHQ_DEG,
+        printf("  %-38s %12.3f %12.3f\n", "peak |p| (deg/s)", sn.peak_p / LHQ_DEG,
                sl.peak_p / LHQ_DEG);
-        printf("  %-34s %12.3f %12.3f\n", "roll time constant, 63 % of p (s)", sn.tau, sl.tau);
+        printf("  %-38s %12.3f %12.3f\n", "roll time constant, 63 % of p (s)", sn.tau, sl.tau);
         static const char *const bl[3] = {"time to bank 30 deg (s)", "time to bank 50 deg (s)",
                                           "time to bank 90 deg (s)"};
-        for (int m = 0; m < 3; m++)
-            printf("  %-34s %12.3f %12.3f\n", bl[m], sn.t_bank[m], sl.t_bank[m]);
-        puts("\n(nan: not reached.  The linear model is the basic aircraft's analytic model at the\n"
-             "linear trim, flown with the same saturated surface history.)");
+        for (int mm = 0; mm < 3; mm++)
+            printf("  %-38s %12.3f %12.3f\n", bl[mm], sn.t_bank[mm], sl.t_bank[mm]);
+        double peak_nl = 0.0;
+        for (int k = 0; k <= nsteps; k++)
+            peak_nl = fmax(peak_nl, fabs(rows[(size_t)k * LHQ_NLSIM_NCOL + LHQ_NLSIM_DE + sj]));
+        char lab[64];
+        snprintf(lab, sizeof lab, "peak |%s| (deg)", snames[sj]);
+        printf("  %-38s %12.3f %12.3f\n", lab, peak_nl / LHQ_DEG, lin_peak_surf / LHQ_DEG);
+        if (sj != LHQ_U_DR)
+            printf("  %-38s %12.3f %12.3f\n", "peak |delta_r| (deg)", nl_peak_dr / LHQ_DEG,
+                   lin_peak_dr / LHQ_DEG);
+        if (ac->limits.has[LHQ_U_DR])
+            printf("  (rudder travel %.3g to %.3g deg)\n", ac->limits.lo[LHQ_U_DR] / LHQ_DEG,
+                   ac->limits.hi[LHQ_U_DR] / LHQ_DEG);
+        puts("\n(nan: not reached.  The linear model is the analytic model at the linear trim,\n"
+             "flown with the same input history; it has no limits.)");
     }
     rc = CLI_OK;
     goto out;
@@ -621,6 +747,7 @@ out:
     free(t);
     free(pt);
     free(w);
+    free(fc);
     free(rows);
     free(tab);
     free(lx);

@@ -146,11 +146,10 @@ static void add_source(work *w, int rowF, int row, int kind, int idx, double g)
 /* Fill the signal and state equations.  with_aircraft = 0 leaves the
  * aircraft's signals at zero (the control system alone). */
 static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
-                        const lhq_accel_rows *acc, int config, lhq_compat compat,
+                        const lhq_accel_rows *acc, unsigned on, lhq_compat compat,
                         int with_aircraft, work *w, lhq_error *err)
 {
     const lhq_fcs *f = &ac->fcs;
-    const unsigned on = f->configs[config].switches;
     w->nxi = 0;
     for (int b = 0; b < f->nblocks; b++) {
         const lhq_fcs_block *bl = &f->blocks[b];
@@ -323,7 +322,7 @@ lhq_status lhq_fcs_assemble(const lhq_aircraft *ac, const lhq_trim *t, const lhq
     if (!f->present || config < 0 || config >= f->nconfigs)
         return lhq_error_set(err, LHQ_EINVAL, "%s: flight_control: no configuration %d",
                              ac->source, config);
-    lhq_status st = build(ac, t, basic, acc, config, compat, 1, w, err);
+    lhq_status st = build(ac, t, basic, acc, f->configs[config].switches, compat, 1, w, err);
     if (!st)
         st = solve_signals(ac, w, err);
     if (st)
@@ -449,7 +448,8 @@ lhq_status lhq_fcs_static_gains(const lhq_aircraft *ac, const lhq_trim *t, int c
     work *w = malloc(sizeof *w);
     if (!w)
         return lhq_error_set(err, LHQ_ENOMEM, "flight_control: out of memory");
-    lhq_status st = build(ac, t, NULL, NULL, config, LHQ_COMPAT_NONE, 0, w, err);
+    lhq_status st = build(ac, t, NULL, NULL, f->configs[config].switches, LHQ_COMPAT_NONE, 0, w,
+                          err);
     if (!st)
         st = solve_signals(ac, w, err);
     if (st) {
@@ -474,5 +474,22 @@ lhq_status lhq_fcs_static_gains(const lhq_aircraft *ac, const lhq_trim *t, int c
                           fabs(a - b) <= 1e-6 * (fabs(b) + 1e-12)) ? b : NAN;
         }
     free(w);
+    return LHQ_OK;
+}
+
+lhq_status lhq_fcs_network(const lhq_aircraft *ac, const lhq_trim *t, unsigned switches,
+                           lhq_fcs_work *w, int surf[LHQ_NU_AIRCRAFT], lhq_error *err)
+{
+    const lhq_fcs *f = &ac->fcs;
+    if (!f->present)
+        return lhq_error_set(err, LHQ_EINVAL, "%s: no flight_control section", ac->source);
+    lhq_status st = build(ac, t, NULL, NULL, switches, LHQ_COMPAT_NONE, 0, w, err);
+    if (st)
+        return st;
+    static const char *const surf_names[NU] = {"delta_e", "delta_r", "delta_a"};
+    for (int j = 0; j < NU; j++) {
+        int kind, idx;
+        surf[j] = locate(f, surf_names[j], &kind, &idx) == 0 && kind == 2 ? idx : -1;
+    }
     return LHQ_OK;
 }

@@ -97,9 +97,183 @@ static void write_row(const lhq_nl_model *m, double t, const double *x, const lh
     row[LHQ_NLSIM_DA] = u->da;
 }
 
+/* ---- with the flight control system in the loop ---------------------- */
+
+typedef struct {
+    const lhq_nlfcs *c;
+    double u[LHQ_FCS_MAX_INPUTS];
+    lhq_nlfcs_mode mode;          /* frozen over a step */
+    long nev;
+    lhq_status st;
+    lhq_error err;
+} fcs_ctx;
+
+static int rhs_fcs(double t, const double y[], double f[], void *params)
+{
+    (void)t;
+    fcs_ctx *c = params;
+    double app[LHQ_NU_AIRCRAFT];
+    c->nev++;
+    c->st = lhq_nlfcs_derivs(c->c, y, c->u, &c->mode, f, NULL, app, NULL, &c->err);
+    return c->st ? GSL_EBADFUNC : GSL_SUCCESS;
+}
+
+/* The mode the loop takes at y (no freezing). */
+static lhq_status free_mode(fcs_ctx *c, const double *y, lhq_nlfcs_mode *m, double *scratch,
+                            double app[LHQ_NU_AIRCRAFT], lhq_nl_eval *ev, lhq_error *err)
+{
+    c->nev++;
+    return lhq_nlfcs_derivs(c->c, y, c->u, NULL, scratch, m, app, ev, err);
+}
+
+#define NLSIM_MAX_EVENTS_PER_SAMPLE 200
+
+static lhq_status run_fcs(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], double *out,
+                          lhq_nlsim_stats *stats, lhq_error *err)
+{
+    const lhq_nlfcs *fc = s->fcs;
+    const lhq_aircraft *ac = s->model.ac;
+    const int n = LHQ_NL_NX + fc->nxi, nu = fc->nu;
+    fcs_ctx c;
+    memset(&c, 0, sizeof c);
+    c.c = fc;
+    double er = s->eps_rel > 0.0 ? s->eps_rel : 1e-10, ea = s->eps_abs > 0.0 ? s->eps_abs : 1e-12;
+    gsl_odeiv2_system sys = {rhs_fcs, NULL, (size_t)n, &c};
+    gsl_odeiv2_step *stp = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)n);
+    gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(ea, er);
+    gsl_odeiv2_evolve *evo = gsl_odeiv2_evolve_alloc((size_t)n);
+    if (!stp || !ctl || !evo) {
+        if (stp)
+            gsl_odeiv2_step_free(stp);
+        if (ctl)
+            gsl_odeiv2_control_free(ctl);
+        if (evo)
+            gsl_odeiv2_evolve_free(evo);
+        return lhq_error_set(err, LHQ_ENOMEM, "nlsim: cannot allocate the GSL integrator");
+    }
+    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    double y[LHQ_MAX_X + LHQ_NL_NX], ysave[LHQ_MAX_X + LHQ_NL_NX], scratch[LHQ_MAX_X + LHQ_NL_NX];
+    memset(y, 0, sizeof y);
+    memcpy(y, x0, sizeof(double) * LHQ_NL_NX);
+    double t = 0.0, h = s->dt / 10.0;
+    lhq_nlsim_stats st = {0, 0, y[LHQ_NL_ALPHA], y[LHQ_NL_ALPHA], 0};
+    lhq_status rc = LHQ_OK;
+    for (int k = 0; k <= s->nsteps && !rc; k++) {
+        /* pilot inputs over [kT, (k+1)T) */
+        memset(c.u, 0, sizeof c.u);
+        if (s->exc && s->exc->kind != LHQ_EXC_NONE &&
+            !(s->release_at > 0.0 && k * s->dt >= s->release_at - 1e-9 * s->dt)) {
+            if (s->exc->kind == LHQ_EXC_TABLE) {
+                if (s->exc->table && k < s->exc->ntable)
+                    for (int j = 0; j < nu; j++)
+                        c.u[j] = s->exc->table[(size_t)k * (size_t)nu + (size_t)j];
+            } else if (s->exc->input >= 0 && s->exc->input < nu) {
+                c.u[s->exc->input] = lhq_exc_value(s->exc, s->dt, k);
+            }
+        }
+        double app[LHQ_NU_AIRCRAFT];
+        lhq_nl_eval ev;
+        if ((rc = free_mode(&c, y, &c.mode, scratch, app, &ev, err)))
+            break;
+        double *row = out + (size_t)k * LHQ_NLSIM_NCOL;
+        row[LHQ_NLSIM_T] = k * s->dt;
+        memcpy(row + LHQ_NLSIM_X0, y, sizeof(double) * LHQ_NL_NX);
+        row[LHQ_NLSIM_NZ] = ev.n_z;
+        row[LHQ_NLSIM_AY] = ev.a_y;
+        row[LHQ_NLSIM_DE] = app[0];
+        row[LHQ_NLSIM_DR] = app[1];
+        row[LHQ_NLSIM_DA] = app[2];
+        for (int j = 0; j < 3; j++)
+            if (ac->limits.has[j] && (app[j] <= ac->limits.lo[j] || app[j] >= ac->limits.hi[j])) {
+                st.saturated_samples++;
+                break;
+            }
+        st.alpha_min = fmin(st.alpha_min, y[LHQ_NL_ALPHA]);
+        st.alpha_max = fmax(st.alpha_max, y[LHQ_NL_ALPHA]);
+        if (k == s->nsteps)
+            break;
+        gsl_odeiv2_evolve_reset(evo); /* the input may have changed: restart here */
+        const double t1 = (k + 1) * s->dt;
+        int events = 0;
+        while (t < t1 - 1e-12 * s->dt && !rc) {
+            double t0 = t;
+            memcpy(ysave, y, sizeof(double) * (size_t)n);
+            int gs = gsl_odeiv2_evolve_apply(evo, ctl, stp, &sys, &t, t1, &h, y);
+            if (gs != GSL_SUCCESS) {
+                rc = c.st ? lhq_error_set(err, c.st, "%s (nlsim at t = %.4g s)", c.err.msg, t)
+                          : lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: the integrator failed "
+                                          "at t = %.4g s (%s)", ac->source, t, gsl_strerror(gs));
+                break;
+            }
+            lhq_nlfcs_mode now;
+            if ((rc = free_mode(&c, y, &now, scratch, app, NULL, err)))
+                break;
+            if (lhq_nlfcs_mode_equal(&now, &c.mode))
+                continue;
+            /* a limit was crossed inside the step: bisect for the crossing with the
+             * old mode frozen, step just past it, and go on in the new mode */
+            double lo = 0.0, hi = t - t0;
+            for (int it = 0; it < 60 && hi - lo > 1e-11 * (1.0 + t0); it++) {
+                double mid = 0.5 * (lo + hi), tm = t0;
+                memcpy(y, ysave, sizeof(double) * (size_t)n);
+                if (gsl_odeiv2_evolve_apply_fixed_step(evo, NULL, stp, &sys, &tm, mid, y) !=
+                    GSL_SUCCESS)
+                    break;
+                lhq_nlfcs_mode mm;
+                if ((rc = free_mode(&c, y, &mm, scratch, app, NULL, err)))
+                    break;
+                if (lhq_nlfcs_mode_equal(&mm, &c.mode))
+                    lo = mid;
+                else
+                    hi = mid;
+            }
+            if (rc)
+                break;
+            t = t0;
+            memcpy(y, ysave, sizeof(double) * (size_t)n);
+            if (gsl_odeiv2_evolve_apply_fixed_step(evo, NULL, stp, &sys, &t, hi, y) !=
+                GSL_SUCCESS) {
+                rc = lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: cannot step to a limit at t = "
+                                   "%.6g s", ac->source, t0 + hi);
+                break;
+            }
+            if ((rc = free_mode(&c, y, &c.mode, scratch, app, NULL, err)))
+                break;
+            gsl_odeiv2_evolve_reset(evo);
+            h = fmax(h, 1e-6);
+            st.events++;
+            if (++events > NLSIM_MAX_EVENTS_PER_SAMPLE) {
+                rc = lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: the limits switch more than %d "
+                                   "times in one output step near t = %.4g s (chatter)",
+                                   ac->source, NLSIM_MAX_EVENTS_PER_SAMPLE, t);
+                break;
+            }
+        }
+        if (rc == LHQ_OK)
+            t = t1; /* land exactly on the sample */
+    }
+    gsl_set_error_handler(old);
+    gsl_odeiv2_evolve_free(evo);
+    gsl_odeiv2_control_free(ctl);
+    gsl_odeiv2_step_free(stp);
+    st.evaluations = c.nev;
+    if (stats)
+        *stats = st;
+    return rc;
+}
+
 lhq_status lhq_nlsim_run(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], double *out,
                          lhq_nlsim_stats *stats, lhq_error *err)
 {
+    if (s->fcs) {
+        if (!(s->dt > 0.0) || s->nsteps < 1)
+            return lhq_error_set(err, LHQ_EINVAL, "nlsim: the step (%g s) and the number of "
+                                 "steps (%d) must be positive", s->dt, s->nsteps);
+        if (s->exc && s->exc->kind == LHQ_EXC_IMPULSE)
+            return lhq_error_set(err, LHQ_EINVAL, "nlsim: an impulse input has no meaning for "
+                                 "the non-linear model; use a pulse of one step");
+        return run_fcs(s, x0, out, stats, err);
+    }
     const lhq_aircraft *ac = s->model.ac;
     if (!(s->dt > 0.0) || s->nsteps < 1)
         return lhq_error_set(err, LHQ_EINVAL, "nlsim: the step (%g s) and the number of steps "
@@ -119,7 +293,7 @@ lhq_status lhq_nlsim_run(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], do
     gsl_error_handler_t *old = gsl_set_error_handler_off();
     double y[LHQ_NL_NX], t = 0.0;
     memcpy(y, x0, sizeof y);
-    lhq_nlsim_stats st = {0, y[LHQ_NL_ALPHA], y[LHQ_NL_ALPHA], 0};
+    lhq_nlsim_stats st = {0, 0, y[LHQ_NL_ALPHA], y[LHQ_NL_ALPHA], 0};
     lhq_status rc = LHQ_OK;
     lhq_nl_controls uprev = {NAN, NAN, NAN, NAN};
     for (int k = 0; k <= s->nsteps; k++) {

@@ -65,4 +65,16 @@ lhq_status lhq_fcs_static_gains(const lhq_aircraft *ac, const lhq_trim *t, int c
                                 double gain[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS],
                                 lhq_error *err);
 
+/* For the non-linear loop (nlfcs.h): the control system's network under a
+ * switch mask, without the aircraft: row i of (M, Mw) is signal i as a
+ * linear function of [x xi u] and of the other signals, with the signals
+ * laid out as LHQ_FCSW_* (aircraft rows left zero, for the caller to fill),
+ * the blocks from LHQ_FCSW_SENSORS + nsensors on; F, Fw the control-system
+ * state equations.  surf[] receives the rows of delta_e, delta_r, delta_a
+ * (-1: the system does not command that surface). */
+enum { LHQ_FCSW_RATES = 0, LHQ_FCSW_AZ = LHQ_NX_AIRCRAFT, LHQ_FCSW_AY = LHQ_NX_AIRCRAFT + 1,
+       LHQ_FCSW_SENSORS = LHQ_NX_AIRCRAFT + 2 };
+lhq_status lhq_fcs_network(const lhq_aircraft *ac, const lhq_trim *t, unsigned switches,
+                           lhq_fcs_work *w, int surf[LHQ_NU_AIRCRAFT], lhq_error *err);
+
 #endif

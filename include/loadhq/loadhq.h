@@ -23,6 +23,7 @@
 #include "loadhq/flighttest.h"
 #include "loadhq/aero.h"
 #include "loadhq/nlmodel.h"
+#include "loadhq/nlfcs.h"
 #include "loadhq/nlsim.h"
 
 #define LOADHQ_VERSION "0.1.0"

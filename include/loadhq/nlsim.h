@@ -12,6 +12,7 @@
 
 #include "loadhq/nlmodel.h"
 #include "loadhq/sim.h"
+#include "loadhq/nlfcs.h"
 
 /* Columns of one output row. */
 enum { LHQ_NLSIM_T = 0, LHQ_NLSIM_X0 = 1, LHQ_NLSIM_NZ = 1 + LHQ_NL_NX, LHQ_NLSIM_AY,
@@ -26,10 +27,14 @@ typedef struct {
     double dt;                   /* output interval, s */
     int nsteps;
     double eps_rel, eps_abs;     /* integrator tolerances (0: 1e-10, 1e-12) */
+    const lhq_nlfcs *fcs;        /* NULL: the basic aircraft, exc on the surfaces; else the
+                                    control system in the loop, exc on its pilot inputs
+                                    (their units, e.g. lb) */
 } lhq_nlsim_spec;
 
 typedef struct {
     long evaluations;            /* right-hand-side calls */
+    int events;                  /* limits entered or left, located by bisection */
     double alpha_min, alpha_max; /* rad, over the samples */
     int saturated_samples;       /* samples with a surface at a limit */
 } lhq_nlsim_stats;
@@ -38,7 +43,8 @@ typedef struct {
  * "delta_e_rad", "delta_r_rad", "delta_a_rad"). */
 const char *lhq_nlsim_column(int col);
 
-/* Run from x0 and write nsteps+1 rows of LHQ_NLSIM_NCOL values to out.
+/* Run from x0 (12 aircraft states; with a control system its states start
+ * at zero, the trim) and write nsteps+1 rows of LHQ_NLSIM_NCOL values to out.
  * An excitation of kind LHQ_EXC_IMPULSE is refused (a non-linear model has
  * no B to jump by). */
 lhq_status lhq_nlsim_run(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], double *out,
