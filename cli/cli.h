@@ -39,6 +39,7 @@ typedef struct {
     const char *alpha_tables;   /* nl verbs: file | clamp | extrapolate */
     double release_at;          /* nlsim: excitation ends here, s (0: never) */
     int overlay_linear;         /* nlsim: draw the linear prediction too */
+    const char *unlimit;        /* nlsim: surfaces whose travel limit is removed */
     int help;
 } cli_opts;
 

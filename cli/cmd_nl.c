@@ -263,7 +263,7 @@ static const char *const nlsim_opts[] = {"--n", "--bank", "--turn-rate", "--fcs"
                                          "--on", "--magnitude", "--period", "--dt",
                                          "--duration", "--release-at", "--csv", "--json",
                                          "--plot", "--overlay-linear", "--preset", "--lateral",
-                                         "--alpha-tables", NULL};
+                                         "--alpha-tables", "--unlimit", NULL};
 
 static void nlsim_help(void)
 {
@@ -272,6 +272,7 @@ static void nlsim_help(void)
          "         --magnitude M [--period S])\n"
          "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
          "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
+         "        [--unlimit delta_e,delta_r,delta_a]\n"
          "\n"
          "Time response of the non-linear model from its trim (GSL rk8pd under error\n"
          "control, restarted at every input change), surfaces saturated at the file's\n"
@@ -285,7 +286,9 @@ static void nlsim_help(void)
          "dashed on the figure.  With --fcs NAME the control system flies in the loop with\n"
          "its limiters, feel spring and a_y switch, the inputs are the pilot's (lb), and the\n"
          "roll presets take a fraction of --magnitude (the full-deflection stick force) or,\n"
-         "without it, of the force whose static gain commands the full aileron travel.");
+         "without it, of the force whose static gain commands the full aileron travel.\n"
+         "--unlimit removes the travel of the named surfaces (e.g. the rudder the control\n"
+         "system would command without its 6 deg stop).");
 }
 
 typedef struct {
@@ -433,6 +436,20 @@ int cmd_nlsim(int argc, char **argv)
         goto out;
     }
     const int basic = cfg[0] == LHQ_FCS_BASIC;
+    if (o.unlimit) {
+        char ub[128];
+        snprintf(ub, sizeof ub, "%s", o.unlimit);
+        for (char *tok = strtok(ub, ","); tok; tok = strtok(NULL, ",")) {
+            int j = !strcmp(tok, "delta_e") ? 0 : !strcmp(tok, "delta_r") ? 1
+                    : !strcmp(tok, "delta_a") ? 2 : -1;
+            if (j < 0) {
+                cli_error("nlsim", "--unlimit: '%s' is not delta_e, delta_r or delta_a", tok);
+                rc = CLI_EUSAGE;
+                goto out;
+            }
+            ac->limits.has[j] = 0;
+        }
+    }
     if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e))
         goto fail;
     /* the linear model (also gives the static gains and input names) */
@@ -735,6 +752,8 @@ int cmd_nlsim(int argc, char **argv)
         if (ac->limits.has[LHQ_U_DR])
             printf("  (rudder travel %.3g to %.3g deg)\n", ac->limits.lo[LHQ_U_DR] / LHQ_DEG,
                    ac->limits.hi[LHQ_U_DR] / LHQ_DEG);
+        else
+            puts("  (rudder travel not limited in this run)");
         puts("\n(nan: not reached.  The linear model is the analytic model at the linear trim,\n"
              "flown with the same input history; it has no limits.)");
     }

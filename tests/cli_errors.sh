@@ -67,8 +67,9 @@ expect 2 "--lateral: expected coordinated or zero-aileron" nltrim "$a7d" --later
 expect 2 "--alpha-tables: 'x' is not file, clamp or extrapolate" nltrim "$a7d" --alpha-tables x
 expect 1 "outside the table of derivatives" nltrim "$a7d" --n 1 --alpha-tables file
 expect 1 "n = 0.5 is below 1" nltrim "$a7d" --n 0.5
-expect 2 "not implemented yet" nlsim "$a7d" --fcs mechanical --preset roll-full
-expect 2 "--on: give delta_e, delta_r or delta_a" nlsim "$a7d" --input step --on delta_ap --magnitude 5
+expect 2 "--fcs: configuration 'autopilot' is not defined" nlsim "$a7d" --fcs autopilot --preset roll-full
+expect 2 "--on: 'delta_a' is not an input of this model (delta_ep, delta_rp, delta_ap)" nlsim "$a7d" --fcs full --input step --on delta_a --magnitude 5
+expect 2 "--on: 'delta_ap' is not an input of this model (delta_e, delta_r, delta_a)" nlsim "$a7d" --input step --on delta_ap --magnitude 5
 expect 2 "--release-at: expected a positive time" nlsim "$a7d" --preset roll-full --release-at -1
 
 echo "$((n-fails)) passed, $fails failed"

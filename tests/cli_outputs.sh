@@ -73,6 +73,15 @@ check "nllinearize --fcs full: 17 states" "\"$bin\" nllinearize \"$a7d\" --n 3 -
 check "nlsim csv header and rows" "[ \"\$(\"$bin\" nlsim \"$a7d\" --n 1 --preset roll-half --duration 2 --csv | head -1)\" = 't_s,V,alpha,q,theta,beta,p,r,phi,psi,x_north,y_east,h,n_z_g,a_y_ft_s2,delta_e_rad,delta_r_rad,delta_a_rad' ] && [ \$(\"$bin\" nlsim \"$a7d\" --n 1 --preset roll-half --duration 2 --csv | wc -l) -eq 202 ]"
 check "nlsim never exceeds the aileron travel" "\"$bin\" nlsim \"$a7d\" --n 3 --input step --on delta_a --magnitude -40 --duration 3 --csv | python3 -c \"import csv,sys,math; r=list(csv.DictReader(sys.stdin)); assert all(abs(float(x['delta_a_rad']))<=25*math.pi/180*(1+1e-9) for x in r); assert min(float(x['delta_a_rad']) for x in r) < -24.9*math.pi/180\""
 check "nlsim --json summary and overlay figure" "\"$bin\" nlsim \"$a7d\" --n 3 --preset roll-full --duration 4 --release-at 1.5 --json --plot $tmp/nl.svg --overlay-linear | pyjson \"s=d['summary']; assert 0.1<s['roll_time_constant_s']<1 and s['t_bank_90_s']>0 and s['peak_beta_deg']>1 and 'linear' in s\" && svgok $tmp/nl.svg"
+check "nlsim --fcs mechanical: aileron held at the 16 deg mechanical travel" "\"$bin\" nlsim \"$a7d\" --n 1 --fcs mechanical --preset roll-full --magnitude 40 --duration 2 --json | pyjson \"s=d['summary']; r=d['rows']; c=d['columns'].index('delta_a_rad'); import math; assert max(abs(x[c]) for x in r) <= 16*math.pi/180*(1+1e-12); assert s['limit_events']>=1 and d['input']=='delta_ap'\""
+# the Table 4-1 step rolls (issue 6): 1 and 3 g, mechanical (18 lb: the force that just
+# reaches the 16 deg mechanical travel) and full augmentation (25 lb), released at 3 s
+for cfg in "mechanical 18" "full 25"; do set -- $cfg
+  for g in 1 3; do
+    check "nlsim Table 4-1 step roll $1 $g g" "\"$bin\" nlsim \"$a7d\" --n $g --fcs $1 --preset roll-full --magnitude $2 --duration 8 --release-at 3 --json | pyjson \"s=d['summary']; assert 0.2<s['roll_time_constant_s']<1.0 and 0.5<s['t_bank_90_s']<3 and 0.5<s['peak_beta_deg']<15, s\""
+  done
+done
+check "nlsim full 3 g: rudder commanded beyond the 6 deg travel once the stop is removed" "\"$bin\" nlsim \"$a7d\" --n 3 --fcs full --preset roll-full --magnitude 40 --duration 4 --release-at 2 --unlimit delta_r --json | pyjson \"assert d['summary']['peak_delta_r_deg']>6.5\""
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"

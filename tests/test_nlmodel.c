@@ -334,6 +334,245 @@ static void test_linearize_a7d(void **state)
     free(ac);
 }
 
+/* The numerical Jacobian of the non-linear loop (aircraft + control system
+ * with its limiters, spring and switch acting) at the trim, against the
+ * linear assembly of lhq_fcs_assemble around the numerical aircraft model:
+ * the linear model is the network with every non-linear element at its
+ * small-signal gain. */
+static lhq_status loop_models(const lhq_aircraft *ac, double n, int cfg, lhq_nltrim *t,
+                              lhq_nlfcs *fc, lhq_ss *num, lhq_ss *lin, lhq_fcs_work *work,
+                              lhq_error *e)
+{
+    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n};
+    lhq_status st;
+    if ((st = lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, e)))
+        return st;
+    lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+    if ((st = lhq_nlfcs_init(&m, t, cfg, fc, e)))
+        return st;
+    lhq_ss basic;
+    lhq_accel_rows acc;
+    if ((st = lhq_nl_linearize(&m, t, &basic, e)) || (st = lhq_nl_accel_rows(&m, t, &acc, e)) ||
+        (st = lhq_fcs_assemble(ac, &fc->trim, &basic, &acc, cfg, LHQ_COMPAT_NONE, work, lin,
+                               NULL, e)))
+        return st;
+    /* central differences of the loop over the 8 aircraft and nxi control states and the
+     * pilot inputs */
+    const int nxi = fc->nxi, nx = LHQ_NX_AIRCRAFT + nxi, nu = fc->nu;
+    const double h0 = cbrt(2.220446049250313e-16);
+    double y0[LHQ_NL_NX + LHQ_MAX_X] = {0}, u0[LHQ_FCS_MAX_INPUTS] = {0};
+    lhq_nltrim_state(ac, t, y0);
+    *num = *lin;
+    for (int j = 0; j < nx + nu; j++) {
+        double yp[LHQ_NL_NX + LHQ_MAX_X], ym[LHQ_NL_NX + LHQ_MAX_X];
+        double up[LHQ_FCS_MAX_INPUTS], um[LHQ_FCS_MAX_INPUTS];
+        memcpy(yp, y0, sizeof yp);
+        memcpy(ym, y0, sizeof ym);
+        memcpy(up, u0, sizeof up);
+        memcpy(um, u0, sizeof um);
+        int jy = j < LHQ_NX_AIRCRAFT ? j : LHQ_NL_NX + (j - LHQ_NX_AIRCRAFT);
+        double h;
+        if (j < nx) {
+            h = h0 * fmax(fabs(y0[jy]), j == LHQ_X_V ? ac->V : 1.0);
+            yp[jy] += h;
+            ym[jy] -= h;
+        } else {
+            h = h0;
+            up[j - nx] += h;
+            um[j - nx] -= h;
+        }
+        double fp[LHQ_NL_NX + LHQ_MAX_X], fm[LHQ_NL_NX + LHQ_MAX_X], app[3];
+        if ((st = lhq_nlfcs_derivs(fc, yp, up, NULL, fp, NULL, app, NULL, e)) ||
+            (st = lhq_nlfcs_derivs(fc, ym, um, NULL, fm, NULL, app, NULL, e)))
+            return st;
+        for (int i = 0; i < nx; i++) {
+            int iy = i < LHQ_NX_AIRCRAFT ? i : LHQ_NL_NX + (i - LHQ_NX_AIRCRAFT);
+            double d = (fp[iy] - fm[iy]) / (2.0 * h);
+            if (j < nx)
+                num->A[i * nx + j] = d;
+            else
+                num->B[i * nu + (j - nx)] = d;
+        }
+    }
+    return LHQ_OK;
+}
+
+static void test_fcs_small_signal(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_nlfcs *fc = malloc(sizeof *fc);
+    lhq_ss *num = malloc(sizeof *num), *lin = malloc(sizeof *lin);
+    lhq_fcs_work *work = malloc(sizeof *work);
+    static const char *const cfgs[3] = {"mechanical", "yaw-stab", "full"};
+    for (int n = 1; n <= 3; n++)
+        for (int k = 0; k < 3; k++) {
+            lhq_error e;
+            int cfg = lhq_fcs_config_index(&ac->fcs, cfgs[k]);
+            assert_true(cfg >= 0);
+            if (loop_models(ac, n, cfg, t, fc, num, lin, work, &e))
+                fail_msg("%s", e.msg);
+            double w = compare(lin, num, cfgs[k], 1);
+            printf("  non-linear loop vs linear assembly, %s, n = %d: largest relative "
+                   "difference %.2e\n", cfgs[k], n, w);
+            assert_true(w < 1e-6);
+        }
+    free(t);
+    free(fc);
+    free(num);
+    free(lin);
+    free(work);
+    free(ac);
+}
+
+/* Doublets of decreasing size: the non-linear response approaches the linear
+ * one, the difference over the amplitude falling in proportion to the
+ * amplitude (full augmentation, 2 g; pitch doublet on the stick, rudder
+ * doublet on the pedals below the a_y switch's threshold).  The A-7D's tables
+ * have a breakpoint at 7.47 deg, 0.06 deg above the non-linear 2 g trim: a
+ * pitch doublet of 0.4 lb already crosses it (the slopes change there, and the
+ * difference stops scaling), so the pitch amplitudes stay below 0.1 lb. */
+static void test_fcs_doublets_converge(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_nlfcs *fc = malloc(sizeof *fc);
+    lhq_ss *num = malloc(sizeof *num), *lin = malloc(sizeof *lin);
+    lhq_fcs_work *work = malloc(sizeof *work);
+    lhq_expm_work *ew = malloc(sizeof *ew);
+    const int cfg = lhq_fcs_config_index(&ac->fcs, "full");
+    lhq_error e;
+    if (loop_models(ac, 2.0, cfg, t, fc, num, lin, work, &e))
+        fail_msg("%s", e.msg);
+    const double dt = 0.02;
+    const int ns = 300;
+    double *rows = malloc(sizeof(double) * (ns + 1) * LHQ_NLSIM_NCOL);
+    double *xs = malloc(sizeof(double) * (ns + 1) * LHQ_MAX_X);
+    static const int st8[6] = {LHQ_X_ALPHA, LHQ_X_Q, LHQ_X_BETA, LHQ_X_P, LHQ_X_R, LHQ_X_PHI};
+    const char *what[2] = {"pitch doublet (delta_ep)", "rudder doublet (delta_rp)"};
+    const double amp0[2] = {0.1, 4.0};
+    for (int d = 0; d < 2; d++) {
+        double errs[3];
+        for (int a = 0; a < 3; a++) {
+            double A = amp0[d] * pow(0.1, a);
+            lhq_excitation ex = {LHQ_EXC_DOUBLET, d == 0 ? 0 : 1, A, 2.5, NULL, 0};
+            lhq_nlsim_spec sp;
+            memset(&sp, 0, sizeof sp);
+            sp.model = (lhq_nl_model){ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+            sp.u0 = t->u;
+            sp.exc = &ex;
+            sp.dt = dt;
+            sp.nsteps = ns;
+            sp.fcs = fc;
+            sp.eps_rel = 1e-12;
+            sp.eps_abs = 1e-15;
+            double x0[LHQ_NL_NX];
+            lhq_nltrim_state(ac, t, x0);
+            lhq_nlsim_stats stt;
+            if (lhq_nlsim_run(&sp, x0, rows, &stt, &e) ||
+                lhq_sim_run(lin, &ex, NULL, dt, ns, NULL, 0, xs, NULL, ew, &e))
+                fail_msg("%s", e.msg);
+            double worst = 0;
+            for (int i = 0; i < 6; i++) {
+                double peak = 0, diff = 0;
+                for (int k = 0; k <= ns; k++) {
+                    double xl = xs[(size_t)k * lin->nx + st8[i]];
+                    double xn = rows[(size_t)k * LHQ_NLSIM_NCOL + LHQ_NLSIM_X0 + st8[i]] -
+                                x0[st8[i]];
+                    peak = fmax(peak, fabs(xl));
+                    diff = fmax(diff, fabs(xn - xl));
+                }
+                worst = fmax(worst, diff / peak);
+                if (getenv("LHQ_DEBUG"))
+                    printf("    state %d: peak %.3e diff %.3e\n", st8[i], peak, diff);
+            }
+            errs[a] = worst;
+            printf("  %s %.3g lb: largest difference / peak of the linear response %.3e\n",
+                   what[d], A, worst);
+        }
+        /* proportional to the amplitude: each tenth of the input, a tenth of the error */
+        for (int a = 0; a < 2; a++) {
+            double ratio = errs[a] / errs[a + 1];
+            assert_true(ratio > 5.0 && ratio < 20.0);
+        }
+    }
+    free(rows);
+    free(xs);
+    free(ew);
+    free(t);
+    free(fc);
+    free(num);
+    free(lin);
+    free(work);
+    free(ac);
+}
+
+/* Limits: a full roll command on the mechanical aircraft drives the aileron
+ * into the 16 deg travel of the mechanical path, on the fully augmented one
+ * the rudder into its 6 deg; no sample exceeds a limit, and the limit is
+ * reached exactly (the mode change is located, not smeared). */
+static void test_fcs_limits(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_nlfcs *fc = malloc(sizeof *fc);
+    const double dt = 0.01;
+    const int ns = 300;
+    double *rows = malloc(sizeof(double) * (ns + 1) * LHQ_NLSIM_NCOL);
+    static const char *const cfgs[2] = {"mechanical", "full"};
+    const double nn[2] = {1.0, 3.0};
+    for (int c = 0; c < 2; c++) {
+        lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, nn[c]};
+        lhq_error e;
+        if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
+            fail_msg("%s", e.msg);
+        lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+        if (lhq_nlfcs_init(&m, t, lhq_fcs_config_index(&ac->fcs, cfgs[c]), fc, &e))
+            fail_msg("%s", e.msg);
+        lhq_excitation ex = {LHQ_EXC_STEP, 2, -40.0, 0.0, NULL, 0};
+        lhq_nlsim_spec s;
+        memset(&s, 0, sizeof s);
+        s.model = m;
+        s.u0 = t->u;
+        s.exc = &ex;
+        s.dt = dt;
+        s.nsteps = ns;
+        s.release_at = 1.5;
+        s.fcs = fc;
+        double x0[LHQ_NL_NX];
+        lhq_nltrim_state(ac, t, x0);
+        lhq_nlsim_stats st;
+        if (lhq_nlsim_run(&s, x0, rows, &st, &e))
+            fail_msg("%s", e.msg);
+        const double lim_a = c == 0 ? 16.0 * LHQ_DEG : ac->limits.hi[2];
+        int at_a = 0, at_r = 0;
+        for (int k = 0; k <= ns; k++) {
+            const double *r = rows + (size_t)k * LHQ_NLSIM_NCOL;
+            for (int j = 0; j < 3; j++) {
+                assert_true(r[LHQ_NLSIM_DE + j] >= ac->limits.lo[j]);
+                assert_true(r[LHQ_NLSIM_DE + j] <= ac->limits.hi[j]);
+            }
+            assert_true(fabs(r[LHQ_NLSIM_DA]) <= lim_a * (1 + 1e-14));
+            at_a += fabs(fabs(r[LHQ_NLSIM_DA]) - lim_a) < 1e-12;
+            at_r += fabs(fabs(r[LHQ_NLSIM_DR]) - ac->limits.hi[1]) < 1e-12;
+        }
+        printf("  %s, n = %g, 40 lb step roll: %d samples with the aileron at %.0f deg, %d with "
+               "the rudder at 6 deg, %d limit events\n", cfgs[c], nn[c], at_a, lim_a / LHQ_DEG,
+               at_r, st.events);
+        assert_true(at_a > 10);
+        assert_true(st.events >= 2);
+        if (c == 1)
+            assert_true(at_r > 0);
+    }
+    free(rows);
+    free(t);
+    free(fc);
+    free(ac);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -342,6 +581,9 @@ int main(void)
         cmocka_unit_test(test_linearize_scalar),
         cmocka_unit_test(test_trim_a7d),
         cmocka_unit_test(test_linearize_a7d),
+        cmocka_unit_test(test_fcs_small_signal),
+        cmocka_unit_test(test_fcs_doublets_converge),
+        cmocka_unit_test(test_fcs_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
