@@ -91,6 +91,8 @@ add_executable(bench_freqresp bench/freqresp.c)
 target_link_libraries(bench_freqresp PRIVATE loadhq)
 add_executable(bench_sim bench/sim.c)
 target_link_libraries(bench_sim PRIVATE loadhq)
+add_executable(bench_nlsim bench/nlsim.c)
+target_link_libraries(bench_nlsim PRIVATE loadhq)
 
 if(LOADHQ_FUZZ)
   add_executable(fuzz_aircraft tests/fuzz/fuzz_aircraft.c)
