@@ -146,7 +146,8 @@ void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows
     o->az_x[LHQ_X_Q] = -d.Lq * ca / m;
     o->az_alphadot = -d.Lad * ca / m;
     o->az_u[LHQ_U_DE] = d.Zde / m;
-    /* eq C46: side force over mass */
+    /* eq C46: side force over mass (its speed term only in the exact default) */
+    o->ay_x[LHQ_X_V] = d.YV / m;
     o->ay_x[LHQ_X_BETA] = d.Yb / m;
     o->ay_x[LHQ_X_P] = d.Yp / m;
     o->ay_x[LHQ_X_R] = d.Yr / m;

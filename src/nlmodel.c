@@ -200,14 +200,24 @@ static lhq_status trim_fail(const lhq_aircraft *ac, const char *why, double n,
                                     residual_names[i], r);
     }
     double al = gsl_vector_get(v, 0), be = gsl_vector_get(v, 1), ph = gsl_vector_get(v, 6);
+    /* unknowns beyond a limit of the file where the solver stopped */
+    char lim[160] = "";
+    const double sv[3] = {gsl_vector_get(v, 2), gsl_vector_get(v, 4), gsl_vector_get(v, 3)};
+    static const char *const sn[3] = {"delta_e", "delta_r", "delta_a"};
+    for (int k = 0; k < 3; k++)
+        if (ac->limits.has[k] && (sv[k] < ac->limits.lo[k] || sv[k] > ac->limits.hi[k]))
+            snprintf(lim + strlen(lim), sizeof lim - strlen(lim), "; %s beyond its travel",
+                     sn[k]);
+    if (gsl_vector_get(v, 5) < 0.0)
+        snprintf(lim + strlen(lim), sizeof lim - strlen(lim), "; thrust negative");
     return lhq_error_set(err, LHQ_ENOCONV,
                          "%s: nltrim: at n = %g %s; residuals left: %s (at alpha %.3g deg, "
                          "beta %.3g deg, phi %.3g deg, delta_e %.3g deg, delta_a %.3g deg, "
-                         "delta_r %.3g deg, thrust %.4g lb)",
+                         "delta_r %.3g deg, thrust %.4g lb%s)",
                          ac->source, n, why, len ? buf : "none beyond the tolerance",
                          al / LHQ_DEG, be / LHQ_DEG, ph / LHQ_DEG,
                          gsl_vector_get(v, 2) / LHQ_DEG, gsl_vector_get(v, 3) / LHQ_DEG,
-                         gsl_vector_get(v, 4) / LHQ_DEG, gsl_vector_get(v, 5) * ac->weight);
+                         gsl_vector_get(v, 4) / LHQ_DEG, gsl_vector_get(v, 5) * ac->weight, lim);
 }
 
 lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
@@ -215,13 +225,25 @@ lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                             lhq_nltrim *out, lhq_error *err)
 {
     memset(out, 0, sizeof *out);
-    /* the turn, and a starting point, from the linear trim */
-    lhq_trim lt;
-    lhq_status st = lhq_trim_solve(ac, spec, LHQ_COMPAT_NONE, &lt, err);
+    /* the turn, and a starting point: the linear trim, or the 1 g trim banked when the
+     * linear trim has no answer (its simplifications may fail where this does not) */
+    double n_, phis, psid;
+    lhq_status st = lhq_turn_resolve(ac, spec, &n_, &phis, &psid, err);
     if (st)
         return st;
-    out->n = lt.n;
-    out->turn_rate = lt.turn_rate;
+    lhq_trim lt;
+    if (lhq_trim_solve(ac, spec, LHQ_COMPAT_NONE, &lt, NULL) != LHQ_OK) {
+        memset(&lt, 0, sizeof lt);
+        lt.n = n_;
+        lt.turn_rate = psid;
+        lt.alpha = ac->alpha0;
+        lt.de = ac->de0;
+        lt.phi = phis;
+        if (lhq_aero_cd(ac, ac->alpha0, LHQ_TABLES_CLAMP, &lt.CD_e, NULL) != LHQ_OK)
+            lt.CD_e = 0.0;
+    }
+    out->n = n_;
+    out->turn_rate = psid;
 
     trim_ctx c;
     memset(&c, 0, sizeof c);

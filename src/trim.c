@@ -65,6 +65,18 @@ static lhq_status spec_to_n(const lhq_aircraft *ac, const lhq_turn_spec *spec, d
     return LHQ_OK;
 }
 
+lhq_status lhq_turn_resolve(const lhq_aircraft *ac, const lhq_turn_spec *spec, double *n,
+                            double *phi_s, double *turn_rate, lhq_error *err)
+{
+    double sign = 1.0;
+    lhq_status st = spec_to_n(ac, spec, n, &sign, err);
+    if (st)
+        return st;
+    *phi_s = sign * acos(1.0 / *n);             /* D19 */
+    *turn_rate = ac->g * tan(*phi_s) / ac->V;   /* D16 */
+    return LHQ_OK;
+}
+
 /* Chord-mean longitudinal derivatives over [alpha0, alpha] (exact for
  * tabulated lift and moment slopes; equal to the seed's 1 g values when
  * the derivatives are constant, as for the A-7D). */

@@ -195,6 +195,90 @@ static void test_linearize_scalar(void **state)
     free(ac);
 }
 
+/* The same with the linear part of a flight control system: the A-7D's
+ * network on a copy of the A-7D whose derivatives are constants
+ * (tests/data/a7d-scalar.yaml), analytic (lhq_linearize, lhq_accel_rows_at)
+ * against numerical (lhq_nl_linearize, lhq_nl_accel_rows), each closed with
+ * lhq_fcs_assemble: the 17-state models agree to 1e-6. */
+static void test_linearize_scalar_fcs(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load("a7d-scalar.yaml");
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_trim *lt = malloc(sizeof *lt);
+    lhq_ss *b1 = malloc(sizeof *b1), *b2 = malloc(sizeof *b2);
+    lhq_ss *m1 = malloc(sizeof *m1), *m2 = malloc(sizeof *m2);
+    lhq_fcs_work *wk = malloc(sizeof *wk);
+    static const char *const cfgs[2] = {"mechanical", "full"};
+    for (int n = 1; n <= 3; n++)
+        for (int k = 0; k < 2; k++) {
+            lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n};
+            lhq_error e;
+            int cfg = lhq_fcs_config_index(&ac->fcs, cfgs[k]);
+            lhq_accel_rows a1, a2;
+            lhq_nl_model m = {ac, LHQ_TABLES_FILE, 0.0, 0, 0};
+            if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_FILE, t, &e) ||
+                lhq_nltrim_as_trim(ac, t, LHQ_TABLES_FILE, lt, &e) ||
+                lhq_linearize(ac, lt, LHQ_COMPAT_NONE, b1, &e))
+                fail_msg("%s", e.msg);
+            lhq_accel_rows_at(ac, lt, &a1);
+            m.alpha_ref = t->alpha;
+            if (lhq_nl_linearize(&m, t, b2, &e) || lhq_nl_accel_rows(&m, t, &a2, &e) ||
+                lhq_fcs_assemble(ac, lt, b1, &a1, cfg, LHQ_COMPAT_NONE, wk, m1, NULL, &e) ||
+                lhq_fcs_assemble(ac, lt, b2, &a2, cfg, LHQ_COMPAT_NONE, wk, m2, NULL, &e))
+                fail_msg("%s", e.msg);
+            double w = compare(m1, m2, cfgs[k], 1);
+            printf("  scalar-derivative A-7D with the %s control system, n = %d: %d states, "
+                   "largest relative difference %.2e\n", cfgs[k], n, m1->nx, w);
+            assert_true(w < 1e-6);
+        }
+    free(t);
+    free(lt);
+    free(b1);
+    free(b2);
+    free(m1);
+    free(m2);
+    free(wk);
+    free(ac);
+}
+
+/* A trim that cannot be found says which residuals are left and how large;
+ * one beyond a surface's travel names the unknown and the limit. */
+static void test_trim_failures(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load("twin-english.yaml");
+    lhq_error e;
+    lhq_nltrim t;
+    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, 2.0};
+    /* an elevator with no effect: lift and pitching moment cannot both balance */
+    lhq_table_const(&ac->deriv[LHQ_CL_DE], 0.0);
+    lhq_table_const(&ac->deriv[LHQ_CM_DE], 0.0);
+    lhq_table_const(&ac->deriv[LHQ_CD_DE], 0.0);
+    assert_int_equal(lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_FILE, &t, &e),
+                     LHQ_ENOCONV);
+    printf("  %s\n", e.msg);
+    assert_non_null(strstr(e.msg, "residuals left:"));
+    assert_true(strstr(e.msg, "alphadot V/g") || strstr(e.msg, "qdot"));
+    assert_non_null(strstr(e.msg, "delta_e"));
+    free(ac);
+    /* the A-7D at 3 g with an elevator of +-5 deg travel */
+    ac = load(NULL);
+    ac->limits.lo[0] = -5.0 * LHQ_DEG;
+    ac->limits.hi[0] = 5.0 * LHQ_DEG;
+    sp.value = 3.0;
+    assert_int_equal(lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &t, &e),
+                     LHQ_ERANGE);
+    printf("  %s\n", e.msg);
+    assert_non_null(strstr(e.msg, "delta_e = -7.52 deg, beyond its travel -5 to 5 deg"));
+    /* n below 1 and a bank of 90 deg are the linear trim's errors */
+    sp.value = 0.5;
+    assert_int_equal(lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &t, &e),
+                     LHQ_ERANGE);
+    assert_non_null(strstr(e.msg, "below 1"));
+    free(ac);
+}
+
 /* The A-7D non-linear trim against the linear trim (default profile). */
 static void test_trim_a7d(void **state)
 {
@@ -579,7 +663,9 @@ int main(void)
         cmocka_unit_test(test_tumbling_conservation),
         cmocka_unit_test(test_free_fall),
         cmocka_unit_test(test_linearize_scalar),
+        cmocka_unit_test(test_linearize_scalar_fcs),
         cmocka_unit_test(test_trim_a7d),
+        cmocka_unit_test(test_trim_failures),
         cmocka_unit_test(test_linearize_a7d),
         cmocka_unit_test(test_fcs_small_signal),
         cmocka_unit_test(test_fcs_doublets_converge),

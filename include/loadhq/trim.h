@@ -43,6 +43,11 @@ typedef struct {
 /* Largest load factor accepted before the tables are even consulted. */
 #define LHQ_TRIM_N_MAX 15.0
 
+/* The load factor, stability-axis bank and turn rate of a turn (eqs D16,
+ * D19), with the checks of lhq_trim_solve (n >= 1, |phi| < 90 deg, ...). */
+lhq_status lhq_turn_resolve(const lhq_aircraft *ac, const lhq_turn_spec *spec, double *n,
+                            double *phi_s, double *turn_rate, lhq_error *err);
+
 lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                           lhq_compat compat, lhq_trim *out, lhq_error *err);
 
