@@ -40,6 +40,7 @@ typedef struct {
     double release_at;          /* nlsim: excitation ends here, s (0: never) */
     int overlay_linear;         /* nlsim: draw the linear prediction too */
     const char *unlimit;        /* nlsim: surfaces whose travel limit is removed */
+    const char *roll_model;     /* hq: linear | nonlinear step roll */
     int help;
 } cli_opts;
 

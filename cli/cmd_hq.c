@@ -7,7 +7,7 @@
 
 static const char *const hq_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                       "--json", "--class", "--category", "--roll-input",
-                                      "--speed-range", "--plot", NULL};
+                                      "--speed-range", "--plot", "--roll-model", NULL};
 
 static void hq_help(void)
 {
@@ -24,6 +24,9 @@ static void hq_help(void)
          "                      or deg of delta_a for the basic aircraft; the full-\n"
          "                      deflection input, 10 s at dt 0.01) for roll performance (3.3.4.1,\n"
          "                      Class IV) and the roll-rate oscillation ratio (3.3.2.2)\n"
+         "  --roll-model M      linear (default: the linear model, small angles, no limits) or\n"
+         "                      nonlinear (the non-linear 6-DOF model with its limits and the\n"
+         "                      control system in the loop, docs/nonlinear-model.md)\n"
          "  --speed-range R     VL, L, M (default) or H, for the roll-performance table\n"
          "  --plot FILE         draw the short-period chart of Figures 1-3 (omega_nsp against\n"
          "                      n/alpha, log-log, with the level regions) instead of the table");
@@ -37,6 +40,20 @@ int cmd_hq(int argc, char **argv)
     if (o.help) {
         hq_help();
         return CLI_OK;
+    }
+    int nonlinear = 0;
+    if (o.roll_model) {
+        if (!strcmp(o.roll_model, "nonlinear"))
+            nonlinear = 1;
+        else if (strcmp(o.roll_model, "linear")) {
+            cli_error("hq", "--roll-model: expected linear or nonlinear (got '%s')",
+                      o.roll_model);
+            return CLI_EUSAGE;
+        }
+        if (!o.have_magnitude) {
+            cli_error("hq", "--roll-model needs --roll-input (the step roll command)");
+            return CLI_EUSAGE;
+        }
     }
     lhq_ac_class cls = LHQ_CLASS_IV;
     lhq_category cat = LHQ_CAT_A;
@@ -107,9 +124,14 @@ int cmd_hq(int argc, char **argv)
             double mag = o.magnitude;
             if (strcmp(p->model.u[h.aileron_in].unit, "rad") == 0)
                 mag *= LHQ_DEG;
-            lhq_status rs = w ? lhq_roll_step(&p->model, h.aileron_in, mag, 0.01, 10.0,
-                                              in.t_bank, &in.p_osc_ratio, w, &e)
-                              : LHQ_ENOMEM;
+            lhq_status rs;
+            if (nonlinear)
+                rs = lhq_nl_roll_step(ac, &o.cases[i / nf], cfg[i % nf], h.aileron_in, mag, 0.01,
+                                      10.0, LHQ_TABLES_CLAMP, in.t_bank, &in.p_osc_ratio, &e);
+            else
+                rs = w ? lhq_roll_step(&p->model, h.aileron_in, mag, 0.01, 10.0, in.t_bank,
+                                       &in.p_osc_ratio, w, &e)
+                       : LHQ_ENOMEM;
             free(w);
             if (rs)
                 goto fail;
@@ -149,6 +171,7 @@ int cmd_hq(int argc, char **argv)
         char cs[2] = {(char)('A' + cat), 0};
         j_put(jd, root, "category", j_str(jd, cs));
         j_put(jd, root, "compat", j_str(jd, lhq_compat_name(o.compat)));
+        j_put(jd, root, "roll_model", j_str(jd, nonlinear ? "nonlinear" : "linear"));
         for (int i = 0; i < o.ncases * nf; i++) {
             for (int k = 0; k < ev[i].n; k++) {
                 const lhq_hq_result *r = &ev[i].r[k];

@@ -2,6 +2,7 @@
 #include "loadhq/nlsim.h"
 
 #include <gsl/gsl_errno.h>
+#include <stdlib.h>
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
 #include <stdio.h>
@@ -327,4 +328,51 @@ lhq_status lhq_nlsim_run(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], do
     if (stats)
         *stats = st;
     return rc;
+}
+
+lhq_status lhq_nl_roll_step(const lhq_aircraft *ac, const lhq_turn_spec *spec, int config,
+                            int input, double magnitude, double dt, double duration,
+                            lhq_tables_mode tables, double t_bank[5], double *p_ratio,
+                            lhq_error *err)
+{
+    const int ns = (int)floor(duration / dt + 1e-9);
+    if (!(dt > 0.0) || ns < 2)
+        return lhq_error_set(err, LHQ_EINVAL, "non-linear roll step: needs 2 steps or more");
+    lhq_nltrim t;
+    lhq_status st = lhq_nltrim_solve(ac, spec, LHQ_NLTRIM_COORDINATED, tables, &t, err);
+    if (st)
+        return st;
+    lhq_nlfcs *fc = NULL;
+    double *rows = malloc(sizeof(double) * (size_t)(ns + 1) * LHQ_NLSIM_NCOL);
+    lhq_nl_model m = {ac, tables, t.alpha, 0, 0};
+    if (!rows)
+        return lhq_error_set(err, LHQ_ENOMEM, "non-linear roll step: out of memory");
+    if (config >= 0) {
+        fc = malloc(sizeof *fc);
+        if (!fc)
+            st = lhq_error_set(err, LHQ_ENOMEM, "non-linear roll step: out of memory");
+        else
+            st = lhq_nlfcs_init(&m, &t, config, fc, err);
+    }
+    if (!st) {
+        lhq_excitation ex = {LHQ_EXC_STEP, input, magnitude, 0.0, NULL, 0};
+        lhq_nlsim_spec s;
+        memset(&s, 0, sizeof s);
+        s.model = m;
+        s.u0 = t.u;
+        s.exc = &ex;
+        s.dt = dt;
+        s.nsteps = ns;
+        s.fcs = fc;
+        double x0[LHQ_NL_NX];
+        lhq_nltrim_state(ac, &t, x0);
+        st = lhq_nlsim_run(&s, x0, rows, NULL, err);
+        if (!st)
+            lhq_roll_metrics(rows + LHQ_NLSIM_X0 + LHQ_NL_PHI, rows + LHQ_NLSIM_X0 + LHQ_NL_P,
+                             LHQ_NLSIM_NCOL, ns, dt, x0[LHQ_NL_PHI], x0[LHQ_NL_P], t_bank,
+                             p_ratio);
+    }
+    free(fc);
+    free(rows);
+    return st;
 }

@@ -118,6 +118,53 @@ lhq_status lhq_mode_ic(const lhq_ss *ss, const lhq_modal *modal, lhq_mode_kind k
     return LHQ_OK;
 }
 
+void lhq_roll_metrics(const double *phi, const double *p, size_t stride, int ns, double dt,
+                      double phi0, double p0, double t_bank[5], double *p_ratio)
+{
+#define PHI(k) (phi[(size_t)(k) * stride] - phi0)
+#define PR(k) (p[(size_t)(k) * stride] - p0)
+    for (int a = 0; a < 5; a++) {
+        t_bank[a] = NAN;
+        double target = lhq_bank_angles[a] * LHQ_DEG;
+        for (int k = 1; k <= ns; k++) {
+            double f0 = fabs(PHI(k - 1)), f1 = fabs(PHI(k));
+            if (f1 >= target && f0 < target) {
+                t_bank[a] = dt * (k - 1 + (target - f0) / (f1 - f0));
+                break;
+            }
+        }
+    }
+    /* roll-rate oscillation: sign of the response, first peak, first minimum after it */
+    double sgn = 0.0;
+    for (int k = 0; k <= ns && sgn == 0.0; k++)
+        if (fabs(PR(k)) > 1e-12)
+            sgn = PR(k) > 0 ? 1.0 : -1.0;
+    *p_ratio = NAN;
+    if (sgn != 0.0) {
+        int peak = -1;
+        for (int k = 1; k < ns && peak < 0; k++) {
+            double a = sgn * PR(k - 1), b = sgn * PR(k), c = sgn * PR(k + 1);
+            if (b >= a && b > c)
+                peak = k;
+        }
+        if (peak < 0) {
+            *p_ratio = 1.0; /* monotonic: a first-order roll response */
+        } else {
+            double pk = sgn * PR(peak), mn = pk;
+            for (int k = peak + 1; k < ns; k++) {
+                double b = sgn * PR(k), c = sgn * PR(k + 1);
+                if (b < mn)
+                    mn = b;
+                if (c > b) /* the first minimum */
+                    break;
+            }
+            *p_ratio = mn / pk;
+        }
+    }
+#undef PHI
+#undef PR
+}
+
 lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double dt,
                          double duration, double t_bank[5], double *p_ratio, lhq_expm_work *w,
                          lhq_error *err)
@@ -134,49 +181,7 @@ lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double d
         free(xs);
         return st;
     }
-    for (int a = 0; a < 5; a++) {
-        t_bank[a] = NAN;
-        double target = lhq_bank_angles[a] * LHQ_DEG;
-        for (int k = 1; k <= ns; k++) {
-            double f0 = fabs(xs[(size_t)(k - 1) * n + LHQ_X_PHI]);
-            double f1 = fabs(xs[(size_t)k * n + LHQ_X_PHI]);
-            if (f1 >= target && f0 < target) {
-                t_bank[a] = dt * (k - 1 + (target - f0) / (f1 - f0));
-                break;
-            }
-        }
-    }
-    /* roll-rate oscillation: sign of the response, first peak, first minimum after it */
-    double sgn = 0.0;
-    for (int k = 0; k <= ns && sgn == 0.0; k++) {
-        double p = xs[(size_t)k * n + LHQ_X_P];
-        if (fabs(p) > 1e-12)
-            sgn = p > 0 ? 1.0 : -1.0;
-    }
-    *p_ratio = NAN;
-    if (sgn != 0.0) {
-        int peak = -1;
-        for (int k = 1; k < ns && peak < 0; k++) {
-            double a = sgn * xs[(size_t)(k - 1) * n + LHQ_X_P], b = sgn * xs[(size_t)k * n + LHQ_X_P];
-            double c = sgn * xs[(size_t)(k + 1) * n + LHQ_X_P];
-            if (b >= a && b > c)
-                peak = k;
-        }
-        if (peak < 0) {
-            *p_ratio = 1.0; /* monotonic: a first-order roll response */
-        } else {
-            double pk = sgn * xs[(size_t)peak * n + LHQ_X_P], mn = pk;
-            for (int k = peak + 1; k < ns; k++) {
-                double b = sgn * xs[(size_t)k * n + LHQ_X_P];
-                double c = sgn * xs[(size_t)(k + 1) * n + LHQ_X_P];
-                if (b < mn)
-                    mn = b;
-                if (c > b) /* the first minimum */
-                    break;
-            }
-            *p_ratio = mn / pk;
-        }
-    }
+    lhq_roll_metrics(xs + LHQ_X_PHI, xs + LHQ_X_P, (size_t)n, ns, dt, 0.0, 0.0, t_bank, p_ratio);
     free(xs);
     return LHQ_OK;
 }

@@ -64,6 +64,9 @@ expect 1 "modes[0].mode: short_period or dutch_roll" flighttest "$a7d" --data "$
 rm -f "$out.ft.yaml"
 
 expect 2 "--lateral: expected coordinated or zero-aileron" nltrim "$a7d" --lateral sideways
+expect 2 "--roll-model: expected linear or nonlinear" hq "$a7d" --roll-input 25 --roll-model cubic
+expect 2 "--roll-model needs --roll-input" hq "$a7d" --roll-model nonlinear
+expect 2 "--unlimit: 'flaps' is not delta_e, delta_r or delta_a" nlsim "$a7d" --preset roll-full --unlimit flaps
 expect 2 "--alpha-tables: 'x' is not file, clamp or extrapolate" nltrim "$a7d" --alpha-tables x
 expect 1 "outside the table of derivatives" nltrim "$a7d" --n 1 --alpha-tables file
 expect 1 "n = 0.5 is below 1" nltrim "$a7d" --n 0.5

@@ -82,6 +82,7 @@ for cfg in "mechanical 18" "full 25"; do set -- $cfg
   done
 done
 check "nlsim full 3 g: rudder commanded beyond the 6 deg travel once the stop is removed" "\"$bin\" nlsim \"$a7d\" --n 3 --fcs full --preset roll-full --magnitude 40 --duration 4 --release-at 2 --unlimit delta_r --json | pyjson \"assert d['summary']['peak_delta_r_deg']>6.5\""
+check "hq --roll-model nonlinear hands the non-linear step roll to 3.3.4.1" "\"$bin\" hq \"$a7d\" --n 1,3 --fcs full --roll-input 25 --roll-model nonlinear --json | pyjson \"assert d['roll_model']=='nonlinear'; r=[x for x in d['results'] if x['criterion']=='roll_performance']; assert len(r)==2 and all(0.5<x['value']<3 for x in r)\""
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"

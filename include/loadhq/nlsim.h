@@ -50,4 +50,17 @@ const char *lhq_nlsim_column(int col);
 lhq_status lhq_nlsim_run(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX], double *out,
                          lhq_nlsim_stats *stats, lhq_error *err);
 
+/* A step roll command on the non-linear model (MIL-F-8785C 3.3.4, 3.3.2.2):
+ * the coordinated trim at `spec`, then `magnitude` held on `input` for
+ * `duration` s at output step dt — with config < 0 the basic aircraft and
+ * input a surface (0 delta_e, 1 delta_r, 2 delta_a; rad), else that
+ * configuration of the file's control system in the loop and input a pilot
+ * input (its unit) — and the time to bank through the angles of
+ * lhq_bank_angles and the roll-rate oscillation ratio (lhq_roll_metrics),
+ * measured from the trim.  Surfaces saturate at their travel. */
+lhq_status lhq_nl_roll_step(const lhq_aircraft *ac, const lhq_turn_spec *spec, int config,
+                            int input, double magnitude, double dt, double duration,
+                            lhq_tables_mode tables, double t_bank[5], double *p_ratio,
+                            lhq_error *err);
+
 #endif
