@@ -127,8 +127,8 @@ int cmd_report(int argc, char **argv)
           "<li><a href=\"#modes\">Modal characteristics</a></li><li><a href=\"#eigvec\">"
           "Eigenvectors</a></li><li><a href=\"#bode\">Frequency response</a></li><li><a "
           "href=\"#sim\">Time histories</a></li><li><a href=\"#hq\">MIL-F-8785C</a></li><li>"
-          "<a href=\"#ft\">Flight test</a></li><li><a href=\"#diff\">Differences from the "
-          "thesis</a></li></ul>\n", h);
+          "<a href=\"#ft\">Flight test</a></li><li><a href=\"#nl\">Non-linear step rolls</a></li>"
+          "<li><a href=\"#diff\">Differences from the thesis</a></li></ul>\n", h);
 
     char *file = (char *)o.file;
     stage("trim");
@@ -241,12 +241,39 @@ int cmd_report(int argc, char **argv)
         char *a[] = {"loadhq", "flighttest", file, NULL};
         pre_of(h, dir, cmd_flighttest, 3, a);
     }
+    stage("non-linear model (trim, step rolls)");
+    fputs("<h2 id=\"nl\">Non-linear model: trim and the Table 4-1 step rolls (recommendation "
+          "R1)</h2>\n<p>The same data package on the non-linear 6-DOF model with surface travel, "
+          "the control system's limiters, feel spring and a_y switch in the loop "
+          "(docs/nonlinear-model.md).  Full roll command into the turn, released at 3 s; the "
+          "linear prediction dashed.</p>\n", h);
+    {
+        char *a[] = {"loadhq", "nltrim", file, "--n", nl, NULL};
+        pre_of(h, dir, cmd_nltrim, 5, a);
+        static const char *const cands[2] = {"mechanical", "full"};
+        for (int k = 0; k < 2; k++) {
+            if (lhq_point_config(ac, cands[k]) < 0)
+                continue;
+            for (int g = 1; g <= 3; g += 2) {
+                char ns[8], fn[600], fcn[32];
+                snprintf(ns, sizeof ns, "%d", g);
+                snprintf(fcn, sizeof fcn, "%s", cands[k]);
+                snprintf(fn, sizeof fn, "%s/nl_roll_%s_%dg.svg", dir, fcn, g);
+                char *b[] = {"loadhq", "nlsim", file, "--n", ns, "--fcs", fcn, "--preset",
+                             "roll-full", "--duration", "8", "--release-at", "3", "--plot", fn,
+                             "--overlay-linear", NULL};
+                if (pre_of(h, dir, cmd_nlsim, 16, b) == CLI_OK)
+                    fprintf(h, "<img src=\"nl_roll_%s_%dg.svg\" alt=\"non-linear step roll, "
+                               "%s, %d g\" style=\"width:49%%\">\n", fcn, g, fcn, g);
+            }
+        }
+    }
     stage("differences from the thesis");
     fputs("<h2 id=\"diff\">Differences from the thesis</h2>\n<p>Each root under the default "
           "profile against <code>riemer1984</code>, and what each element of the profile "
           "moves (relative move, % of |&lambda;|).</p>\n<table><tr><th>fcs</th><th>n</th>"
           "<th>mode</th><th>riemer1984</th><th>default</th><th>move (%)</th>"
-          "<th>lr</th><th>round</th><th>kinematics</th><th>sensor</th></tr>\n", h);
+          "<th>lr</th><th>round</th><th>kinematics</th><th>sensor</th><th>partials</th></tr>\n", h);
     {
         lhq_point *a = malloc(sizeof *a), *b = malloc(sizeof *b), *c = malloc(sizeof *c);
         int cfg[CLI_MAX_FCS], nf = 0;
@@ -257,8 +284,9 @@ int cmd_report(int argc, char **argv)
             static const lhq_mode_kind kinds[5] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
                                                    LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL,
                                                    LHQ_MODE_ROLL};
-            static const lhq_compat el[4] = {LHQ_COMPAT_LR_IN_NDA, LHQ_COMPAT_ROUND5,
-                                             LHQ_COMPAT_THETA_ALPHA, LHQ_COMPAT_SENSOR};
+            static const lhq_compat el[5] = {LHQ_COMPAT_LR_IN_NDA, LHQ_COMPAT_ROUND5,
+                                             LHQ_COMPAT_THETA_ALPHA, LHQ_COMPAT_SENSOR,
+                                             LHQ_COMPAT_PARTIALS};
             for (int k = 0; k < nf; k++)
                 for (int g = 1; g <= 3; g++) {
                     lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
@@ -275,7 +303,7 @@ int cmd_report(int argc, char **argv)
                                    "<td>%.4f%+.4fi</td><td>%.2f</td>", fnames[k], g,
                                 lhq_mode_name(kinds[m]), ma->re, ma->im, mb->re, mb->im,
                                 100 * hypot(ma->re - mb->re, ma->im - mb->im) / mb->omega_n);
-                        for (int q = 0; q < 4; q++) {
+                        for (int q = 0; q < 5; q++) {
                             double mv = NAN; /* c: one element of the profile at a time */
                             if (lhq_point_run(ac, &s, el[q], cfg[k], c, &e) == LHQ_OK) {
                                 const lhq_mode *mc = lhq_modes_find(&c->modal, kinds[m]);

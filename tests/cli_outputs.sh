@@ -61,7 +61,7 @@ class P(html.parser.HTMLParser):
     if t=='img': s.imgs.append(dict(a)['src'])
     if t=='h2': s.h2+=1
 p=P(); p.feed(open(sys.argv[1]+'/index.html').read())
-assert p.h2==9 and len(p.imgs)>=60, (p.h2,len(p.imgs))
+assert p.h2==10 and len(p.imgs)>=64, (p.h2,len(p.imgs))
 missing=[i for i in p.imgs if not os.path.getsize(sys.argv[1]+'/'+i)]
 assert not missing, missing
 \" $tmp/rep"
