@@ -214,6 +214,8 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             }
         } else if (strcmp(a, "--lateral") == 0) {
             o->lateral = v;
+        } else if (strcmp(a, "--trim") == 0) {
+            o->trim_kind = v;
         } else if (strcmp(a, "--roll-model") == 0) {
             o->roll_model = v;
         } else if (strcmp(a, "--unlimit") == 0) {

@@ -41,6 +41,7 @@ typedef struct {
     int overlay_linear;         /* nlsim: draw the linear prediction too */
     const char *unlimit;        /* nlsim: surfaces whose travel limit is removed */
     const char *roll_model;     /* hq: linear | nonlinear step roll */
+    const char *trim_kind;      /* linearize: linear | nonlinear trim */
     int help;
 } cli_opts;
 

@@ -5,7 +5,8 @@
 #include <string.h>
 
 static const char *const lin_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--format",
-                                       "--json", "--csv", "--fcs", NULL};
+                                       "--json", "--csv", "--fcs", "--trim", "--alpha-tables",
+                                       NULL};
 
 static void lin_help(void)
 {
@@ -18,7 +19,11 @@ static void lin_help(void)
          "delta_a (rad); with --fcs a configuration of the file's flight control\n"
          "system, the control-system states follow and the inputs are the pilot's.\n"
          "Under riemer1984 the matrices are rounded to 5 decimals\n"
-         "as printed in the seed.  --format m writes an Octave/MATLAB script.");
+         "as printed in the seed.  --format m writes an Octave/MATLAB script.\n"
+         "  --trim linear      the seed's steady-turn trim (default, eqs D23-D55)\n"
+         "  --trim nonlinear   the non-linear model's trim (nltrim): the analytic model at the\n"
+         "                     point where nllinearize differentiates, to compare the two\n"
+         "  --alpha-tables M   with --trim nonlinear: clamp (default), file or extrapolate");
 }
 
 static void print_matrix_text(const char *title, const double *M, int rows, int cols,
@@ -168,12 +173,47 @@ int cmd_linearize(int argc, char **argv)
         rc = CLI_EUSAGE;
         goto out;
     }
-    if (lhq_point_model(ac, &o.cases[0], o.compat, cfg[0], pt, &e) != LHQ_OK) {
+    int nltrim = 0;
+    if (o.trim_kind && strcmp(o.trim_kind, "nonlinear") == 0)
+        nltrim = 1;
+    else if (o.trim_kind && strcmp(o.trim_kind, "linear") != 0) {
+        cli_error("linearize", "--trim: expected linear or nonlinear (got '%s')", o.trim_kind);
+        rc = CLI_EUSAGE;
+        goto out;
+    }
+    if (nltrim) {
+        lhq_tables_mode tm = LHQ_TABLES_CLAMP;
+        if (o.alpha_tables && lhq_tables_mode_parse(o.alpha_tables, &tm, &e)) {
+            cli_error("linearize", "%s", e.msg);
+            rc = CLI_EUSAGE;
+            goto out;
+        }
+        lhq_nltrim nt;
+        if (lhq_nltrim_solve(ac, &o.cases[0], LHQ_NLTRIM_COORDINATED, tm, &nt, &e) ||
+            lhq_nltrim_as_trim(ac, &nt, tm, &pt->trim, &e)) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+        pt->trim.compat = o.compat;
+        lhq_accel_rows acc;
+        if (lhq_linearize(ac, &pt->trim, o.compat, &pt->basic, &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+        lhq_accel_rows_at(ac, &pt->trim, &acc);
+        if (cfg[0] == LHQ_FCS_BASIC)
+            pt->model = pt->basic;
+        else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], o.compat, &pt->work,
+                                  &pt->model, &pt->surf, &e) != LHQ_OK) {
+            fprintf(stderr, "loadhq: %s\n", e.msg);
+            goto out;
+        }
+    } else if (lhq_point_model(ac, &o.cases[0], o.compat, cfg[0], pt, &e) != LHQ_OK) {
         fprintf(stderr, "loadhq: %s\n", e.msg);
         goto out;
     }
     cli_print_model(o.format, ac, o.file, lhq_compat_name(o.compat), fnames[0], &pt->trim,
-                    &pt->model, "");
+                    &pt->model, nltrim ? " (analytic, at the non-linear trim)" : "");
     rc = CLI_OK;
 out:
     free(ac);

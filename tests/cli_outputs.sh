@@ -83,6 +83,21 @@ for cfg in "mechanical 18" "full 25"; do set -- $cfg
 done
 check "nlsim full 3 g: rudder commanded beyond the 6 deg travel once the stop is removed" "\"$bin\" nlsim \"$a7d\" --n 3 --fcs full --preset roll-full --magnitude 40 --duration 4 --release-at 2 --unlimit delta_r --json | pyjson \"assert d['summary']['peak_delta_r_deg']>6.5\""
 check "hq --roll-model nonlinear hands the non-linear step roll to 3.3.4.1" "\"$bin\" hq \"$a7d\" --n 1,3 --fcs full --roll-input 25 --roll-model nonlinear --json | pyjson \"assert d['roll_model']=='nonlinear'; r=[x for x in d['results'] if x['criterion']=='roll_performance']; assert len(r)==2 and all(0.5<x['value']<3 for x in r)\""
+# scalar-derivative files: nllinearize equals linearize at the same (non-linear) trim to 1e-6
+tdir=$(cd "$(dirname "$0")" && pwd)/data
+cmpjson() { python3 -c "
+import json,sys
+a=json.load(open(sys.argv[1])); b=json.load(open(sys.argv[2])); w=0
+for M in ('A','B'):
+  for i,(ra,rb) in enumerate(zip(a[M],b[M])):
+    rm=max(abs(x) for x in a['A'][i])
+    for x,y in zip(ra,rb): w=max(w,abs(x-y)/max(abs(x),1e-4*rm))
+assert len(a['A'])==len(b['A']) and w<1e-6, w" "$1" "$2"; }
+for f in "twin-english.yaml basic" "a7d-scalar.yaml full" "a7d-scalar.yaml mechanical"; do set -- $f
+  for g in 1 2 3; do
+    check "nllinearize = linearize --trim nonlinear: $1 $2 $g g" "\"$bin\" linearize \"$tdir/$1\" --n $g --fcs $2 --trim nonlinear --format json > $tmp/a.json && \"$bin\" nllinearize \"$tdir/$1\" --n $g --fcs $2 --format json > $tmp/b.json && cmpjson $tmp/a.json $tmp/b.json"
+  done
+done
 rm -rf "$tmp"
 
 echo "$((n-fails)) passed, $fails failed"
