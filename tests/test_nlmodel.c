@@ -657,6 +657,99 @@ static void test_fcs_limits(void **state)
     free(ac);
 }
 
+/* The A-7D's feel spring beyond its breakout: with the stick displaced 0.5 in
+ * the spring pushes back with 32 x 0.25 + 2.909 x 0.25 = 8.727 lb, not the
+ * 16 lb of the first gradient, so d(delta_em2)/dt differs from the linear
+ * network's by k (16 - 8.727) = 3.636 in/s; the free mode picks the second
+ * gradient. */
+static void test_fcs_spring(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_nlfcs *fc = malloc(sizeof *fc);
+    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, 1.0};
+    lhq_error e;
+    if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
+        fail_msg("%s", e.msg);
+    lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+    if (lhq_nlfcs_init(&m, t, lhq_fcs_config_index(&ac->fcs, "mechanical"), fc, &e))
+        fail_msg("%s", e.msg);
+    int b = -1;
+    for (int i = 0; i < ac->fcs.nblocks; i++)
+        if (!strcmp(ac->fcs.blocks[i].name, "delta_em2"))
+            b = i;
+    assert_true(b >= 0 && ac->fcs.blocks[b].spring);
+    const int xi = fc->net[0].xi0[b];
+    double y[LHQ_NL_NX + LHQ_MAX_X] = {0}, u[LHQ_FCS_MAX_INPUTS] = {0};
+    lhq_nltrim_state(ac, t, y);
+    y[LHQ_NL_NX + xi] = 0.5;
+    double f1[LHQ_NL_NX + LHQ_MAX_X], f2[LHQ_NL_NX + LHQ_MAX_X], app[3];
+    lhq_nlfcs_mode md, fr;
+    if (lhq_nlfcs_derivs(fc, y, u, NULL, f1, &md, app, NULL, &e))
+        fail_msg("%s", e.msg);
+    assert_int_equal(md.s[b], 1);
+    fr = md;
+    fr.s[b] = 0; /* the first gradient throughout: the linear network */
+    if (lhq_nlfcs_derivs(fc, y, u, &fr, f2, NULL, app, NULL, &e))
+        fail_msg("%s", e.msg);
+    double diff = f1[LHQ_NL_NX + xi] - f2[LHQ_NL_NX + xi];
+    printf("  feel spring at 0.5 in: d(delta_em2)/dt %.4f in/s against %.4f linear (%.4f)\n",
+           f1[LHQ_NL_NX + xi], f2[LHQ_NL_NX + xi], diff);
+    check_close("spring: second gradient beyond the breakout", diff,
+                0.5 * (32.0 * 0.5 - (32.0 * 0.25 + 2.909 * 0.25)), 1e-12);
+    free(t);
+    free(fc);
+    free(ac);
+}
+
+/* The a_y switch of the full configuration opens while the pedal commands
+ * more than .02 rad (20 lb at .001 rad/lb): with sideslip the a_y lag
+ * delta_r6 is driven at 10 lb of pedal and not at 25 lb. */
+static void test_fcs_ay_switch(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = load(NULL);
+    lhq_nltrim *t = malloc(sizeof *t);
+    lhq_nlfcs *fc = malloc(sizeof *fc);
+    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, 1.0};
+    lhq_error e;
+    if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
+        fail_msg("%s", e.msg);
+    lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+    if (lhq_nlfcs_init(&m, t, lhq_fcs_config_index(&ac->fcs, "full"), fc, &e))
+        fail_msg("%s", e.msg);
+    assert_int_equal(fc->ncond, 1);
+    int b = -1;
+    for (int i = 0; i < ac->fcs.nblocks; i++)
+        if (!strcmp(ac->fcs.blocks[i].name, "delta_r6"))
+            b = i;
+    assert_true(b >= 0);
+    const int xi = fc->net[0].xi0[b];
+    double y[LHQ_NL_NX + LHQ_MAX_X] = {0}, u[LHQ_FCS_MAX_INPUTS] = {0};
+    lhq_nltrim_state(ac, t, y);
+    y[LHQ_NL_BETA] = 2.0 * LHQ_DEG;
+    double f[LHQ_NL_NX + LHQ_MAX_X], app[3];
+    lhq_nlfcs_mode md;
+    const double pedal[3] = {10.0, 19.9, 25.0};
+    const int open[3] = {0, 0, 1};
+    for (int k = 0; k < 3; k++) {
+        u[1] = pedal[k];
+        if (lhq_nlfcs_derivs(fc, y, u, NULL, f, &md, app, NULL, &e))
+            fail_msg("%s", e.msg);
+        printf("  pedal %.1f lb: a_y loop %s, d(delta_r6)/dt %.4g\n", pedal[k],
+               md.opened ? "open" : "closed", f[LHQ_NL_NX + xi]);
+        assert_int_equal(md.opened != 0, open[k]);
+        if (open[k])
+            check_close("open a_y loop: delta_r6 not driven", f[LHQ_NL_NX + xi], 0.0, 1e-15);
+        else
+            assert_true(fabs(f[LHQ_NL_NX + xi]) > 0.1);
+    }
+    free(t);
+    free(fc);
+    free(ac);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -670,6 +763,8 @@ int main(void)
         cmocka_unit_test(test_fcs_small_signal),
         cmocka_unit_test(test_fcs_doublets_converge),
         cmocka_unit_test(test_fcs_limits),
+        cmocka_unit_test(test_fcs_spring),
+        cmocka_unit_test(test_fcs_ay_switch),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
