@@ -39,6 +39,21 @@ static int nl_modes(const char *verb, const cli_opts *o, lhq_tables_mode *tm,
 
 /* ---- nltrim ---------------------------------------------------------- */
 
+/* The ten angles and rates printed for each trim, in the order of `keys`. */
+static void nl_values(const lhq_nltrim *t, double a[10])
+{
+    const double v[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
+                          t->u.dr, t->u.da};
+    memcpy(a, v, sizeof v);
+}
+
+static void lin_values(const lhq_trim *l, double b[10])
+{
+    const double v[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de, l->dr,
+                          l->da};
+    memcpy(b, v, sizeof v);
+}
+
 static const char *const nltrim_opts[] = {"--n", "--bank", "--turn-rate", "--json", "--csv",
                                           "--format", "--lateral", "--alpha-tables", NULL};
 
@@ -102,10 +117,9 @@ int cmd_nltrim(int argc, char **argv)
         for (int i = 0; i < o.ncases; i++) {
             const lhq_nltrim *t = &nt[i];
             const lhq_trim *l = &lt[i];
-            double a[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
-                            t->u.dr, t->u.da};
-            double b[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de,
-                            l->dr, l->da};
+            double a[10], b[10];
+            nl_values(t, a);
+            lin_values(l, b);
             struct fy_node *c = j_map(jd), *lin = j_map(jd), *res = j_seq(jd);
             j_put(jd, c, "n", j_num(jd, t->n));
             j_put(jd, c, "turn_rate_deg_s", j_num(jd, d(t->turn_rate)));
@@ -136,10 +150,9 @@ int cmd_nltrim(int argc, char **argv)
         for (int i = 0; i < o.ncases; i++) {
             const lhq_nltrim *t = &nt[i];
             const lhq_trim *l = &lt[i];
-            double a[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
-                            t->u.dr, t->u.da};
-            double b[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de,
-                            l->dr, l->da};
+            double a[10], b[10];
+            nl_values(t, a);
+            lin_values(l, b);
             printf("%.10g,%.10g", t->n, d(t->turn_rate));
             for (int k = 0; k < 10; k++)
                 printf(",%.10g", d(a[k]));
@@ -159,10 +172,9 @@ int cmd_nltrim(int argc, char **argv)
         for (int i = 0; i < o.ncases; i++) {
             const lhq_nltrim *t = &nt[i];
             const lhq_trim *l = &lt[i];
-            double a[10] = {t->alpha, t->beta, t->theta, t->phi, t->p, t->q, t->r, t->u.de,
-                            t->u.dr, t->u.da};
-            double b[10] = {l->alpha, l->beta, l->theta, l->phi, l->p, l->q, l->r, l->de,
-                            l->dr, l->da};
+            double a[10], b[10];
+            nl_values(t, a);
+            lin_values(l, b);
             printf("\nn = %g g, turn rate %.3f deg/s, thrust %.1f lb, n_z %.4f g, %d iterations\n",
                    t->n, d(t->turn_rate), t->u.thrust, t->n_z, t->iterations);
             printf("  %-18s %12s %12s %12s\n", "quantity", "non-linear", "linear", "difference");
@@ -324,6 +336,20 @@ static void summarize(int n, const double *t, const double *phi, const double *p
                 break;
             }
     }
+}
+
+/* Surface j of the linear model at sample k (absolute, rad): trim + C x + D u. */
+static double lin_surface(const lhq_point *pt, const double *lx, const double *tab, int k, int j,
+                          double trim)
+{
+    const lhq_ss *ss = &pt->model;
+    const double *xk = lx + (size_t)k * (size_t)ss->nx;
+    double v = trim;
+    for (int i = 0; i < ss->nx; i++)
+        v += pt->surf.c[j][i] * xk[i];
+    for (int m = 0; m < ss->nu; m++)
+        v += pt->surf.d[j][m] * tab[(size_t)ss->nu * (size_t)k + (size_t)m];
+    return v;
 }
 
 /* The pilot input (or surface, basic) that drives a surface hardest. */
@@ -575,12 +601,7 @@ int cmd_nlsim(int argc, char **argv)
         lphi[k] = xk[LHQ_X_PHI];
         lp[k] = xk[LHQ_X_P];
         lb[k] = xk[LHQ_X_BETA];
-        double sv = 0.0; /* linear surface deflection, C x + D u */
-        for (int i = 0; i < lnx; i++)
-            sv += pt->surf.c[sj][i] * xk[i];
-        for (int j = 0; j < nu; j++)
-            sv += pt->surf.d[sj][j] * tab[(size_t)nu * k + j];
-        lsurf[k] = trim_u[sj] + sv;
+        lsurf[k] = lin_surface(pt, lx, tab, k, sj, trim_u[sj]);
         int at = 0;
         for (int j = 0; j < 3; j++)
             if (ac->limits.has[j]) {
@@ -600,13 +621,9 @@ int cmd_nlsim(int argc, char **argv)
     double lin_peak_surf = 0.0, lin_peak_dr = 0.0, nl_peak_dr = 0.0;
     for (int k = 0; k <= nsteps; k++) {
         lin_peak_surf = fmax(lin_peak_surf, fabs(lsurf[k]));
-        const double *xk = lx + (size_t)k * lnx;
-        double rv = 0.0; /* the rudder the linear model commands: no limit */
-        for (int i = 0; i < lnx; i++)
-            rv += pt->surf.c[LHQ_U_DR][i] * xk[i];
-        for (int j = 0; j < nu; j++)
-            rv += pt->surf.d[LHQ_U_DR][j] * tab[(size_t)nu * k + j];
-        lin_peak_dr = fmax(lin_peak_dr, fabs(trim_u[LHQ_U_DR] + rv));
+        /* the rudder the linear model commands: no limit */
+        lin_peak_dr = fmax(lin_peak_dr, fabs(lin_surface(pt, lx, tab, k, LHQ_U_DR,
+                                                         trim_u[LHQ_U_DR])));
         nl_peak_dr = fmax(nl_peak_dr, fabs(rows[(size_t)k * LHQ_NLSIM_NCOL + LHQ_NLSIM_DR]));
     }
     roll_summary sn, sl;
@@ -641,13 +658,8 @@ int cmd_nlsim(int argc, char **argv)
             }
             y[5][k] = r[LHQ_NLSIM_DE + sj] / LHQ_DEG;
             y2[5][k] = lsurf[k] / LHQ_DEG;
-            double rv = 0.0;
-            for (int i = 0; i < lnx; i++)
-                rv += pt->surf.c[LHQ_U_DR][i] * xk[i];
-            for (int j = 0; j < nu; j++)
-                rv += pt->surf.d[LHQ_U_DR][j] * tab[(size_t)nu * k + j];
             y[6][k] = r[LHQ_NLSIM_DR] / LHQ_DEG;
-            y2[6][k] = (trim_u[LHQ_U_DR] + rv) / LHQ_DEG;
+            y2[6][k] = lin_surface(pt, lx, tab, k, LHQ_U_DR, trim_u[LHQ_U_DR]) / LHQ_DEG;
         }
         const char *pn[7];
         for (int pnl = 0; pnl < 7; pnl++)

@@ -657,6 +657,29 @@ static void test_fcs_limits(void **state)
     free(ac);
 }
 
+/* The A-7D's non-linear loop of configuration `cfg` at its coordinated trim at
+ * n g, and the index of block `name`. */
+static void loop_at(const lhq_aircraft *ac, double n, const char *cfg, lhq_nltrim *t,
+                    lhq_nlfcs *fc)
+{
+    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n};
+    lhq_error e;
+    if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
+        fail_msg("%s", e.msg);
+    lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
+    if (lhq_nlfcs_init(&m, t, lhq_fcs_config_index(&ac->fcs, cfg), fc, &e))
+        fail_msg("%s", e.msg);
+}
+
+static int block_index(const lhq_aircraft *ac, const char *name)
+{
+    for (int i = 0; i < ac->fcs.nblocks; i++)
+        if (!strcmp(ac->fcs.blocks[i].name, name))
+            return i;
+    fail_msg("no block %s", name);
+    return -1;
+}
+
 /* The A-7D's feel spring beyond its breakout: with the stick displaced 0.5 in
  * the spring pushes back with 32 x 0.25 + 2.909 x 0.25 = 8.727 lb, not the
  * 16 lb of the first gradient, so d(delta_em2)/dt differs from the linear
@@ -668,18 +691,10 @@ static void test_fcs_spring(void **state)
     lhq_aircraft *ac = load(NULL);
     lhq_nltrim *t = malloc(sizeof *t);
     lhq_nlfcs *fc = malloc(sizeof *fc);
-    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, 1.0};
     lhq_error e;
-    if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
-        fail_msg("%s", e.msg);
-    lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
-    if (lhq_nlfcs_init(&m, t, lhq_fcs_config_index(&ac->fcs, "mechanical"), fc, &e))
-        fail_msg("%s", e.msg);
-    int b = -1;
-    for (int i = 0; i < ac->fcs.nblocks; i++)
-        if (!strcmp(ac->fcs.blocks[i].name, "delta_em2"))
-            b = i;
-    assert_true(b >= 0 && ac->fcs.blocks[b].spring);
+    loop_at(ac, 1.0, "mechanical", t, fc);
+    const int b = block_index(ac, "delta_em2");
+    assert_true(ac->fcs.blocks[b].spring);
     const int xi = fc->net[0].xi0[b];
     double y[LHQ_NL_NX + LHQ_MAX_X] = {0}, u[LHQ_FCS_MAX_INPUTS] = {0};
     lhq_nltrim_state(ac, t, y);
@@ -712,19 +727,10 @@ static void test_fcs_ay_switch(void **state)
     lhq_aircraft *ac = load(NULL);
     lhq_nltrim *t = malloc(sizeof *t);
     lhq_nlfcs *fc = malloc(sizeof *fc);
-    lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, 1.0};
     lhq_error e;
-    if (lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, t, &e))
-        fail_msg("%s", e.msg);
-    lhq_nl_model m = {ac, LHQ_TABLES_CLAMP, t->alpha, 0, 0};
-    if (lhq_nlfcs_init(&m, t, lhq_fcs_config_index(&ac->fcs, "full"), fc, &e))
-        fail_msg("%s", e.msg);
+    loop_at(ac, 1.0, "full", t, fc);
     assert_int_equal(fc->ncond, 1);
-    int b = -1;
-    for (int i = 0; i < ac->fcs.nblocks; i++)
-        if (!strcmp(ac->fcs.blocks[i].name, "delta_r6"))
-            b = i;
-    assert_true(b >= 0);
+    const int b = block_index(ac, "delta_r6");
     const int xi = fc->net[0].xi0[b];
     double y[LHQ_NL_NX + LHQ_MAX_X] = {0}, u[LHQ_FCS_MAX_INPUTS] = {0};
     lhq_nltrim_state(ac, t, y);
