@@ -69,7 +69,7 @@ static void dimensional(const lhq_aircraft *ac, const lhq_trim *t, int exact, di
     d->De = qS * CD;
     d->LV = qS / V * (2.0 * CL + c[LHQ_CL_V]);
     d->DV = qS / V * (2.0 * CD + c[LHQ_CD_V]);
-    d->MV = qS * cb / V * c[LHQ_CM_V]; /* Cm_e = 0 at trim */
+    d->MV = qS * cb / V * c[LHQ_CM_V]; /* the seed: Cm_e = 0 at trim (exact terms below) */
     d->La = qS * c[LHQ_CL_ALPHA];
     d->Da = qS * c[LHQ_CD_ALPHA];
     d->Ma = qS * cb * c[LHQ_CM_ALPHA];
