@@ -311,7 +311,6 @@ typedef struct {
 static void summarize(int n, const double *t, const double *phi, const double *p,
                       const double *beta, double t_end, roll_summary *s)
 {
-    static const double marks[3] = {30, 50, 90};
     s->peak_beta = 0;
     s->peak_p = 0;
     for (int k = 0; k < n; k++) {
@@ -326,16 +325,12 @@ static void summarize(int n, const double *t, const double *phi, const double *p
             s->tau = t[k - 1] + f * (t[k] - t[k - 1]);
             break;
         }
-    for (int m = 0; m < 3; m++) {
-        s->t_bank[m] = NAN;
-        double target = marks[m] * LHQ_DEG;
-        for (int k = 1; k < n; k++)
-            if (fabs(phi[k]) >= target) {
-                double f = (target - fabs(phi[k - 1])) / (fabs(phi[k]) - fabs(phi[k - 1]));
-                s->t_bank[m] = t[k - 1] + f * (t[k] - t[k - 1]);
-                break;
-            }
-    }
+    /* 30, 50 and 90 deg of lhq_bank_angles, measured as the criteria measure them */
+    double tb[5], ratio;
+    lhq_roll_metrics(phi, p, 1, n - 1, t[1] - t[0], 0.0, 0.0, tb, &ratio);
+    s->t_bank[0] = tb[0];
+    s->t_bank[1] = tb[2];
+    s->t_bank[2] = tb[4];
 }
 
 /* Surface j of the linear model at sample k (absolute, rad): trim + C x + D u. */

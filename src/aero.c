@@ -86,6 +86,18 @@ static lhq_status deriv_integral(const lhq_aircraft *ac, lhq_deriv_id id, double
     return LHQ_OK;
 }
 
+lhq_status lhq_aero_coeffs(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode,
+                           lhq_coeffs *out, lhq_error *err)
+{
+    out->alpha = alpha;
+    for (int id = 0; id < LHQ_DERIV_COUNT; id++) {
+        lhq_status st = deriv_at(ac, (lhq_deriv_id)id, alpha, mode, &out->c[id], err);
+        if (st)
+            return st;
+    }
+    return LHQ_OK;
+}
+
 lhq_status lhq_aero_cd(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode, double *cd,
                        lhq_error *err)
 {
@@ -114,11 +126,9 @@ lhq_status lhq_aero_eval(const lhq_aircraft *ac, const lhq_aero_in *in, lhq_tabl
                          lhq_aero_out *o, lhq_error *err)
 {
     lhq_coeffs co;
-    co.alpha = in->alpha;
-    lhq_status st;
-    for (int id = 0; id < LHQ_DERIV_COUNT; id++)
-        if ((st = deriv_at(ac, (lhq_deriv_id)id, in->alpha, mode, &co.c[id], err)))
-            return st;
+    lhq_status st = lhq_aero_coeffs(ac, in->alpha, mode, &co, err);
+    if (st)
+        return st;
     const double *c = co.c;
     const double V = in->V, S = ac->S, b = ac->b, cb = ac->cbar;
     const double dV = V / ac->V - 1.0, dde = in->de - ac->de0;

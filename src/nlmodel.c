@@ -361,21 +361,8 @@ lhq_status lhq_nltrim_as_trim(const lhq_aircraft *ac, const lhq_nltrim *t,
         return st;
     o->CL_e = a.CL;
     o->CD_e = a.CD;
-    o->coeffs.alpha = t->alpha;
     /* derivatives at the trim alpha under the same table rule */
-    for (int id = 0; id < LHQ_DERIV_COUNT; id++) {
-        const lhq_table *tb = &ac->deriv[id];
-        double al = t->alpha;
-        if (tables == LHQ_TABLES_CLAMP && tb->n > 1)
-            al = fmin(fmax(al, tb->x[0]), tb->x[tb->n - 1]);
-        int ext = tables == LHQ_TABLES_EXTRAPOLATE || (tables == LHQ_TABLES_FILE &&
-                                                       ac->extrapolate);
-        if (lhq_table_eval(tb, al, ext, &o->coeffs.c[id]) != LHQ_OK)
-            return lhq_error_set(err, LHQ_ERANGE, "%s: the non-linear trim alpha %.4g deg is "
-                                 "outside the table of derivatives.%s", ac->source,
-                                 t->alpha / LHQ_DEG, lhq_deriv_key((lhq_deriv_id)id));
-    }
-    return LHQ_OK;
+    return lhq_aero_coeffs(ac, t->alpha, tables, &o->coeffs, err);
 }
 
 /* ---- numerical linearization --------------------------------------- */

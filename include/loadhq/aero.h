@@ -60,6 +60,11 @@ typedef struct {
 lhq_status lhq_aero_eval(const lhq_aircraft *ac, const lhq_aero_in *in, lhq_tables_mode mode,
                          lhq_aero_out *out, lhq_error *err);
 
+/* Every derivative at alpha under the table rule (the stability-axis set the
+ * analytic model takes at a trim). */
+lhq_status lhq_aero_coeffs(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode,
+                           lhq_coeffs *out, lhq_error *err);
+
 /* The drag coefficient of the expansion at alpha, V = Ve, de = de0 (the
  * trim drag the analytic linear model uses). */
 lhq_status lhq_aero_cd(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode, double *cd,
