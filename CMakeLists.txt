@@ -34,35 +34,28 @@ pkg_check_modules(LAPACKE REQUIRED IMPORTED_TARGET lapacke)
 pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
 pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 
+# The library, layer by layer (docs/architecture.md): each folder includes
+# only the folders above it in this list (scripts/check-layers.sh).
+set(LOADHQ_CORE      src/core/error.c src/core/text.c src/core/units.c src/core/table.c
+                     src/core/compat.c)
+set(LOADHQ_IO        src/io/file_io.c src/io/yaml_reader.c)
+set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c)
+set(LOADHQ_TRIM      src/trim/trim.c)
+set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
+                     src/linear/matrix_exponential.c)
+set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eigenvectors.c
+                     src/analysis/transfer_functions.c src/analysis/hq_parameters.c
+                     src/analysis/time_response.c src/analysis/input_history.c
+                     src/analysis/flight_test.c)
+set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs.c
+                     src/nonlinear/nonlinear_sim.c)
+set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
+set(LOADHQ_PLOT      src/plot/figures.c)
 add_library(loadhq
-  src/error.c
-  src/text.c
-  src/fileio.c
-  src/units.c
-  src/table.c
-  src/compat.c
-  src/yamlread.c
-  src/aircraft.c
-  src/fcs_read.c
-  src/fcs.c
-  src/trim.c
-  src/linmodel.c
-  src/aero.c
-  src/nlmodel.c
-  src/nlsim.c
-  src/nlfcs.c
-  src/modes.c
-  src/eigvec.c
-  src/tf.c
-  src/plot.c
-  src/hqparams.c
-  src/expm.c
-  src/sim.c
-  src/input_csv.c
-  src/mil8785c.c
-  src/flighttest.c
-  src/pipeline.c
+  ${LOADHQ_CORE} ${LOADHQ_IO} ${LOADHQ_MODEL} ${LOADHQ_TRIM} ${LOADHQ_LINEAR}
+  ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA} ${LOADHQ_PLOT}
 )
+target_include_directories(loadhq PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(loadhq PUBLIC PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::PLPLOT m)
 

@@ -220,7 +220,7 @@ int cmd_linearize(int argc, char **argv)
     if (nltrim) {
         lhq_tables_mode tm = LHQ_TABLES_CLAMP;
         if (o.alpha_tables && lhq_tables_mode_parse(o.alpha_tables, &tm, &e)) {
-            cli_error("linearize", "%s", e.msg);
+            cli_error("linearize", "--alpha-tables: %s", e.msg);
             rc = CLI_EUSAGE;
             goto out;
         }

@@ -19,7 +19,7 @@ static int nl_modes(const char *verb, const cli_opts *o, lhq_tables_mode *tm,
     lhq_error e;
     *tm = LHQ_TABLES_CLAMP;
     if (o->alpha_tables && lhq_tables_mode_parse(o->alpha_tables, tm, &e)) {
-        cli_error(verb, "%s", e.msg);
+        cli_error(verb, "--alpha-tables: %s", e.msg);
         return -1;
     }
     *lat = LHQ_NLTRIM_COORDINATED;

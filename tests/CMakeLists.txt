@@ -41,6 +41,8 @@ add_test(NAME cli_limits
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/a7d-flight-test.yaml)
 add_test(NAME check_limits_doc
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_limits_doc.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME check_layers
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})
 add_executable(test_text test_text.c)
 target_link_libraries(test_text PRIVATE lhq_testref)
 add_test(NAME test_text COMMAND test_text)

@@ -28,6 +28,16 @@
 
 #include "loadhq/aircraft.h"
 
+/* Body-axis derivatives (program lines 330-470): the lateral set rotated from
+ * stability to body axes at the trim alpha, non-dimensional. */
+typedef struct {
+    double CY_beta, CY_dr, CY_da, CY_p, CY_r;
+    double Cl_beta, Cl_p, Cl_r, Cl_dr, Cl_da;
+    double Cn_beta, Cn_p, Cn_r, Cn_dr, Cn_da;
+} lhq_body_lateral;
+
+void lhq_lateral_to_body(const lhq_coeffs *c, double alpha, lhq_body_lateral *out);
+
 /* What a derivative table does at an alpha outside its breakpoints. */
 typedef enum {
     LHQ_TABLES_FILE = 0,     /* as the file says (extrapolate: true/false) */

@@ -11,16 +11,6 @@
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
 
-/* Aerodynamic specific force at the cg, the accelerometer signals of eqs
- * C13 and C46: a_z = (Z_V V + Z_a alpha + Z_q q + Z_ad alphadot + Z_de de)/m,
- * a_y = (Y_b beta + Y_p p + Y_r r + Y_dr dr + Y_da da)/m (ft/s^2, body axes). */
-typedef struct {
-    double az_x[LHQ_NX_AIRCRAFT], az_u[LHQ_NU_AIRCRAFT], az_alphadot;
-    double ay_x[LHQ_NX_AIRCRAFT], ay_u[LHQ_NU_AIRCRAFT];
-} lhq_accel_rows;
-
-void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows *out);
-
 /* Workspace of one assembly (caller-owned, so that assembling never
  * allocates): every signal w of the network is written as
  * w = M [x xi u] + Mw w, every control-system state as

@@ -37,6 +37,7 @@
 #define LHQ_MAX_U 8                /* inputs of a linear model: 3 surfaces or the pilot inputs */
 #define LHQ_NLFCS_VARIANTS 4       /* non-linear networks, one per open/closed combination of switches */
 #define LHQ_HQ_MAX_RESULTS 16      /* MIL-F-8785C criteria rated per operating point */
+#define LHQ_STATION_SPANS 10       /* largest |X| of an accelerometer station n_z@X / a_y@X, in spans from the cg */
 
 /* flight-test file */
 #define LHQ_FT_MAX 32              /* equilibrium points, and modal points, of one flight-test file */

@@ -32,7 +32,7 @@ typedef struct {
     double xscale[LHQ_MAX_X];
     int n_aircraft;                    /* leading states that are the aircraft's */
     /* the trim's alpha, theta and phi (rad) when the model was built at a
-     * trim (has_trim 1): modes.c names the modes in stability axes there */
+     * trim (has_trim 1): analysis/modes.c names the modes in stability axes there */
     int has_trim;
     double trim_alpha, trim_theta, trim_phi;
 } lhq_ss;
@@ -40,15 +40,15 @@ typedef struct {
 #define LHQ_A(ss, i, j) ((ss)->A[(i) * (ss)->nx + (j)])
 #define LHQ_B(ss, i, j) ((ss)->B[(i) * (ss)->nu + (j)])
 
-/* Body-axis derivatives (program lines 330-470): the lateral set rotated from
- * stability to body axes at the trim alpha, non-dimensional. */
+/* Aerodynamic specific force at the cg, the accelerometer signals of eqs
+ * C13 and C46: a_z = (Z_V V + Z_a alpha + Z_q q + Z_ad alphadot + Z_de de)/m,
+ * a_y = (Y_b beta + Y_p p + Y_r r + Y_dr dr + Y_da da)/m (ft/s^2, body axes). */
 typedef struct {
-    double CY_beta, CY_dr, CY_da, CY_p, CY_r;
-    double Cl_beta, Cl_p, Cl_r, Cl_dr, Cl_da;
-    double Cn_beta, Cn_p, Cn_r, Cn_dr, Cn_da;
-} lhq_body_lateral;
+    double az_x[LHQ_NX_AIRCRAFT], az_u[LHQ_NU_AIRCRAFT], az_alphadot;
+    double ay_x[LHQ_NX_AIRCRAFT], ay_u[LHQ_NU_AIRCRAFT];
+} lhq_accel_rows;
 
-void lhq_lateral_to_body(const lhq_coeffs *c, double alpha, lhq_body_lateral *out);
+void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows *out);
 
 /* Build A (8x8) and B (8x3) at a trim.  compat riemer1984 reproduces the
  * program's B(7,3) (line 4150); rounding is applied by lhq_ss_round(). */

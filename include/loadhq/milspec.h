@@ -1,6 +1,6 @@
 /* loadhq — MIL-F-8785C flying-qualities levels from the modal characteristics.
  *
- * The criteria are tables (src/mil8785c.c), one row per level with the
+ * The criteria are tables (src/criteria/mil_f_8785c.c), one row per level with the
  * paragraph and the confirmation tag of the project's reference notes:
  * V2 two sources agree, V1 one source, M recalled and unconfirmed (reported
  * as unconfirmed).  A criterion's level is the best level whose bounds hold,
@@ -9,8 +9,7 @@
 #define LOADHQ_MILSPEC_H
 
 #include "loadhq/error.h"
-
-#define LHQ_N_BANK 6
+#include "loadhq/sim.h" /* LHQ_N_BANK, lhq_bank_angles */
 
 typedef enum { LHQ_CLASS_I = 0, LHQ_CLASS_IIC, LHQ_CLASS_IIL, LHQ_CLASS_III, LHQ_CLASS_IV,
                LHQ_CLASS_COUNT } lhq_ac_class;
@@ -37,9 +36,6 @@ typedef struct {
                                               -1: roll performance not evaluated */
 } lhq_hq_inputs;
 
-/* The bank angles of t_bank, deg: 30, 45, 50, 60, 90 and 25 (25 last so that
- * the older indices stay; Class II-C Category C of Table IX asks for 25). */
-extern const double lhq_bank_angles[LHQ_N_BANK];
 
 
 typedef struct {

@@ -5,8 +5,13 @@
 
 #include "loadhq/eigvec.h"
 #include "loadhq/expm.h"
-#include "loadhq/milspec.h"
 #include "loadhq/tf.h"
+
+/* The bank angles a step roll is timed through (t_bank of lhq_roll_step), deg:
+ * 30, 45, 50, 60, 90 and 25 (25 last so that the older indices stay; Class II-C
+ * Category C of MIL-F-8785C Table IX asks for 25). */
+#define LHQ_N_BANK 6
+extern const double lhq_bank_angles[LHQ_N_BANK];
 
 typedef enum {
     LHQ_EXC_NONE = 0,  /* initial condition only */

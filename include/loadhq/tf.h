@@ -20,9 +20,6 @@ typedef struct {
     double d[LHQ_MAX_U];
 } lhq_output;
 
-/* Largest |X| of a station n_z@X / a_y@X, in spans from the cg. */
-#define LHQ_STATION_SPANS 10.0
-
 /* Output row `name` of the point's model; LHQ_EVALUE for an unknown name or
  * a station farther than LHQ_STATION_SPANS spans from the cg. */
 lhq_status lhq_output_row(const lhq_aircraft *ac, const lhq_point *p, const char *name,

@@ -1,10 +1,9 @@
 /* loadhq — aircraft data package reader (see include/loadhq/aircraft.h and
  * docs/data-format.md).  Every refusal is one line: file: field: problem. */
 #include "loadhq/aircraft.h"
-#include "yamlread.h"
-#include "fcs_read.h"
+#include "io/yaml_reader.h"
+#include "model/fcs_reader.h"
 #include "loadhq/text.h"
-#include "loadhq/tf.h"
 
 #include <libfyaml.h>
 #include <errno.h>
@@ -462,7 +461,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
         const double d = hypot(hypot(sr[0], sr[1]), sr[2]);
         if (!(d <= LHQ_STATION_SPANS * ac->b))
             return lhq_error_set(r->err, LHQ_EVALUE, "%s: flight_control.sensors.%s: the station "
-                                 "is %g ft from the cg, more than %g spans (%g ft)", r->file,
+                                 "is %g ft from the cg, more than %d spans (%g ft)", r->file,
                                  ac->fcs.sensors[i].name, d, LHQ_STATION_SPANS,
                                  LHQ_STATION_SPANS * ac->b);
     }

@@ -1,6 +1,6 @@
 /* loadhq — flight-test data reader (see include/loadhq/flighttest.h). */
 #include "loadhq/flighttest.h"
-#include "yamlread.h"
+#include "io/yaml_reader.h"
 
 #include <errno.h>
 #include <math.h>

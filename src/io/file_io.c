@@ -1,10 +1,10 @@
-/* loadhq — opening input files (see fileio.h).  A FIFO given as a data file
+/* loadhq — opening input files (see file_io.h).  A FIFO given as a data file
  * would block for ever and a directory would read as an error, so anything
  * that is not a regular file is refused up front: the file is opened
  * without blocking and checked with fstat (no race between a stat and the
  * open). */
 #define _POSIX_C_SOURCE 200809L
-#include "fileio.h"
+#include "io/file_io.h"
 
 #include <errno.h>
 #include <fcntl.h>

@@ -7,7 +7,6 @@
  * the thesis did.  Lateral: D54/D55 with body-axis derivatives.
  */
 #include "loadhq/trim.h"
-#include "loadhq/linmodel.h"
 #include "loadhq/aero.h"
 
 #include <lapacke.h>
@@ -106,7 +105,7 @@ static lhq_status mean_long(const lhq_aircraft *ac, double alpha, double c[6], d
  * through alpha and beta, is d = (-sin theta, sin phi cos theta, cos phi cos
  * theta).  It is perpendicular to the velocity, so the path is level: sin
  * gamma = cos a cos b sin theta - (sin phi sin b + cos phi sin a cos b) cos
- * theta = 0 (the turn_state of nlmodel.c); the turn rate vector is psi-dot
+ * theta = 0 (the turn_state of nonlinear/nonlinear_model.c); the turn rate vector is psi-dot
  * along d (D34 with the true attitude).  At beta = 0 the body axes are the
  * stability axes pitched up by alpha. */
 static void level_turn(double alpha, double beta, double mu, double psid, lhq_trim *out)

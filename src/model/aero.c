@@ -1,9 +1,31 @@
 /* loadhq — non-linear aerodynamic model (see include/loadhq/aero.h). */
 #include "loadhq/aero.h"
-#include "loadhq/linmodel.h"
 
 #include <math.h>
 #include <string.h>
+
+void lhq_lateral_to_body(const lhq_coeffs *co, double alpha, lhq_body_lateral *o)
+{
+    /* program lines 330-470: rotation by alpha about y of forces, moments
+     * and rates (p_s = p cos a + r sin a, r_s = r cos a - p sin a) */
+    const double *c = co->c;
+    double ca = cos(alpha), sa = sin(alpha), cs = ca * ca, ss = sa * sa, sc = sa * ca;
+    o->CY_beta = c[LHQ_CY_BETA];
+    o->CY_dr = c[LHQ_CY_DR];
+    o->CY_da = c[LHQ_CY_DA];
+    o->CY_p = c[LHQ_CY_P] * ca - c[LHQ_CY_R] * sa;
+    o->CY_r = c[LHQ_CY_P] * sa + c[LHQ_CY_R] * ca;
+    o->Cl_beta = c[LHQ_CLL_BETA] * ca - c[LHQ_CN_BETA] * sa;
+    o->Cl_p = c[LHQ_CLL_P] * cs - (c[LHQ_CLL_R] + c[LHQ_CN_P]) * sc + c[LHQ_CN_R] * ss;
+    o->Cl_r = c[LHQ_CLL_R] * cs - (c[LHQ_CN_R] - c[LHQ_CLL_P]) * sc - c[LHQ_CN_P] * ss;
+    o->Cl_dr = c[LHQ_CLL_DR] * ca - c[LHQ_CN_DR] * sa;
+    o->Cl_da = c[LHQ_CLL_DA] * ca - c[LHQ_CN_DA] * sa;
+    o->Cn_beta = c[LHQ_CN_BETA] * ca + c[LHQ_CLL_BETA] * sa;
+    o->Cn_p = c[LHQ_CN_P] * cs - (c[LHQ_CN_R] - c[LHQ_CLL_P]) * sc - c[LHQ_CLL_R] * ss;
+    o->Cn_r = c[LHQ_CN_R] * cs + (c[LHQ_CLL_R] + c[LHQ_CN_P]) * sc + c[LHQ_CLL_P] * ss;
+    o->Cn_dr = c[LHQ_CN_DR] * ca + c[LHQ_CLL_DR] * sa;
+    o->Cn_da = c[LHQ_CN_DA] * ca + c[LHQ_CLL_DA] * sa;
+}
 
 lhq_status lhq_tables_mode_parse(const char *s, lhq_tables_mode *out, lhq_error *err)
 {
@@ -14,7 +36,7 @@ lhq_status lhq_tables_mode_parse(const char *s, lhq_tables_mode *out, lhq_error 
     else if (!strcmp(s, "extrapolate"))
         *out = LHQ_TABLES_EXTRAPOLATE;
     else
-        return lhq_error_set(err, LHQ_EVALUE, "--alpha-tables: '%.40s' is not file, clamp or "
+        return lhq_error_set(err, LHQ_EVALUE, "'%.40s' is not file, clamp or "
                              "extrapolate", s);
     return LHQ_OK;
 }

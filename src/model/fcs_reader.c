@@ -2,7 +2,7 @@
  * (docs/data-format.md).  Names are resolved and checked here, so that an
  * undefined signal, an unknown switch or a lag without a pole is refused on
  * load with the field that says so. */
-#include "fcs_read.h"
+#include "model/fcs_reader.h"
 #include "loadhq/table.h"
 #include "loadhq/text.h"
 
@@ -416,7 +416,7 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
         if (b->ns < 1)
             return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.A: 1 to %d states (got %d)", r->file,
                                  field, LHQ_FCS_MAX_SS, b->ns);
-        /* its states are NAME_1..NAME_n in the model (LHQ_NAME_MAX, fcs.c) */
+        /* its states are NAME_1..NAME_n in the model (LHQ_NAME_MAX, linear/augmentation.c) */
         if (strlen(b->name) + 2 >= LHQ_NAME_MAX)
             return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.name: a state_space block's name "
                                  "takes at most %d bytes (its states are %s_1...; LHQ_NAME_MAX)",

@@ -23,7 +23,6 @@
 #include <string.h>
 
 /* 25 deg last: Table IX, Class II-C Category C; the older indices stay */
-const double lhq_bank_angles[LHQ_N_BANK] = {30, 45, 50, 60, 90, 25};
 
 static const char *const class_names[LHQ_CLASS_COUNT] = {"I", "II-C", "II-L", "III", "IV"};
 

@@ -3,7 +3,7 @@
 #define LOADHQ_FCS_READ_H
 
 #include "loadhq/fcs.h"
-#include "yamlread.h"
+#include "io/yaml_reader.h"
 
 /* Read the flight_control mapping `sec` (NULL: none) into f. */
 lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f);

@@ -3,7 +3,7 @@
 #include "loadhq/units.h"
 #include "loadhq/limits.h"
 #include "loadhq/text.h"
-#include "fileio.h"
+#include "io/file_io.h"
 
 #include <errno.h>
 #include <math.h>

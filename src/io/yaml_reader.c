@@ -1,8 +1,8 @@
 /* loadhq — YAML reading helpers shared by the data-package readers
- * (internal; see yamlread.h).  Every refusal is one line: file: field:
+ * (internal; see yaml_reader.h).  Every refusal is one line: file: field:
  * problem (got value). */
-#include "yamlread.h"
-#include "fileio.h"
+#include "io/yaml_reader.h"
+#include "io/file_io.h"
 #include "loadhq/table.h"
 #include "loadhq/text.h"
 

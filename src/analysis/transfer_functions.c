@@ -86,7 +86,7 @@ lhq_status lhq_output_row(const lhq_aircraft *ac, const lhq_point *p, const char
              * terms swamp the cg's and the result is a number but not an answer */
             if (fabs(x) > LHQ_STATION_SPANS * ac->b)
                 return lhq_error_set(err, LHQ_EVALUE, "output '%s': the station X = %g ft is "
-                                     "more than %g spans (%g ft) from the cg", name, x,
+                                     "more than %d spans (%g ft) from the cg", name, x,
                                      LHQ_STATION_SPANS, LHQ_STATION_SPANS * ac->b);
         } else if (name[3]) {
             goto unknown;

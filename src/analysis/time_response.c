@@ -1,16 +1,17 @@
 /* loadhq — linear time response (see include/loadhq/sim.h). */
 #include "loadhq/sim.h"
-#include "loadhq/milspec.h"
 
 #include <stdlib.h>
 
 #include <math.h>
 #include <string.h>
 
+const double lhq_bank_angles[LHQ_N_BANK] = {30, 45, 50, 60, 90, 25};
+
 double lhq_input_user_scale(const lhq_ss *ss, int j)
 {
-    /* the surface names are reserved for the surfaces (fcs_read.c refuses them as
-     * pilot inputs), the basic aircraft's inputs in rad (linmodel.c) */
+    /* the surface names are reserved for the surfaces (model/fcs_reader.c refuses them as
+     * pilot inputs), the basic aircraft's inputs in rad (linear/linear_model.c) */
     if (j < 0 || j >= ss->nu || strcmp(ss->u[j].unit, "rad") != 0)
         return 1.0;
     const char *s = ss->u[j].name;
