@@ -59,7 +59,7 @@ expect 2 "--roll-model: expected linear or nonlinear" hq "$a7d" --roll-input 25 
 expect 2 "--roll-model needs --roll-input" hq "$a7d" --roll-model nonlinear
 expect 2 "--unlimit: 'flaps' is not delta_e, delta_r or delta_a" nlsim "$a7d" --preset roll-full --unlimit flaps
 expect 2 "--alpha-tables: 'x' is not file, clamp or extrapolate" nltrim "$a7d" --alpha-tables x
-expect 1 "outside the table of derivatives" nltrim "$a7d" --n 1 --alpha-tables file
+expect 1 "derivatives.CD: alpha 4.338 deg is outside the table (4.36 to 10.58 deg)" nltrim "$a7d" --n 1 --alpha-tables file
 expect 1 "n = 0.5 is below 1" nltrim "$a7d" --n 0.5
 expect 2 "--fcs: configuration 'autopilot' is not defined" nlsim "$a7d" --fcs autopilot --preset roll-full
 expect 2 "--on: 'delta_a' is not an input of this model (delta_ep, delta_rp, delta_ap)" nlsim "$a7d" --fcs full --input step --on delta_a --magnitude 5

@@ -1,5 +1,6 @@
 /* loadhq — non-linear aerodynamic model (see include/loadhq/aero.h). */
 #include "loadhq/aero.h"
+#include "model/derivatives.h"
 
 #include <math.h>
 #include <string.h>
@@ -41,15 +42,15 @@ lhq_status lhq_tables_mode_parse(const char *s, lhq_tables_mode *out, lhq_error 
     return LHQ_OK;
 }
 
-static lhq_status range_error(const lhq_aircraft *ac, lhq_deriv_id id, double alpha,
-                              lhq_error *err)
+lhq_status lhq_deriv_range_error(const lhq_aircraft *ac, lhq_deriv_id id, const char *context,
+                                 double alpha, lhq_error *err)
 {
     const lhq_table *t = &ac->deriv[id];
     return lhq_error_set(err, LHQ_ERANGE,
-                         "%s: alpha %.4g deg is outside the table of derivatives.%s (%.4g to "
+                         "%s: derivatives.%s: %salpha %.4g deg is outside the table (%.4g to "
                          "%.4g deg) and the file does not allow extrapolation",
-                         ac->source, alpha / LHQ_DEG, lhq_deriv_key(id), t->x[0] / LHQ_DEG,
-                         t->x[t->n - 1] / LHQ_DEG);
+                         ac->source, lhq_deriv_key(id), context, alpha / LHQ_DEG,
+                         t->x[0] / LHQ_DEG, t->x[t->n - 1] / LHQ_DEG);
 }
 
 /* A derivative at alpha under the table mode. */
@@ -65,7 +66,7 @@ static lhq_status deriv_at(const lhq_aircraft *ac, lhq_deriv_id id, double alpha
         alpha = fmin(fmax(alpha, t->x[0]), t->x[t->n - 1]);
     int ext = mode == LHQ_TABLES_EXTRAPOLATE || (mode == LHQ_TABLES_FILE && ac->extrapolate);
     if (lhq_table_eval(t, alpha, ext, y) != LHQ_OK)
-        return range_error(ac, id, alpha, err);
+        return lhq_deriv_range_error(ac, id, "", alpha, err);
     return LHQ_OK;
 }
 
@@ -84,7 +85,7 @@ static lhq_status deriv_integral(const lhq_aircraft *ac, lhq_deriv_id id, double
         int ext = mode == LHQ_TABLES_EXTRAPOLATE || (mode == LHQ_TABLES_FILE && ac->extrapolate);
         double mean;
         if (lhq_table_mean(t, a0, alpha, ext, &mean) != LHQ_OK)
-            return range_error(ac, id, lhq_table_contains(t, alpha) ? a0 : alpha, err);
+            return lhq_deriv_range_error(ac, id, "", lhq_table_contains(t, alpha) ? a0 : alpha, err);
         *y = mean * (alpha - a0);
         return LHQ_OK;
     }
@@ -118,6 +119,12 @@ lhq_status lhq_aero_coeffs(const lhq_aircraft *ac, double alpha, lhq_tables_mode
             return st;
     }
     return LHQ_OK;
+}
+
+lhq_status lhq_aircraft_coeffs(const lhq_aircraft *ac, double alpha, lhq_coeffs *out,
+                               lhq_error *err)
+{
+    return lhq_aero_coeffs(ac, alpha, LHQ_TABLES_FILE, out, err);
 }
 
 lhq_status lhq_aero_cd(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode, double *cd,

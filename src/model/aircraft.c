@@ -521,19 +521,3 @@ lhq_status lhq_aircraft_load(const char *path, lhq_aircraft *ac, lhq_error *err)
     st = lhq_yr_parse_file(path, &doc, err);
     return load_doc(path, &doc, st, ac, err);
 }
-
-lhq_status lhq_aircraft_coeffs(const lhq_aircraft *ac, double alpha, lhq_coeffs *out,
-                               lhq_error *err)
-{
-    out->alpha = alpha;
-    for (int i = 0; i < LHQ_DERIV_COUNT; i++) {
-        const lhq_table *t = &ac->deriv[i];
-        if (lhq_table_eval(t, alpha, ac->extrapolate, &out->c[i]) != LHQ_OK)
-            return lhq_error_set(err, LHQ_ERANGE,
-                                 "%s: derivatives.%s: alpha %.6g deg is outside the table "
-                                 "(%.6g to %.6g deg) and the file does not allow extrapolation",
-                                 ac->source, deriv_info[i].key, alpha / LHQ_DEG, t->x[0] / LHQ_DEG,
-                                 t->x[t->n - 1] / LHQ_DEG);
-    }
-    return LHQ_OK;
-}

@@ -8,6 +8,7 @@
  */
 #include "loadhq/trim.h"
 #include "loadhq/aero.h"
+#include "model/derivatives.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -89,12 +90,11 @@ static lhq_status mean_long(const lhq_aircraft *ac, double alpha, double c[6], d
     for (int i = 0; i < 6; i++) {
         const lhq_table *t = &ac->deriv[ids[i]];
         if (lhq_table_mean(t, ac->alpha0, alpha, ac->extrapolate, &c[i]) != LHQ_OK)
-            return lhq_error_set(err, LHQ_ERANGE,
-                                 "%s: trim: at n = %g the trim alpha %.4g deg is outside the "
-                                 "table of derivatives.%s (%.4g to %.4g deg) and the file does "
-                                 "not allow extrapolation", ac->source, n, alpha / LHQ_DEG,
-                                 lhq_deriv_key(ids[i]), t->x[0] / LHQ_DEG,
-                                 t->x[t->n - 1] / LHQ_DEG);
+        {
+            char ctx[64];
+            snprintf(ctx, sizeof ctx, "at n = %g the trim ", n);
+            return lhq_deriv_range_error(ac, ids[i], ctx, alpha, err);
+        }
     }
     return LHQ_OK;
 }
