@@ -223,26 +223,14 @@ static lhq_status read_limits(rd *r, struct fy_node *root, lhq_aircraft *ac)
     return LHQ_OK;
 }
 
-static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
+/* name, units, compat, notes */
+static lhq_status read_identity(rd *r, struct fy_node *root, lhq_aircraft *ac)
 {
     lhq_status st;
-    if (!root)
-        return lhq_error_set(r->err, LHQ_EMISSING, "%s: the document is empty", r->file);
-    if (!fy_node_is_mapping(root))
-        return lhq_yr_fail(r, LHQ_ETYPE, "(top level)", "expected a mapping of sections", root);
-
-    static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
-                                      "mass", "geometry", "inertia", "reference_trim",
-                                      "derivatives", "surface_limits", "flight_control",
-                                      NULL};
-    st = lhq_yr_check_keys(r, root, "", top);
-    if (st)
-        return st;
-
+    char buf[LHQ_COMPAT_TEXT_MAX];
     if ((st = lhq_yr_get_string(r, root, "", "name", REQUIRED, ac->name, sizeof ac->name,
                                 "LHQ_TITLE_MAX")))
         return st;
-    char buf[LHQ_COMPAT_TEXT_MAX];
     if ((st = lhq_yr_get_string(r, root, "", "units", REQUIRED, buf, sizeof buf,
                                 "LHQ_COMPAT_TEXT_MAX")))
         return st;
@@ -258,16 +246,19 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
                                 "LHQ_COMPAT_TEXT_MAX")))
         return st;
     ac->compat = LHQ_COMPAT_NONE;
-    if (buf[0] && lhq_compat_parse(buf, &ac->compat, NULL) != LHQ_OK)
-        return lhq_yr_fail(r, LHQ_EVALUE, "compat",
-                    "unknown profile (known: none, riemer1984, riemer1984:lr, "
-                    "riemer1984:round, riemer1984:kinematics)",
-                    lhq_yr_lookup(root, "compat"));
+    lhq_error ce;
+    if (buf[0] && lhq_compat_parse(buf, &ac->compat, &ce) != LHQ_OK)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s", r->file, ce.msg); /* names every profile */
     struct fy_node *notes = lhq_yr_lookup(root, "notes");
     if (notes && !fy_node_is_scalar(notes))
         return lhq_yr_fail(r, LHQ_ETYPE, "notes", "expected a string", notes);
+    return LHQ_OK;
+}
 
-    /* flight condition (Table 2-1) */
+/* flight_condition (Table 2-1) */
+static lhq_status read_flight_condition(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
     struct fy_node *fc;
     if ((st = lhq_yr_get_section(r, root, "flight_condition", REQUIRED, &fc)))
         return st;
@@ -303,8 +294,13 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
                              "0.5*density*true_airspeed^2 = %g by more than 1%%",
                              r->file, qgiven / lhq_unit_factor(r->units, LHQ_Q_PRESSURE),
                              ac->qbar / lhq_unit_factor(r->units, LHQ_Q_PRESSURE));
+    return LHQ_OK;
+}
 
-    /* mass */
+/* mass: weight or mass, cg */
+static lhq_status read_mass(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
     struct fy_node *ms;
     if ((st = lhq_yr_get_section(r, root, "mass", REQUIRED, &ms)))
         return st;
@@ -336,8 +332,13 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->cg_pct_mac = NAN;
     if ((st = lhq_yr_get_number(r, ms, "mass", "cg_pct_mac", OPTIONAL, LHQ_Q_NONE, &ac->cg_pct_mac, NULL)))
         return st;
+    return LHQ_OK;
+}
 
-    /* geometry */
+/* geometry: S, b, cbar */
+static lhq_status read_geometry(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
     struct fy_node *ge;
     if ((st = lhq_yr_get_section(r, root, "geometry", REQUIRED, &ge)))
         return st;
@@ -350,8 +351,14 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
         return st;
     if ((st = lhq_yr_get_positive(r, ge, "geometry", "mac", LHQ_Q_LENGTH, &ac->cbar)))
         return st;
+    return LHQ_OK;
+}
 
-    /* inertia */
+/* inertia: the tensor in body or stability axes, rotated to body axes */
+static lhq_status read_inertia(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
+    char buf[LHQ_COMPAT_TEXT_MAX];
     struct fy_node *in;
     if ((st = lhq_yr_get_section(r, root, "inertia", REQUIRED, &in)))
         return st;
@@ -416,8 +423,13 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
         return lhq_error_set(r->err, LHQ_EVALUE,
                              "%s: inertia.ixz: |ixz| = %g must be below sqrt(ixx*izz) = %g",
                              r->file, fabs(g4[3]), sqrt(g4[0] * g4[2]));
+    return LHQ_OK;
+}
 
-    /* 1 g reference trim */
+/* the 1 g reference trim */
+static lhq_status read_reference_trim(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
     struct fy_node *rt;
     if ((st = lhq_yr_get_section(r, root, "reference_trim", REQUIRED, &rt)))
         return st;
@@ -440,16 +452,13 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
                              r->file, ac->de0);
     ac->alpha0 *= LHQ_DEG;
     ac->de0 *= LHQ_DEG;
+    return LHQ_OK;
+}
 
-    struct fy_node *dv;
-    if ((st = lhq_yr_get_section(r, root, "derivatives", REQUIRED, &dv)))
-        return st;
-    if ((st = read_derivatives(r, dv, ac)))
-        return st;
-
-    if ((st = read_limits(r, root, ac)))
-        return st;
-
+/* flight_control, and its sensors on the aircraft */
+static lhq_status read_flight_control(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
     struct fy_node *fcs;
     if ((st = lhq_yr_get_section(r, root, "flight_control", OPTIONAL, &fcs)))
         return st;
@@ -465,6 +474,30 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
                                  ac->fcs.sensors[i].name, d, LHQ_STATION_SPANS,
                                  LHQ_STATION_SPANS * ac->b);
     }
+    return LHQ_OK;
+}
+
+static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    lhq_status st;
+    if (!root)
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: the document is empty", r->file);
+    if (!fy_node_is_mapping(root))
+        return lhq_yr_fail(r, LHQ_ETYPE, "(top level)", "expected a mapping of sections", root);
+
+    static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
+                                      "mass", "geometry", "inertia", "reference_trim",
+                                      "derivatives", "surface_limits", "flight_control",
+                                      NULL};
+    struct fy_node *dv;
+    if ((st = lhq_yr_check_keys(r, root, "", top)) || (st = read_identity(r, root, ac)) ||
+        (st = read_flight_condition(r, root, ac)) || (st = read_mass(r, root, ac)) ||
+        (st = read_geometry(r, root, ac)) || (st = read_inertia(r, root, ac)) ||
+        (st = read_reference_trim(r, root, ac)) ||
+        (st = lhq_yr_get_section(r, root, "derivatives", REQUIRED, &dv)) ||
+        (st = read_derivatives(r, dv, ac)) || (st = read_limits(r, root, ac)) ||
+        (st = read_flight_control(r, root, ac)))
+        return st;
 
     /* derived quantities of absurd but finite inputs must stay usable */
     if (!isfinite(ac->qbar) || !(ac->qbar > 0.0) || !isfinite(ac->mass) || !(ac->mass > 0.0) ||
@@ -477,6 +510,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     lhq_coeffs c0;
     return lhq_aircraft_coeffs(ac, ac->alpha0, &c0, r->err);
 }
+
 
 /* The reader's entry: `name` stands for the file in messages. */
 static lhq_status load_doc(const char *name, lhq_yr_doc *doc, lhq_status st, lhq_aircraft *ac,
