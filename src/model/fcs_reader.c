@@ -528,26 +528,17 @@ static lhq_status resolve(rd *r, lhq_fcs *f)
     return check_static_loops(r, f);
 }
 
-lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
+/* inputs: name: unit (the pilot inputs) */
+static lhq_status read_inputs(rd *r, struct fy_node *sec, lhq_fcs *f)
 {
-    memset(f, 0, sizeof *f);
-    if (!sec)
-        return LHQ_OK;
-    f->present = 1;
-    static const char *const keys[] = {"notes", "inputs", "switches", "configurations",
-                                       "schedules", "sensors", "blocks", NULL};
-    lhq_status st = lhq_yr_check_keys(r, sec, "flight_control", keys);
-    if (st)
-        return st;
-
-    /* inputs: name: unit */
+    lhq_status st;
+    void *it = NULL;
+    struct fy_node_pair *p;
     struct fy_node *in;
     if ((st = lhq_yr_get_section(r, sec, "inputs", REQUIRED, &in)))
         return lhq_error_set(r->err, st, "%s: flight_control.inputs: %s", r->file,
                              st == LHQ_EMISSING ? "required mapping of pilot input: unit is "
                                                   "missing" : "expected a mapping of name: unit");
-    void *it = NULL;
-    struct fy_node_pair *p;
     while ((p = fy_node_mapping_iterate(in, &it)) != NULL) {
         if ((st = lhq_yr_limit(r, "flight_control.inputs", fy_node_mapping_item_count(in),
                                "inputs", LHQ_YR_CAP(f->inputs), "LHQ_FCS_MAX_INPUTS")))
@@ -576,8 +567,13 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
     if (f->ninputs == 0)
         return lhq_error_set(r->err, LHQ_EMISSING, "%s: flight_control.inputs: declare at least "
                              "one pilot input", r->file);
+    return LHQ_OK;
+}
 
-    /* switches */
+/* switches: a list of names, or NAME: {open_while: ...} */
+static lhq_status read_switches(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    lhq_status st;
     struct fy_node *pending_ow[LHQ_FCS_MAX_SWITCHES] = {0};
     struct fy_node *sw = lhq_yr_lookup(sec, "switches");
     if (sw) {
@@ -616,12 +612,18 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
             if (pending_ow[i] && (st = read_open_while(r, f, i, pending_ow[i])))
                 return st;
     }
+    return LHQ_OK;
+}
 
-    /* configurations: name: [switches on] */
+/* configurations: name: [switches on] */
+static lhq_status read_configurations(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    lhq_status st;
+    void *it = NULL;
+    struct fy_node_pair *p;
     struct fy_node *cf;
     if ((st = lhq_yr_get_section(r, sec, "configurations", REQUIRED, &cf)))
         return st;
-    it = NULL;
     while ((p = fy_node_mapping_iterate(cf, &it)) != NULL) {
         if ((st = lhq_yr_limit(r, "flight_control.configurations", fy_node_mapping_item_count(cf),
                                "configurations", LHQ_YR_CAP(f->configs), "LHQ_FCS_MAX_CONFIGS")))
@@ -646,6 +648,9 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
             int si;
             if ((st = read_when(r, f, fy_node_sequence_get_by_index(v, i), sf, &si)))
                 return st;
+            if (c->switches & (1u << si))
+                return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: switch '%s' listed twice",
+                                     r->file, sf, f->switches[si]);
             c->switches |= 1u << si;
         }
         f->nconfigs++;
@@ -653,12 +658,18 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
     if (f->nconfigs == 0)
         return lhq_error_set(r->err, LHQ_EMISSING, "%s: flight_control.configurations: declare at "
                              "least one", r->file);
+    return LHQ_OK;
+}
 
-    /* schedules: name: {by: n | delta_e_trim_deg, at: [...], values: [...]} */
+/* schedules: name: {by: n | delta_e_trim_deg, at: [...], values: [...]} */
+static lhq_status read_schedules(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    lhq_status st;
+    void *it = NULL;
+    struct fy_node_pair *p;
     struct fy_node *sc;
     if ((st = lhq_yr_get_section(r, sec, "schedules", OPTIONAL, &sc)))
         return st;
-    it = NULL;
     while (sc && (p = fy_node_mapping_iterate(sc, &it)) != NULL) {
         if ((st = lhq_yr_limit(r, "flight_control.schedules", fy_node_mapping_item_count(sc),
                                "schedules", LHQ_YR_CAP(f->schedules), "LHQ_FCS_MAX_SCHEDULES")))
@@ -710,12 +721,18 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
         s->n = na;
         f->nschedules++;
     }
+    return LHQ_OK;
+}
 
-    /* sensors: name: {axis: y | z, x, y, z} (station in the file's length unit) */
+/* sensors: name: {axis: y | z, x, y, z} (station in the file's length unit) */
+static lhq_status read_sensors(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    lhq_status st;
+    void *it = NULL;
+    struct fy_node_pair *p;
     struct fy_node *se;
     if ((st = lhq_yr_get_section(r, sec, "sensors", OPTIONAL, &se)))
         return st;
-    it = NULL;
     while (se && (p = fy_node_mapping_iterate(se, &it)) != NULL) {
         if ((st = lhq_yr_limit(r, "flight_control.sensors", fy_node_mapping_item_count(se),
                                "sensors", LHQ_YR_CAP(f->sensors), "LHQ_FCS_MAX_SENSORS")))
@@ -755,8 +772,13 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
                 return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: declared twice", r->file, sfld);
         f->nsensors++;
     }
+    return LHQ_OK;
+}
 
-    /* blocks, in file order (their states follow the aircraft's in this order) */
+/* blocks, in file order (their states follow the aircraft's in this order) */
+static lhq_status read_blocks(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    lhq_status st;
     struct fy_node *bl = lhq_yr_lookup(sec, "blocks");
     if (!bl)
         return lhq_error_set(r->err, LHQ_EMISSING, "%s: flight_control.blocks: required list is "
@@ -772,5 +794,22 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
             return st;
         f->nblocks = i + 1;
     }
+    return LHQ_OK;
+}
+
+lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
+{
+    memset(f, 0, sizeof *f);
+    if (!sec)
+        return LHQ_OK;
+    f->present = 1;
+    static const char *const keys[] = {"notes", "inputs", "switches", "configurations",
+                                       "schedules", "sensors", "blocks", NULL};
+    lhq_status st;
+    if ((st = lhq_yr_check_keys(r, sec, "flight_control", keys)) ||
+        (st = read_inputs(r, sec, f)) || (st = read_switches(r, sec, f)) ||
+        (st = read_configurations(r, sec, f)) || (st = read_schedules(r, sec, f)) ||
+        (st = read_sensors(r, sec, f)) || (st = read_blocks(r, sec, f)))
+        return st;
     return resolve(r, f);
 }
