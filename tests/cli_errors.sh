@@ -66,5 +66,12 @@ expect 2 "--on: 'delta_a' is not an input of this model (delta_ep, delta_rp, del
 expect 2 "--on: 'delta_ap' is not an input of this model (delta_e, delta_r, delta_a)" nlsim "$a7d" --input step --on delta_ap --magnitude 5
 expect 2 "--release-at: expected a positive time" nlsim "$a7d" --preset roll-full --release-at -1
 
+# An input history with a NUL byte is not text: named as such, not as a long line
+csvd=$(mktemp -d); trap 'rm -rf "$out" "$err" "$csvd"' EXIT
+printf 't_s,delta_e\n0,1\n0.1,\0002\n' >"$csvd/nul.csv"
+expect 1 "nul.csv:3: a NUL byte at column 5: not a text file" sim "$a7d" --input-csv "$csvd/nul.csv" --duration 1
+head -c 5000 /dev/zero | tr '\0' 1 | sed 's/^/t_s,/' >"$csvd/long.csv"
+expect 1 "long.csv:1: line longer than 4094 characters" sim "$a7d" --input-csv "$csvd/long.csv" --duration 1
+
 echo "$((n-fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]

@@ -41,6 +41,32 @@ static int split(char *line, char **f, int max)
     }
 }
 
+/* The next line into buf, its newline dropped: *got 1, or 0 at the end of the
+ * file.  A line longer than the buffer, a NUL byte (which fgets cannot tell
+ * from the end of the text) and a read error are errors naming the line. */
+static lhq_status read_line(FILE *fp, char *buf, const char *path, int *lineno, int *got,
+                            lhq_error *err)
+{
+    size_t n = 0;
+    int c;
+    *got = 0;
+    ++*lineno;
+    while ((c = getc(fp)) != EOF && c != '\n') {
+        if (c == '\0')
+            return lhq_error_set(err, LHQ_EPARSE, "%s:%d: a NUL byte at column %zu: not a text "
+                                 "file", path, *lineno, n + 1);
+        if (n == CSV_LINE - 2)
+            return lhq_error_set(err, LHQ_EPARSE, "%s:%d: line longer than %d characters", path,
+                                 *lineno, CSV_LINE - 2);
+        buf[n++] = (char)c;
+    }
+    if (c == EOF && ferror(fp))
+        return lhq_error_set(err, LHQ_EIO, "%s:%d: %s", path, *lineno, strerror(errno));
+    buf[n] = '\0';
+    *got = c != EOF || n > 0;
+    return LHQ_OK;
+}
+
 lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nsteps,
                          double *table, lhq_error *err)
 {
@@ -60,19 +86,16 @@ lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nste
     int cap = 0;
     lhq_status st = LHQ_OK;
     /* header */
+    int got;
     for (;;) {
-        if (!fgets(line, sizeof line, fp)) {
+        if ((st = read_line(fp, line, path, &lineno, &got, err)))
+            goto out;
+        if (!got) {
             st = lhq_error_set(err, LHQ_EPARSE, "%s: no header (expected t_s,<input>,...)", path);
             goto out;
         }
-        lineno++;
-        if (line[0] != '#' && strspn(line, " \t\r\n") != strlen(line))
+        if (line[0] != '#' && strspn(line, " \t\r") != strlen(line))
             break;
-    }
-    if (!strchr(line, '\n') && !feof(fp)) {
-        st = lhq_error_set(err, LHQ_EPARSE, "%s:%d: line longer than %d characters", path,
-                           lineno, CSV_LINE - 2);
-        goto out;
     }
     int nf = split(line, f, LHQ_MAX_U + 2);
     if (nf < 0) {
@@ -103,14 +126,12 @@ lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nste
             }
     }
     /* rows */
-    while (fgets(line, sizeof line, fp)) {
-        lineno++;
-        if (!strchr(line, '\n') && !feof(fp)) {
-            st = lhq_error_set(err, LHQ_EPARSE, "%s:%d: line longer than %d characters", path,
-                               lineno, CSV_LINE - 2);
+    for (;;) {
+        if ((st = read_line(fp, line, path, &lineno, &got, err)))
             goto out;
-        }
-        if (line[0] == '#' || strspn(line, " \t\r\n") == strlen(line))
+        if (!got)
+            break;
+        if (line[0] == '#' || strspn(line, " \t\r") == strlen(line))
             continue;
         nf = split(line, f, LHQ_MAX_U + 2);
         if (nf != ncol + 1) {

@@ -90,6 +90,33 @@ static int core_int_text(const char *t)
     return 1;
 }
 
+/* A float of the YAML 1.2 core schema (10.2.1.4):
+ * [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)?  -- strtod also takes
+ * hex floats (0x1p3), inf, nan and infinity, which YAML reads as strings. */
+static int core_float_text(const char *t)
+{
+    const char *d = t + (t[0] == '+' || t[0] == '-');
+    int digits = 0;
+    while (isdigit((unsigned char)*d))
+        d++, digits++;
+    if (*d == '.') {
+        d++;
+        while (isdigit((unsigned char)*d))
+            d++, digits++;
+    }
+    if (!digits)
+        return 0;
+    if (*d == 'e' || *d == 'E') {
+        d++;
+        d += *d == '+' || *d == '-';
+        if (!isdigit((unsigned char)*d))
+            return 0;
+        while (isdigit((unsigned char)*d))
+            d++;
+    }
+    return *d == '\0';
+}
+
 /* Parse a plain scalar as a finite number.  A tag is honoured: !!int and
  * !!float are numbers, !!str (or any other) is not. */
 lhq_status lhq_yr_scalar_number(rd *r, struct fy_node *n, const char *field, double *out)
@@ -127,6 +154,9 @@ lhq_status lhq_yr_scalar_number(rd *r, struct fy_node *n, const char *field, dou
             return lhq_yr_fail(r, LHQ_EVALUE, field, "must be finite", n);
         return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a number", n);
     }
+    if (!core_float_text(buf) && !core_int_text(buf))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a number (decimal digits, or a 0x "
+                           "integer: YAML 1.2 reads other spellings as strings)", n);
     if (!isfinite(v))
         return lhq_yr_fail(r, LHQ_EVALUE, field, "must be finite", n);
     if (tag && strcmp(tag, "int") == 0 && !core_int_text(buf))
@@ -237,6 +267,12 @@ lhq_status lhq_yr_scalar_string(rd *r, struct fy_node *n, const char *field, cha
     const char *s = fy_node_get_scalar(n, &len);
     if (!s || len == 0)
         return lhq_yr_fail(r, LHQ_EVALUE, field, "must not be empty", n);
+    /* a plain ~, null, Null, NULL is YAML 1.2's null (core schema 10.3.2), not text */
+    if (!tag && fy_node_get_style(n) == FYNS_PLAIN &&
+        ((len == 1 && s[0] == '~') ||
+         (len == 4 && (!memcmp(s, "null", 4) || !memcmp(s, "Null", 4) || !memcmp(s, "NULL", 4)))))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a string, not null (quote it to mean "
+                           "the text)", n);
     /* the file is UTF-8, but an escape ("\0", "\ud800") can make a string that is not */
     if (lhq_utf8_invalid_at(s, len) < len)
         return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: not valid UTF-8 text (or a NUL) at "

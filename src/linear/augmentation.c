@@ -163,7 +163,7 @@ static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss 
     w->nw = W_SENSORS + f->nsensors + f->nblocks;
     w->ncol = NX + w->nxi + w->nu;
     if (NX + w->nxi > LHQ_MAX_X)
-        return lhq_error_set(err, LHQ_EINVAL, "%s: flight_control: %d states exceed %d",
+        return lhq_error_set(err, LHQ_EINVAL, "%s: flight_control: the model would have %d states, more than the limit of %d (LHQ_MAX_X)",
                              ac->source, NX + w->nxi, LHQ_MAX_X);
     memset(w->M, 0, sizeof w->M);
     memset(w->Mw, 0, sizeof w->Mw);
