@@ -67,127 +67,130 @@ static lhq_status read_line(FILE *fp, char *buf, const char *path, int *lineno, 
     return LHQ_OK;
 }
 
-lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nsteps,
-                         double *table, lhq_error *err)
-{
-    const int m = ss->nu;
-    if (!(dt > 0) || nsteps < 0)
-        return lhq_error_set(err, LHQ_EINVAL, "%s: bad sampling (dt %g, %d steps)", path, dt,
-                             nsteps);
+/* The rows read so far: times, and ncol values per row (file columns). */
+typedef struct {
+    const char *path;
+    const lhq_ss *ss;
     FILE *fp;
-    lhq_status ost = lhq_open_regular(path, &fp, err);
-    if (ost)
-        return ost;
+    int lineno, ncol, nrows, cap;
+    int col[LHQ_MAX_U + 1]; /* the model input of each data column */
+    double *t, *v;
     char line[CSV_LINE];
+} csv_in;
+
+/* The header line t_s,<input>,...: each name an input of the model, once. */
+static lhq_status read_header(csv_in *c, lhq_error *err)
+{
     char *f[LHQ_MAX_U + 2];
-    int col[LHQ_MAX_U + 1]; /* model input of each data column */
-    int ncol = 0, lineno = 0, nrows = 0;
-    double *t = NULL, *v = NULL; /* the file's rows */
-    int cap = 0;
-    lhq_status st = LHQ_OK;
-    /* header */
     int got;
+    lhq_status st;
+    do {
+        if ((st = read_line(c->fp, c->line, c->path, &c->lineno, &got, err)))
+            return st;
+        if (!got)
+            return lhq_error_set(err, LHQ_EPARSE, "%s: no header (expected t_s,<input>,...)",
+                                 c->path);
+    } while (c->line[0] == '#' || strspn(c->line, " \t\r") == strlen(c->line));
+    int nf = split(c->line, f, LHQ_MAX_U + 2);
+    if (nf < 0)
+        return lhq_error_set(err, LHQ_EPARSE, "%s:%d: more than %d columns: a model has at most "
+                             "%d inputs (LHQ_MAX_U; this one has %d) after t_s", c->path,
+                             c->lineno, LHQ_MAX_U + 2, LHQ_MAX_U, c->ss->nu);
+    if (nf < 2 || strcmp(f[0], "t_s") != 0)
+        return lhq_error_set(err, LHQ_EPARSE,
+                             "%s:%d: the header must be t_s then input names (got '%.*s')",
+                             c->path, c->lineno, SHOW(f[0]));
+    c->ncol = nf - 1;
+    for (int k = 0; k < c->ncol; k++) {
+        c->col[k] = lhq_input_index(c->ss, f[k + 1]);
+        if (c->col[k] < 0)
+            return lhq_error_set(err, LHQ_EPARSE, "%s:%d: column %d: '%.*s' is not an input of "
+                                 "the model", c->path, c->lineno, k + 2, SHOW(f[k + 1]));
+        for (int d = 0; d < k; d++)
+            if (c->col[d] == c->col[k])
+                return lhq_error_set(err, LHQ_EPARSE, "%s:%d: column %d: '%.*s' given twice",
+                                     c->path, c->lineno, k + 2, SHOW(f[k + 1]));
+    }
+    return LHQ_OK;
+}
+
+/* Room for one more row (doubling, up to LHQ_CSV_ROWS_MAX). */
+static lhq_status grow(csv_in *c, lhq_error *err)
+{
+    if (c->nrows == LHQ_CSV_ROWS_MAX)
+        return lhq_error_set(err, LHQ_ERANGE, "%s:%d: more than %d rows exceed the limit "
+                             "(LHQ_CSV_ROWS_MAX)", c->path, c->lineno, LHQ_CSV_ROWS_MAX);
+    if (c->nrows < c->cap)
+        return LHQ_OK;
+    int cap = c->cap ? 2 * c->cap : 256;
+    if (cap > LHQ_CSV_ROWS_MAX)
+        cap = LHQ_CSV_ROWS_MAX;
+    double *nt = realloc(c->t, sizeof(double) * (size_t)cap);
+    if (nt)
+        c->t = nt;
+    double *nv = nt ? realloc(c->v, sizeof(double) * (size_t)cap * (size_t)c->ncol) : NULL;
+    if (!nt || !nv)
+        return lhq_error_set(err, LHQ_ENOMEM, "%s: out of memory", c->path);
+    c->v = nv;
+    c->cap = cap;
+    return LHQ_OK;
+}
+
+/* One data row: as many finite numbers as the header has names, t_s increasing. */
+static lhq_status read_row(csv_in *c, char **f, int nf, lhq_error *err)
+{
+    if (nf != c->ncol + 1)
+        return lhq_error_set(err, LHQ_EPARSE, "%s:%d: %d values, the header has %d", c->path,
+                             c->lineno, nf < 0 ? LHQ_MAX_U + 2 : nf, c->ncol + 1);
+    lhq_status st = grow(c, err);
+    if (st)
+        return st;
+    const int r = c->nrows;
+    for (int k = 0; k <= c->ncol; k++) {
+        char *end;
+        double x = strtod(f[k], &end);
+        if (end == f[k] || *end != '\0' || !isfinite(x))
+            return lhq_error_set(err, LHQ_EVALUE, "%s:%d: column %d: '%.*s' is not a finite "
+                                 "number", c->path, c->lineno, k + 1, SHOW(f[k]));
+        if (k == 0)
+            c->t[r] = x;
+        else
+            c->v[(size_t)r * c->ncol + (k - 1)] = x;
+    }
+    if (r > 0 && !(c->t[r] > c->t[r - 1]))
+        return lhq_error_set(err, LHQ_EVALUE, "%s:%d: t_s %g does not increase (previous %g)",
+                             c->path, c->lineno, c->t[r], c->t[r - 1]);
+    c->nrows++;
+    return LHQ_OK;
+}
+
+static lhq_status read_rows(csv_in *c, lhq_error *err)
+{
+    char *f[LHQ_MAX_U + 2];
+    int got;
+    lhq_status st;
     for (;;) {
-        if ((st = read_line(fp, line, path, &lineno, &got, err)))
-            goto out;
-        if (!got) {
-            st = lhq_error_set(err, LHQ_EPARSE, "%s: no header (expected t_s,<input>,...)", path);
-            goto out;
-        }
-        if (line[0] != '#' && strspn(line, " \t\r") != strlen(line))
-            break;
-    }
-    int nf = split(line, f, LHQ_MAX_U + 2);
-    if (nf < 0) {
-        st = lhq_error_set(err, LHQ_EPARSE, "%s:%d: more than %d columns: a model has at most "
-                           "%d inputs (LHQ_MAX_U; this one has %d) after t_s", path, lineno,
-                           LHQ_MAX_U + 2, LHQ_MAX_U, m);
-        goto out;
-    }
-    if (nf < 2 || strcmp(f[0], "t_s") != 0) {
-        st = lhq_error_set(err, LHQ_EPARSE,
-                           "%s:%d: the header must be t_s then input names (got '%.*s')", path,
-                           lineno, SHOW(f[0]));
-        goto out;
-    }
-    ncol = nf - 1;
-    for (int c = 0; c < ncol; c++) {
-        col[c] = lhq_input_index(ss, f[c + 1]);
-        if (col[c] < 0) {
-            st = lhq_error_set(err, LHQ_EPARSE, "%s:%d: column %d: '%.*s' is not an input of "
-                               "the model", path, lineno, c + 2, SHOW(f[c + 1]));
-            goto out;
-        }
-        for (int d = 0; d < c; d++)
-            if (col[d] == col[c]) {
-                st = lhq_error_set(err, LHQ_EPARSE, "%s:%d: column %d: '%.*s' given twice",
-                                   path, lineno, c + 2, SHOW(f[c + 1]));
-                goto out;
-            }
-    }
-    /* rows */
-    for (;;) {
-        if ((st = read_line(fp, line, path, &lineno, &got, err)))
-            goto out;
+        if ((st = read_line(c->fp, c->line, c->path, &c->lineno, &got, err)))
+            return st;
         if (!got)
             break;
-        if (line[0] == '#' || strspn(line, " \t\r") == strlen(line))
+        if (c->line[0] == '#' || strspn(c->line, " \t\r") == strlen(c->line))
             continue;
-        nf = split(line, f, LHQ_MAX_U + 2);
-        if (nf != ncol + 1) {
-            st = lhq_error_set(err, LHQ_EPARSE, "%s:%d: %d values, the header has %d", path,
-                               lineno, nf < 0 ? LHQ_MAX_U + 2 : nf, ncol + 1);
-            goto out;
-        }
-        if (nrows == LHQ_CSV_ROWS_MAX) {
-            st = lhq_error_set(err, LHQ_ERANGE, "%s:%d: more than %d rows exceed the limit "
-                               "(LHQ_CSV_ROWS_MAX)", path, lineno, LHQ_CSV_ROWS_MAX);
-            goto out;
-        }
-        if (nrows == cap) {
-            cap = cap ? 2 * cap : 256;
-            if (cap > LHQ_CSV_ROWS_MAX)
-                cap = LHQ_CSV_ROWS_MAX;
-            double *nt = realloc(t, sizeof(double) * (size_t)cap);
-            if (nt)
-                t = nt;
-            double *nv = nt ? realloc(v, sizeof(double) * (size_t)cap * (size_t)ncol) : NULL;
-            if (!nt || !nv) {
-                st = lhq_error_set(err, LHQ_ENOMEM, "%s: out of memory", path);
-                goto out;
-            }
-            v = nv;
-        }
-        for (int c = 0; c <= ncol; c++) {
-            char *end;
-            errno = 0;
-            double x = strtod(f[c], &end);
-            if (end == f[c] || *end != '\0' || !isfinite(x)) {
-                st = lhq_error_set(err, LHQ_EVALUE, "%s:%d: column %d: '%.*s' is not a finite "
-                                   "number", path, lineno, c + 1, SHOW(f[c]));
-                goto out;
-            }
-            if (c == 0)
-                t[nrows] = x;
-            else
-                v[(size_t)nrows * ncol + (c - 1)] = x;
-        }
-        if (nrows > 0 && !(t[nrows] > t[nrows - 1])) {
-            st = lhq_error_set(err, LHQ_EVALUE, "%s:%d: t_s %g does not increase (previous %g)",
-                               path, lineno, t[nrows], t[nrows - 1]);
-            goto out;
-        }
-        nrows++;
+        if ((st = read_row(c, f, split(c->line, f, LHQ_MAX_U + 2), err)))
+            return st;
     }
-    if (ferror(fp)) {
-        st = lhq_error_set(err, LHQ_EIO, "%s: read error: %s", path, strerror(errno));
-        goto out;
-    }
-    if (nrows == 0) {
-        st = lhq_error_set(err, LHQ_EPARSE, "%s: no data rows after the header", path);
-        goto out;
-    }
-    /* sample at kT: linear between rows, zero before the first, last value after */
+    if (c->nrows == 0)
+        return lhq_error_set(err, LHQ_EPARSE, "%s: no data rows after the header", c->path);
+    return LHQ_OK;
+}
+
+/* Sample the rows at kT: linear between rows, zero before the first, the
+ * last value after; in the model's units. */
+static lhq_status resample(const csv_in *c, double dt, int nsteps, double *table,
+                           lhq_error *err)
+{
+    const int m = c->ss->nu, ncol = c->ncol, nrows = c->nrows;
+    const double *t = c->t, *v = c->v;
     memset(table, 0, sizeof(double) * (size_t)(nsteps + 1) * (size_t)m);
     int r = 0;
     for (int k = 0; k <= nsteps; k++) {
@@ -195,32 +198,49 @@ lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nste
         while (r < nrows && t[r] <= tk)
             r++;
         /* t[r-1] <= tk < t[r] */
-        for (int c = 0; c < ncol; c++) {
+        for (int j = 0; j < ncol; j++) {
             double val;
             if (r == 0)
                 val = 0.0;
             else if (r == nrows)
-                val = v[(size_t)(nrows - 1) * ncol + c];
+                val = v[(size_t)(nrows - 1) * ncol + j];
             else {
-                double a = v[(size_t)(r - 1) * ncol + c], b = v[(size_t)r * ncol + c];
+                double a = v[(size_t)(r - 1) * ncol + j], b = v[(size_t)r * ncol + j];
                 /* the fraction from halves: exact scaling, and t[r] - t[r-1] of rows
                  * at -1e308 and 1e308 does not overflow to inf (which gave 0, the
                  * previous row's value, silently) */
                 const double w = (0.5 * tk - 0.5 * t[r - 1]) / (0.5 * t[r] - 0.5 * t[r - 1]);
                 val = a + (b - a) * w;
             }
-            val *= lhq_input_user_scale(ss, col[c]);
-            if (!isfinite(val)) { /* e.g. 1e308 next to -1e308 */
-                st = lhq_error_set(err, LHQ_EVALUE, "%s: %s overflows at t = %g s", path,
-                                   ss->u[col[c]].name, tk);
-                goto out;
-            }
-            table[(size_t)k * m + col[c]] = val;
+            val *= lhq_input_user_scale(c->ss, c->col[j]);
+            if (!isfinite(val)) /* e.g. 1e308 next to -1e308 */
+                return lhq_error_set(err, LHQ_EVALUE, "%s: %s overflows at t = %g s", c->path,
+                                     c->ss->u[c->col[j]].name, tk);
+            table[(size_t)k * m + c->col[j]] = val;
         }
     }
-out:
-    free(t);
-    free(v);
-    fclose(fp);
+    return LHQ_OK;
+}
+
+lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nsteps,
+                         double *table, lhq_error *err)
+{
+    if (!(dt > 0) || nsteps < 0)
+        return lhq_error_set(err, LHQ_EINVAL, "%s: bad sampling (dt %g, %d steps)", path, dt,
+                             nsteps);
+    csv_in *c = calloc(1, sizeof *c); /* the line buffer is 4 KiB: off the stack */
+    if (!c)
+        return lhq_error_set(err, LHQ_ENOMEM, "%s: out of memory", path);
+    c->path = path;
+    c->ss = ss;
+    lhq_status st = lhq_open_regular(path, &c->fp, err);
+    if (!st) {
+        if (!(st = read_header(c, err)) && !(st = read_rows(c, err)))
+            st = resample(c, dt, nsteps, table, err);
+        fclose(c->fp);
+    }
+    free(c->t);
+    free(c->v);
+    free(c);
     return st;
 }
