@@ -94,3 +94,38 @@ void check_close(const char *what, double got, double want, double tol)
         fail_msg("%s: got %.8g, reference %.8g, |difference| %.3g > tolerance %.3g", what, got,
                  want, fabs(got - want), tol);
 }
+
+const char *const ref_mode_keys[5] = {"phugoid", "short_period", "dutch_roll", "spiral", "roll"};
+
+static int ref_part_outside(double got, struct fy_node *r, const char *path, double mag)
+{
+    double want = ref_num(r, path);
+    double tol = fmax(0.01 * mag, 0.5 * pow(10.0, -ref_decimals(r, path))) + 1e-12;
+    return !(fabs(got - want) <= tol);
+}
+
+unsigned ref_table_3_1_outside(const lhq_modal *m, const char *key, int g,
+                               lhq_mode_kind spiral_kind)
+{
+    static const lhq_mode_kind kinds[5] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
+                                           LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL, LHQ_MODE_ROLL};
+    unsigned out = 0;
+    for (int k = 0; k < 5; k++) {
+        char path[96];
+        snprintf(path, sizeof path, "/table_3_1/modes/%s/%s/%d", ref_mode_keys[k], key, g - 1);
+        struct fy_node *r = ref_at(NULL, path);
+        const lhq_mode *md = lhq_modes_find(m, k == 3 ? spiral_kind : kinds[k]);
+        int bad;
+        if (!md)
+            bad = 1;
+        else if (k < 3) {
+            double mag = hypot(ref_num(r, "/eig/value/0"), ref_num(r, "/eig/value/1"));
+            bad = ref_part_outside(md->re, r, "/eig/value/0", mag) ||
+                  ref_part_outside(fabs(md->im), r, "/eig/value/1", mag);
+        } else
+            bad = ref_part_outside(md->re, r, "/eig/value", fabs(ref_num(r, "/eig/value")));
+        if (bad)
+            out |= 1u << k;
+    }
+    return out;
+}

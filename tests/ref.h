@@ -32,4 +32,15 @@ int a7d_group_teardown(void **state);
 /* |got - want| <= tol, with a message naming what is compared. */
 void check_close(const char *what, double got, double want, double tol);
 
+/* Table 3-1 (seed-tables.json /table_3_1/modes/<mode>/<key>/<g-1>), key
+ * "basic", "mechanical" or "full_augmentation": a bit (1 << k, k in the
+ * order phugoid, short_period, dutch_roll, spiral, roll) for each root of
+ * the modal analysis outside the published value by more than 1 % of its
+ * magnitude or half a unit of its last printed digit (each part of a
+ * complex root), or not named.  spiral_kind says which root the seed's
+ * "spiral" is (LHQ_MODE_SPIRAL or LHQ_MODE_SPIRAL_FCS). */
+unsigned ref_table_3_1_outside(const lhq_modal *m, const char *key, int g,
+                               lhq_mode_kind spiral_kind);
+extern const char *const ref_mode_keys[5];
+
 #endif

@@ -30,9 +30,20 @@ static double tol_of(struct fy_node *r, const char *path, double scale)
 
 /* Table 3-1, one configuration: every eigenvalue within 1 % of its
  * magnitude or half a unit of its last printed digit; omega_n, zeta and the
- * period likewise.  For the full-augmentation spiral the nearer of spiral
- * and spiral_fcs is compared (the seed's "spiral" is at 1 g and 2 g the root
- * with the smaller aircraft participation, a7d-reading section 6). */
+ * period likewise.
+ *
+ * The full-augmentation spiral: two small real roots carry spiral content
+ * (the spiral couples with the yaw integrator delta_r8).  Which one the seed
+ * lists is decided by the reconciled reading (shared/reference/a7d-reading.md
+ * section 6, docs/validation.md): at 1 g and 2 g the seed's "spiral" is the
+ * root with the smaller aircraft participation (loadhq's spiral_fcs), at 3 g
+ * the other one (spiral).  That root is asserted, and the other is asserted
+ * NOT to match, so that the choice is not a pick of whichever is nearer. */
+static lhq_mode_kind seed_spiral_kind(const char *fcs, int g)
+{
+    return strcmp(fcs, "full") == 0 && g <= 2 ? LHQ_MODE_SPIRAL_FCS : LHQ_MODE_SPIRAL;
+}
+
 static void check_config(const char *fcs, const char *key)
 {
     lhq_point *p = malloc(sizeof *p), *d = malloc(sizeof *d);
@@ -75,22 +86,28 @@ static void check_config(const char *fcs, const char *key)
             } else {
                 double want = ref_num(r, "/eig/value");
                 const lhq_mode *use = md;
-                const lhq_mode *alt = mode_kinds[k] == LHQ_MODE_SPIRAL
-                                          ? lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL_FCS) : NULL;
-                const char *which = "spiral";
-                if (alt && fabs(alt->re - want) < fabs(md->re - want)) {
-                    use = alt;
-                    which = "spiral_fcs";
+                const char *which = mode_kinds[k] == LHQ_MODE_SPIRAL ? "spiral" : "roll";
+                if (mode_kinds[k] == LHQ_MODE_SPIRAL) {
+                    lhq_mode_kind sk = seed_spiral_kind(fcs, g);
+                    lhq_mode_kind other = sk == LHQ_MODE_SPIRAL ? LHQ_MODE_SPIRAL_FCS
+                                                                : LHQ_MODE_SPIRAL;
+                    use = lhq_modes_find(&p->modal, sk);
+                    if (!use)
+                        fail_msg("%s %d g: %s not named", fcs, g, lhq_mode_name(sk));
+                    which = lhq_mode_name(sk);
+                    const lhq_mode *o = lhq_modes_find(&p->modal, other);
+                    if (o && fabs(o->re - want) <= tol_of(r, "/eig/value", fabs(want)))
+                        fail_msg("%s %d g: %s (%.4f) also matches the seed's spiral %.4f: the "
+                                 "reading's choice is not decided by the numbers", fcs, g,
+                                 lhq_mode_name(other), o->re, want);
                 }
-                snprintf(w, sizeof w, "%s %d g %s root (%s)", fcs, g, mode_keys[k],
-                         mode_kinds[k] == LHQ_MODE_SPIRAL ? which : "roll");
+                snprintf(w, sizeof w, "%s %d g %s root (%s)", fcs, g, mode_keys[k], which);
                 check_close(w, use->re, want, tol_of(r, "/eig/value", fabs(want)));
                 const lhq_mode *duse = dd;
                 if (use != md)
-                    duse = lhq_modes_find(&d->modal, LHQ_MODE_SPIRAL_FCS);
+                    duse = lhq_modes_find(&d->modal, use->kind);
                 printf("  %-10s %d g %-12s seed %8.4f          riemer1984 %8.4f (%s)  default "
-                       "%8.4f  moves %5.2f %%\n", fcs, g, mode_keys[k], want, use->re,
-                       mode_kinds[k] == LHQ_MODE_SPIRAL ? which : "roll",
+                       "%8.4f  moves %5.2f %%\n", fcs, g, mode_keys[k], want, use->re, which,
                        duse ? duse->re : NAN,
                        duse ? 100 * fabs(duse->re - use->re) / fabs(use->re) : NAN);
             }
@@ -116,6 +133,88 @@ static void test_table_3_1_full(void **state)
     check_config("full", "full_augmentation");
 }
 
+/* The profile's elements one at a time against the Mechanical and Full Aug
+ * rows of Table 3-1 (docs/compat.md, include/loadhq/compat.h): the profile
+ * without the element (riemer1984 minus it) is compared with the published
+ * roots (ref_table_3_1_outside), and the roots it takes outside the table
+ * are asserted.  What the thesis's programs did, element by element:
+ *  - lr (line 4150, N'da with L_r) enters A only through the roll-rate
+ *    feedback: mechanical moves nothing (identity, 1e-12); full augmentation
+ *    the dutch roll, roll and spiral at every load factor (a7d-reading
+ *    section 4.1: up to 5 % and 4.4 %);
+ *  - sensor (eq C38) acts through the a_y loop and the trim rates: nothing
+ *    mechanical or at 1 g (identity); full augmentation the spiral at 2 g,
+ *    the spiral and the roll at 3 g (the roll by 1.02 %, just beyond 1 %);
+ *  - kinematics, partials vanish wings level: nothing at 1 g (identity);
+ *    the phugoid and spiral at 2 and 3 g (full 2 g: the phugoid only);
+ *  - round: the slow spiral (mechanical 2 and 3 g, full 3 g). */
+#define PH (1u << 0)
+#define DR (1u << 2)
+#define SPL (1u << 3)
+#define RL (1u << 4)
+static void test_compat_elements_fcs(void **state)
+{
+    (void)state;
+    static const struct {
+        const char *fcs, *key;
+        lhq_compat el;
+        unsigned needed[3]; /* roots outside Table 3-1 without the element, 1/2/3 g */
+        unsigned no_move;   /* load factors (bit g) where the element moves nothing */
+    } cases[] = {
+        {"mechanical", "mechanical", LHQ_COMPAT_LR_IN_NDA, {0, 0, 0}, 2 | 4 | 8},
+        {"mechanical", "mechanical", LHQ_COMPAT_SENSOR, {0, 0, 0}, 2 | 4 | 8},
+        {"mechanical", "mechanical", LHQ_COMPAT_ROUND5, {0, SPL, SPL}, 0},
+        {"mechanical", "mechanical", LHQ_COMPAT_THETA_ALPHA, {0, PH | SPL, PH | SPL}, 2},
+        {"mechanical", "mechanical", LHQ_COMPAT_PARTIALS, {0, PH | SPL, SPL}, 2},
+        {"full", "full_augmentation", LHQ_COMPAT_LR_IN_NDA,
+         {DR | SPL | RL, DR | SPL | RL, DR | SPL | RL}, 0},
+        {"full", "full_augmentation", LHQ_COMPAT_SENSOR, {0, SPL, SPL | RL}, 2},
+        {"full", "full_augmentation", LHQ_COMPAT_ROUND5, {0, 0, SPL}, 0},
+        {"full", "full_augmentation", LHQ_COMPAT_THETA_ALPHA, {0, PH, PH | SPL}, 2},
+        {"full", "full_augmentation", LHQ_COMPAT_PARTIALS, {0, PH | SPL, PH | SPL}, 2},
+    };
+    lhq_point *p = malloc(sizeof *p), *all = malloc(sizeof *all);
+    for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+        int cfg = lhq_point_config(ac, cases[k].fcs);
+        assert_true(cfg >= 0);
+        for (int g = 1; g <= 3; g++) {
+            lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
+            lhq_error e;
+            lhq_mode_kind sk = seed_spiral_kind(cases[k].fcs, g);
+            if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, cfg, all, &e) ||
+                lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984 & ~cases[k].el, cfg, p, &e))
+                fail_msg("%s", e.msg);
+            assert_int_equal(ref_table_3_1_outside(&all->modal, cases[k].key, g, sk), 0);
+            unsigned out = ref_table_3_1_outside(&p->modal, cases[k].key, g, sk);
+            printf("  %-10s %d g riemer1984 without %-22s", cases[k].fcs, g,
+                   lhq_compat_name(cases[k].el));
+            for (int m = 0; m < 5; m++) {
+                lhq_mode_kind kind = m == 3 ? sk : mode_kinds[m];
+                const lhq_mode *a = lhq_modes_find(&p->modal, kind);
+                const lhq_mode *b = lhq_modes_find(&all->modal, kind);
+                assert_non_null(b);
+                double mv = a ? hypot(a->re - b->re, a->im - b->im) / b->omega_n : NAN;
+                printf(" %s %6.2f%%%s", mode_keys[m], 100 * mv, out & (1u << m) ? "*" : "");
+                if (cases[k].no_move & (1u << g)) {
+                    char w[128];
+                    snprintf(w, sizeof w, "%s %d g %s: %s moves nothing", cases[k].fcs, g,
+                             mode_keys[m], lhq_compat_name(cases[k].el));
+                    assert_non_null(a);
+                    check_close(w, mv, 0.0, 1e-12);
+                }
+            }
+            puts("  (* outside Table 3-1)");
+            if (out != cases[k].needed[g - 1])
+                fail_msg("%s %d g, riemer1984 without %s: roots outside Table 3-1 are %#x, "
+                         "expected %#x (bits: phugoid, short period, dutch roll, spiral, roll)",
+                         cases[k].fcs, g, lhq_compat_name(cases[k].el), out,
+                         cases[k].needed[g - 1]);
+        }
+    }
+    free(p);
+    free(all);
+}
+
 /* Chapter III conversion table (seed-tables.json chapter_3_gain_conversion_dB):
  * the seed lists -20 log10 of the static surface/pilot-force gain. */
 static void test_chapter_3_gains(void **state)
@@ -123,6 +222,7 @@ static void test_chapter_3_gains(void **state)
     (void)state;
     struct fy_node *t = ref_at(NULL, "/chapter_3_gain_conversion_dB");
     int mech = lhq_point_config(ac, "mechanical"), full = lhq_point_config(ac, "full");
+    double cas_c[3], cas_tol[3];
     for (int g = 1; g <= 3; g++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
         lhq_trim tr;
@@ -142,11 +242,31 @@ static void test_chapter_3_gains(void **state)
         check_close(w, -20 * log10(gf[1][1]), ref_num(t, "/rudder/full_augmentation"), 0.1);
         snprintf(w, sizeof w, "%d g aileron dB (mechanical)", g);
         check_close(w, -20 * log10(gm[2][2]), ref_num(t, "/aileron/mechanical"), 0.1);
-        /* full augmentation: reported, not reproduced (docs/validation.md) */
+        /* Full augmentation: NOT reproduced, a documented deviation
+         * (docs/validation.md, "Chapter III static-gain table": the seed's
+         * full-augmentation conversions cannot be derived from the control
+         * system of its Appendix C and program).  Asserted as a deviation:
+         * loadhq's gain lies outside the seed's printed 0.05 dB, so that a
+         * change that reproduced the seed (or moved the gain) fails here
+         * and the documentation is revisited. */
         snprintf(p, sizeof p, "/elevator/full_augmentation/%dg", g);
-        printf("  %d g full aug: elevator %.2f dB (seed %.1f), aileron %.2f dB (seed %.1f)\n", g,
-               -20 * log10(gf[0][0]), ref_num(t, p), -20 * log10(gf[2][2]),
-               ref_num(t, "/aileron/full_augmentation"));
+        double fe = -20 * log10(gf[0][0]), fa = -20 * log10(gf[2][2]);
+        double se = ref_num(t, p), sa = ref_num(t, "/aileron/full_augmentation");
+        printf("  %d g full aug: elevator %.2f dB (seed %.1f), aileron %.2f dB (seed %.1f): "
+               "documented deviation\n", g, fe, se, fa, sa);
+        snprintf(w, sizeof w, "%d g full-aug elevator dB differs from the seed (documented)", g);
+        if (!(fabs(fe - se) > 0.05))
+            fail_msg("%s: loadhq %.3f, seed %.1f now agree: update docs/validation.md", w, fe, se);
+        if (!(fabs(fa - sa) > 0.05))
+            fail_msg("%d g full-aug aileron dB: loadhq %.3f, seed %.1f now agree: update "
+                     "docs/validation.md", g, fa, sa);
+        /* What the seed's own numbers say (docs/validation.md): its three
+         * elevator values are K_T/32 plus one CAS contribution c that does
+         * not change with load factor.  c from each printed value, with the
+         * printed half unit (0.05 dB) propagated: dG = G ln10/20 * 0.05. */
+        double Gs = pow(10.0, -se / 20.0);
+        cas_c[g - 1] = Gs - (g == 1 ? 0.05 : g == 2 ? 0.075 : 0.1) / 32.0;
+        cas_tol[g - 1] = Gs * log(10.0) / 20.0 * 0.05;
         /* the control system alone is the sum of its parallel paths */
         double KT = g == 1 ? 0.05 : g == 2 ? 0.075 : 0.1;
         /* (gains are the limit s -> 0 taken at s = 1e-9: relative error ~1e-9) */
@@ -154,6 +274,14 @@ static void test_chapter_3_gains(void **state)
         check_close("aileron full = mech + .063/3", gf[2][2],
                     2.0 / 12.8 * 1.238 / 12.5 + 0.063 / 3, 1e-10);
     }
+    for (int g = 2; g <= 3; g++) {
+        char w[96];
+        snprintf(w, sizeof w, "seed's implied CAS contribution, %d g against 1 g (rad/lb)", g);
+        check_close(w, cas_c[g - 1], cas_c[0], cas_tol[g - 1] + cas_tol[0]);
+    }
+    /* ... and it is not eq 2.32's K_s = .0054 rad/lb (prose), which loadhq uses */
+    printf("  seed's elevator CAS contribution %.3e rad/lb (K_s = .0054)\n", cas_c[0]);
+    assert_true(fabs(cas_c[0] - 0.0054) > cas_tol[0]);
 }
 
 /* Eqs 2.30-2.40 written out, as the program's lines 4540-5570 assemble them
@@ -350,12 +478,22 @@ static void test_second_control_law(void **state)
     double bq = LHQ_B(&p->basic, LHQ_X_Q, 0), den = 1.0 - Kd * bq;
     for (int i = 0; i < 8; i++)
         for (int j = 0; j < 8; j++) {
-            double aq = LHQ_A(&p->basic, LHQ_X_Q, j) + (j == LHQ_X_Q ? K : 0) * 0.0;
+            /* qdot = A_q x + B_qe delta_e: the sensed qdot is the basic q row;
+             * the damper's K q reaches it only through delta_e, i.e. through
+             * den (an earlier version added K to this row times 0.0). */
+            double aq = LHQ_A(&p->basic, LHQ_X_Q, j);
             double want = LHQ_A(&p->basic, i, j) +
                           LHQ_B(&p->basic, i, 0) * (K * (j == LHQ_X_Q) + Kd * aq) / den;
             check_close("algebraic loop closed exactly", LHQ_A(&p->model, i, j), want,
                         1e-10 * (1 + fabs(want)));
         }
+    /* the identity the loop implies for the q row itself: qdot (1 - Kd B_qe)
+     * = A_q x + B_qe K q, i.e. A_cl(q, j) = (A_q,j + B_qe K [j = q]) / den */
+    for (int j = 0; j < 8; j++) {
+        double want = (LHQ_A(&p->basic, LHQ_X_Q, j) + bq * K * (j == LHQ_X_Q)) / den;
+        check_close("closed q row = (A_q + B_qe K e_q)/(1 - Kd B_qe)", LHQ_A(&p->model, LHQ_X_Q, j),
+                    want, 1e-10 * (1 + fabs(want)));
+    }
     free(t);
     free(p);
 }
@@ -408,6 +546,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_3_1_mechanical), cmocka_unit_test(test_table_3_1_full),
+        cmocka_unit_test(test_compat_elements_fcs),
         cmocka_unit_test(test_chapter_3_gains),      cmocka_unit_test(test_hand_derived),
         cmocka_unit_test(test_sensor_turn_terms),    cmocka_unit_test(test_second_control_law),
         cmocka_unit_test(test_singular_loop),

@@ -158,43 +158,80 @@ static void test_naming_other_aircraft(void **state)
     free(p);
 }
 
-/* The profile's elements one at a time: what each moves in the basic
- * aircraft.  L_r for L_da (item 1) touches only B, so basic eigenvalues
- * must not move at all. */
+/* The profile's elements one at a time, against the seed's Table 3-1 Basic
+ * rows (docs/compat.md, include/loadhq/compat.h).  For each element, the
+ * profile without it (riemer1984 minus the element) is compared with the
+ * published roots (ref_table_3_1_outside: 1 % of |lambda| or half a unit of
+ * the last printed digit), and the roots it takes outside the table are
+ * asserted: the element is what reproduces them.
+ *  - lr (line 4150) touches only B: no basic root moves (identity, 1e-12);
+ *  - sensor (eq C38) acts only through the a_y loop: none in the basic
+ *    aircraft (identity, 1e-12);
+ *  - kinematics and partials vanish wings level (no trim rates, beta_e = 0,
+ *    a CD table): at 1 g no root moves (identity, 1e-12);
+ *  - round (Table 3-1 came from the printed 5-decimal matrices): the slow
+ *    spiral at 2 g (-.0031 printed to 4 decimals: half a unit is 1.6 %, the
+ *    unrounded matrices miss by 4 %); at 3 g it moves the spiral by 3 %, but
+ *    -.013 is printed to 3 decimals (half a unit 3.8 %), so the table cannot
+ *    tell;
+ *  - kinematics (theta_e = alpha_e): the phugoid and the spiral at 2 and 3 g;
+ *  - partials (eqs B78-B86 as printed): the phugoid and spiral at 2 g, the
+ *    spiral at 3 g.
+ * With all five every Basic root is within the table (test_table_3_1_basic). */
+#define PH (1u << 0)
+#define SPL (1u << 3)
 static void test_compat_elements(void **state)
 {
     (void)state;
     lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_point *p = malloc(sizeof *p), *d = malloc(sizeof *d);
+    lhq_point *p = malloc(sizeof *p), *full = malloc(sizeof *full);
     load_a7d(ac);
-    static const lhq_compat el[4] = {LHQ_COMPAT_LR_IN_NDA, LHQ_COMPAT_ROUND5,
-                                     LHQ_COMPAT_THETA_ALPHA, LHQ_COMPAT_PARTIALS};
-    puts("  relative move of each basic root from the default, per profile element:");
-    for (int g = 2; g <= 3; g++) {
+    static const struct {
+        lhq_compat el;
+        unsigned needed[3]; /* roots outside Table 3-1 without the element, 1/2/3 g */
+        unsigned no_move;   /* load factors (bit g) where the element moves nothing */
+    } cases[] = {
+        {LHQ_COMPAT_LR_IN_NDA, {0, 0, 0}, 2 | 4 | 8},
+        {LHQ_COMPAT_SENSOR, {0, 0, 0}, 2 | 4 | 8},
+        {LHQ_COMPAT_ROUND5, {0, SPL, 0}, 0},
+        {LHQ_COMPAT_THETA_ALPHA, {0, PH | SPL, PH | SPL}, 2},
+        {LHQ_COMPAT_PARTIALS, {0, PH | SPL, SPL}, 2},
+    };
+    for (int g = 1; g <= 3; g++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, g};
         lhq_error e;
-        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, d, &e))
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984, LHQ_FCS_BASIC, full, &e))
             fail_msg("%s", e.msg);
-        for (int k = 0; k < 4; k++) {
-            if (lhq_point_run(ac, &s, el[k], LHQ_FCS_BASIC, p, &e))
+        assert_int_equal(ref_table_3_1_outside(&full->modal, "basic", g, LHQ_MODE_SPIRAL), 0);
+        for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+            if (lhq_point_run(ac, &s, LHQ_COMPAT_RIEMER1984 & ~cases[k].el, LHQ_FCS_BASIC, p, &e))
                 fail_msg("%s", e.msg);
-            printf("  %d g %-22s", g, lhq_compat_name(el[k]));
+            unsigned out = ref_table_3_1_outside(&p->modal, "basic", g, LHQ_MODE_SPIRAL);
+            printf("  %d g riemer1984 without %-22s", g, lhq_compat_name(cases[k].el));
             for (int m = 0; m < 5; m++) {
                 const lhq_mode *a = lhq_modes_find(&p->modal, mode_kinds[m]);
-                const lhq_mode *b = lhq_modes_find(&d->modal, mode_kinds[m]);
+                const lhq_mode *b = lhq_modes_find(&full->modal, mode_kinds[m]);
                 assert_non_null(a);
                 assert_non_null(b);
                 double mv = hypot(a->re - b->re, a->im - b->im) / b->omega_n;
-                printf(" %s %6.2f%%", mode_keys[m], 100 * mv);
-                if (el[k] == LHQ_COMPAT_LR_IN_NDA)
-                    check_close("L_r element leaves basic roots", mv, 0.0, 1e-12);
+                printf(" %s %6.2f%%%s", mode_keys[m], 100 * mv, out & (1u << m) ? "*" : "");
+                if (cases[k].no_move & (1u << g)) {
+                    char w[96];
+                    snprintf(w, sizeof w, "%d g %s: %s moves nothing", g, mode_keys[m],
+                             lhq_compat_name(cases[k].el));
+                    check_close(w, mv, 0.0, 1e-12);
+                }
             }
-            putchar('\n');
+            puts("  (* outside Table 3-1)");
+            if (out != cases[k].needed[g - 1])
+                fail_msg("%d g, riemer1984 without %s: roots outside Table 3-1 are %#x, expected "
+                         "%#x (bits: phugoid, short period, dutch roll, spiral, roll)", g,
+                         lhq_compat_name(cases[k].el), out, cases[k].needed[g - 1]);
         }
     }
     free(ac);
     free(p);
-    free(d);
+    free(full);
 }
 
 /* Naming must not depend on where the body axes sit in the airframe: the
