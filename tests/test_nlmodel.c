@@ -270,7 +270,29 @@ static void test_trim_failures(void **state)
     assert_int_equal(lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &t, &e),
                      LHQ_ERANGE);
     printf("  %s\n", e.msg);
-    assert_non_null(strstr(e.msg, "delta_e = -7.52 deg, beyond its travel -5 to 5 deg"));
+    /* The message names the elevator the turn needs.  Reference: the same
+     * trim with the file's own travel (-26.5 to 6.75 deg, Table E1), solved
+     * independently here, printed to the message's 2 decimals (half a unit:
+     * 0.005 deg); and the seed's Table 2-4 3 g elevator, -7.608 deg, within
+     * the 2 % by which the non-linear trim may differ from the seed's linear
+     * one (docs/validation.md; at 3 g the thrust component D23 leaves out). */
+    const char *at = strstr(e.msg, "delta_e = ");
+    assert_non_null(at);
+    char *end;
+    double de_msg = strtod(at + strlen("delta_e = "), &end);
+    assert_non_null(strstr(end, " deg, beyond its travel -5 to 5 deg"));
+    {
+        lhq_aircraft *wide = load(NULL);
+        lhq_nltrim tw;
+        if (lhq_nltrim_solve(wide, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &tw, &e))
+            fail_msg("%s", e.msg);
+        check_close("delta_e named by the message against the trim with the full travel",
+                    de_msg, tw.u.de / LHQ_DEG, 0.005 + 1e-9);
+        assert_true(ref_num(NULL, "/table_2_4/rows/4/n_stab") == 3.0);
+        double seed_de = ref_num(NULL, "/table_2_4/rows/4/delta_e_deg/value");
+        check_close("delta_e against Table 2-4 at 3 g", de_msg, seed_de, 0.02 * fabs(seed_de));
+        free(wide);
+    }
     /* n below 1 and a bank of 90 deg are the linear trim's errors */
     sp.value = 0.5;
     assert_int_equal(lhq_nltrim_solve(ac, &sp, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &t, &e),
@@ -386,7 +408,19 @@ static void test_linearize_a7d(void **state)
         if (lhq_nl_linearize(&m, t, nu, &e))
             fail_msg("%s", e.msg);
         printf("  A-7D, n = %d, numerical vs analytic beyond 1e-6 (all in the alpha column):\n", n);
-        compare(an, nu, "a7d", 1);
+        double wa = compare(an, nu, "a7d", 1);
+        /* Wings level (1 g) the trim beta, p, r, delta_r, delta_a are zero, so
+         * the dropped d(C_k)/d(alpha) x (trim value) terms vanish identically
+         * and the two models agree to the linearization's 1e-6; in the turn
+         * they do not (docs/validation.md: dpdot/dalpha 0.42 at 2 g, 0.88 1/s^2
+         * at 3 g, zero in the analytic model). */
+        if (n == 1)
+            assert_true(wa < 1e-6);
+        else {
+            assert_true(wa > 1e-2);
+            assert_true(LHQ_A(an, LHQ_X_P, LHQ_X_ALPHA) == 0.0);
+            assert_true(fabs(LHQ_A(nu, LHQ_X_P, LHQ_X_ALPHA)) > 0.1);
+        }
         for (int i = 0; i < 8; i++)
             for (int j = 0; j < 11; j++)
                 if (j != LHQ_X_ALPHA) {
