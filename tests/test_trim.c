@@ -57,15 +57,54 @@ static void test_table_2_2(void **state)
     }
 }
 
-/* Table 2-4: every printed digit (three decimals) of the reconciled
- * values; beta, delta_r, delta_a at 1.5 and 2.5 g come from interpolated
- * derivatives (the seed read its data package there) and are held to
- * 0.02 deg, with the actual difference printed. */
+/* The A-7D with every three-point derivative table (1, 2, 3 g) replaced by
+ * the parabola through the same three points, sampled finely: a second
+ * interpolant of the same data, to measure how much the lateral trim at
+ * 1.5 and 2.5 g depends on how the file's breakpoints are joined. */
+static void quadratic_tables(lhq_aircraft *q)
+{
+    for (int id = 0; id < LHQ_DERIV_COUNT; id++) {
+        lhq_table *t = &q->deriv[id];
+        if (t->n != 3)
+            continue;
+        double x0 = t->x[0], x1 = t->x[1], x2 = t->x[2], y0 = t->y[0], y1 = t->y[1],
+               y2 = t->y[2];
+        const int n = 31;
+        assert_true(n <= LHQ_TABLE_MAX);
+        for (int k = 0; k < n; k++) {
+            double x = x0 + (x2 - x0) * k / (n - 1);
+            t->x[k] = x;
+            t->y[k] = y0 * (x - x1) * (x - x2) / ((x0 - x1) * (x0 - x2)) +
+                      y1 * (x - x0) * (x - x2) / ((x1 - x0) * (x1 - x2)) +
+                      y2 * (x - x0) * (x - x1) / ((x2 - x0) * (x2 - x1));
+        }
+        t->n = n;
+    }
+}
+
+/* Table 2-4: every printed digit (three decimals: half a unit, 0.0005 deg)
+ * of the reconciled values, except beta, delta_r, delta_a at 1.5 and 2.5 g.
+ * There the seed re-read its data package (docs/a7d-data.md), which the
+ * file has only at 1, 2 and 3 g; loadhq interpolates linearly.  Those six
+ * entries are held to:
+ *  - beta and delta_r: the interpolation uncertainty, estimated as the
+ *    spread between the linear and the quadratic interpolant of the same
+ *    breakpoints (exactly the midpoint error of a linear interpolant for a
+ *    parabola), times 2 for a curve of unknown shape, plus half a unit of
+ *    the printed digit;
+ *  - delta_a: a documented deviation (docs/a7d-data.md, .121 against .104
+ *    deg at 1.5 g, .323 against .339 at 2.5 g): the seed's value lies
+ *    outside that interpolation band, so it is not explained by how the
+ *    breakpoints are joined; asserted outside the band and within the
+ *    0.02 deg that docs/a7d-data.md states. */
 static void test_table_2_4(void **state)
 {
     (void)state;
     static const char *cols[] = {"alpha_deg", "beta_deg", "phi_deg", "p_deg_s", "q_deg_s",
                                  "r_deg_s", "delta_e_deg", "delta_r_deg", "delta_a_deg"};
+    lhq_aircraft *quad = malloc(sizeof *quad);
+    memcpy(quad, ac, sizeof *quad);
+    quadratic_tables(quad);
     int rows = ref_count(NULL, "/table_2_4/rows");
     assert_int_equal(rows, 5);
     for (int i = 0; i < rows; i++) {
@@ -73,26 +112,44 @@ static void test_table_2_4(void **state)
         snprintf(p, sizeof p, "/table_2_4/rows/%d", i);
         struct fy_node *r = ref_at(NULL, p);
         double n = ref_num(r, "/n_stab");
-        lhq_trim t;
+        lhq_trim t, tq;
         trim_n(n, LHQ_COMPAT_RIEMER1984, &t);
+        lhq_turn_spec sq = {LHQ_TURN_LOAD_FACTOR, n};
+        lhq_error e;
+        if (lhq_trim_solve(quad, &sq, LHQ_COMPAT_RIEMER1984, &tq, &e) != LHQ_OK)
+            fail_msg("%s", e.msg);
         double got[9] = {t.alpha, t.beta, t.phi, t.p, t.q, t.r, t.de, t.dr, t.da};
+        double gq[9] = {tq.alpha, tq.beta, tq.phi, tq.p, tq.q, tq.r, tq.de, tq.dr, tq.da};
         int interpolated = fabs(n - 1.5) < 1e-9 || fabs(n - 2.5) < 1e-9;
         for (int k = 0; k < 9; k++) {
-            char q[64], w[96];
+            char q[64], w[128];
             snprintf(q, sizeof q, "/%s/value", cols[k]);
             double want = ref_num(r, q), g = got[k] / LHQ_DEG;
+            int d = ref_decimals(r, q);
+            double half = half_unit(d < 3 ? 3 : d); /* the table prints 3 */
             int lateral = k == 1 || k == 7 || k == 8;
             snprintf(w, sizeof w, "Table 2-4 n=%g %s", n, cols[k]);
             if (lateral && interpolated) {
-                printf("  Table 2-4 n=%.1f %-12s loadhq %8.4f  seed %8.3f  difference %+.4f deg "
-                       "(interpolated derivatives)\n", n, cols[k], g, want, g - want);
+                double band = 2.0 * fabs(g - gq[k] / LHQ_DEG) + half;
+                printf("  Table 2-4 n=%.1f %-12s loadhq %8.4f (quadratic %8.4f)  seed %8.3f  "
+                       "difference %+.4f deg, interpolation band %.4f%s\n", n, cols[k], g,
+                       gq[k] / LHQ_DEG, want, g - want, band,
+                       k == 8 ? " (documented deviation)" : "");
+                /* the bound docs/a7d-data.md states for all six */
                 check_close(w, g, want, 0.02);
-            } else {
-                int d = ref_decimals(r, q);
-                check_close(w, g, want, half_unit(d < 3 ? 3 : d)); /* the table prints 3 */
-            }
+                if (k == 8) {
+                    if (fabs(g - want) <= band)
+                        fail_msg("%s: now within the interpolation band (%.4f <= %.4f): "
+                                 "update docs/a7d-data.md", w, fabs(g - want), band);
+                } else {
+                    snprintf(w, sizeof w, "Table 2-4 n=%g %s, interpolation band", n, cols[k]);
+                    check_close(w, g, want, band);
+                }
+            } else
+                check_close(w, g, want, half);
         }
     }
+    free(quad);
 }
 
 /* Default profile: the exact geometry of a level turn.  The stability x
