@@ -234,9 +234,18 @@ static void test_phase_unwrapping(void **state)
 /* eqs 3.5-3.7: 1 g full augmentation dutch roll.  |phi/beta| = 1/.34 = 2.94
  * from the eigenvector (held to 5 %).  The seed's Bode estimate, 3.16 (10 dB),
  * comes from |phi/delta_rp| = -46 dB and |beta/delta_rp| = -56 dB read off its
- * plots "at omega_d"; loadhq's curves give exactly those readings (within the
- * 0.5 dB of a plot) at 1.541 rad/s, the damped frequency Table 3-1 prints, and
- * 2.74 at the true damped frequency 1.99 rad/s (docs/validation.md). */
+ * plots "at omega_d" (printed in whole dB: half a unit, 0.5 dB).
+ *
+ * Where to evaluate: at omega_d as reconciled, 1.988 rad/s (seed-tables.json,
+ * Table 3-1 1 g full augmentation dutch roll; the printed imaginary part
+ * 1.541 contradicts the same row's period 3.160 s, which gives 1.988, and
+ * its omega_n 2.090 and zeta .3024, which give 1.992), because eqs 3.5-3.7 say the readings were
+ * taken at omega_d.  There |phi/delta_rp| agrees with the seed's -46 dB
+ * within 0.5 dB; |beta/delta_rp| does not (about -55.2 dB): a documented
+ * deviation (docs/validation.md, "Zeros and frequency response"), asserted
+ * as such, with its explanation asserted too: at 1.541 rad/s, the value
+ * Table 3-1 prints, both readings agree within 0.5 dB, i.e. the seed read
+ * its plots at its misprinted frequency. */
 static void test_phi_beta(void **state)
 {
     (void)state;
@@ -259,6 +268,14 @@ static void test_phi_beta(void **state)
     assert_non_null(bd);
     struct fy_node *br = fy_document_root(bd);
     const double om_printed = ref_num(br, "/omega_d_printed_rad_s");
+    struct fy_node *dr_ref = ref_at(NULL, "/table_3_1/modes/dutch_roll/full_augmentation/0");
+    assert_true(ref_num(dr_ref, "/eig/printed/1") == om_printed);
+    const double om_d = ref_num(dr_ref, "/eig/value/1"); /* reconciled: 1.988 */
+    /* the reconciled omega_d is the row's period: 2 pi / T to the printed
+     * digits (T 3.160 s: 2 pi 0.0005/T^2 = 3.2e-4; omega_d printed to 5e-4);
+     * omega_n sqrt(1 - zeta^2) gives 1.992, 0.2 % from it */
+    check_close("reconciled omega_d = 2 pi / T", om_d, 2 * LHQ_PI / ref_num(dr_ref, "/T/value"),
+                5e-4 + 3.2e-4);
     const double want[2] = {ref_num(br, "/phi_over_delta_rp_db"), ref_num(br, "/beta_over_delta_rp_db")};
     const double prec = ref_num(br, "/reading_precision_db");
     double at_printed[2], at_true[2];
@@ -272,25 +289,70 @@ static void test_phi_beta(void **state)
         assert_int_equal(lhq_tf_compute(&p->model, &y, in, &t, &e), LHQ_OK);
         assert_int_equal(lhq_freq_prepare(&p->model, &y, in, w, &e), LHQ_OK);
         assert_int_equal(lhq_bode_point(w, &t, om_printed, &at_printed[k], &ph), LHQ_OK);
-        assert_int_equal(lhq_bode_point(w, &t, dr->im, &at_true[k], &ph), LHQ_OK);
-        char lab[96];
-        snprintf(lab, sizeof lab, "|%s/delta_rp| at %.3f rad/s (dB)", o2[k], om_printed);
+        assert_int_equal(lhq_bode_point(w, &t, om_d, &at_true[k], &ph), LHQ_OK);
+        char lab[128];
+        snprintf(lab, sizeof lab, "|%s/delta_rp| at the reconciled omega_d %.3f rad/s (dB)",
+                 o2[k], om_d);
+        if (k == 0)
+            check_close(lab, at_true[k], want[k], prec);
+        else if (!(fabs(at_true[k] - want[k]) > prec))
+            fail_msg("%s: %.3f now within %.1f dB of the seed's %.0f: update docs/validation.md",
+                     lab, at_true[k], prec, want[k]);
+        /* the explanation of the deviation: the seed read at 1.541 rad/s */
+        snprintf(lab, sizeof lab, "|%s/delta_rp| at the printed %.3f rad/s (dB)", o2[k],
+                 om_printed);
         check_close(lab, at_printed[k], want[k], prec);
     }
     printf("  1 g full aug |phi/beta|: eigenvector %.3f (seed %.2f); Bode at %.3f rad/s %.3f "
            "(%.2f, %.2f dB; seed %.2f from %.0f, %.0f dB), at the true omega_d %.3f rad/s "
-           "%.3f\n", eig, ref_num(r, "/eigenvector_estimate"), om_printed,
+           "%.3f (%.2f, %.2f dB)\n", eig, ref_num(r, "/eigenvector_estimate"), om_printed,
            pow(10.0, (at_printed[0] - at_printed[1]) / 20.0), at_printed[0], at_printed[1],
-           ref_num(r, "/bode_estimate"), want[0], want[1], dr->im,
-           pow(10.0, (at_true[0] - at_true[1]) / 20.0));
+           ref_num(r, "/bode_estimate"), want[0], want[1], om_d,
+           pow(10.0, (at_true[0] - at_true[1]) / 20.0), at_true[0], at_true[1]);
     fy_document_destroy(bd);
     free(ac);
     free(p);
     free(w);
 }
 
-/* hqparams: 1/T_theta2 against the two-degree-of-freedom numerator zero
- * written from A and B (independent), CAP by definition, n/alpha by eq 5.3. */
+/* Transmission zeros of (A, b, c^T, 0) as the finite generalized eigenvalues
+ * of the Rosenbrock pencil ([A b; c^T 0], [I 0; 0 0]) (LAPACK dggev: an
+ * independent method from the library's numerator polynomial).  Returns the
+ * real zero nearest `near`. */
+static double real_zero_near(const lhq_ss *m, int out_state, int in, double near)
+{
+    const int n = m->nx, N = n + 1;
+    double *M = calloc((size_t)N * N, sizeof *M), *E = calloc((size_t)N * N, sizeof *E);
+    double *ar = malloc(N * sizeof *ar), *ai = malloc(N * sizeof *ai), *be = malloc(N * sizeof *be);
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++)
+            M[i + (size_t)j * N] = LHQ_A(m, i, j);
+        M[i + (size_t)n * N] = LHQ_B(m, i, in);
+        E[i + (size_t)i * N] = 1.0;
+    }
+    M[n + (size_t)out_state * N] = 1.0;
+    assert_int_equal(LAPACKE_dggev(LAPACK_COL_MAJOR, 'N', 'N', N, M, N, E, N, ar, ai, be, NULL,
+                                   1, NULL, 1), 0);
+    double best = NAN;
+    for (int i = 0; i < N; i++) {
+        if (fabs(be[i]) < 1e-12 * (fabs(ar[i]) + 1) || ai[i] != 0.0)
+            continue; /* infinite or complex */
+        double z = ar[i] / be[i];
+        if (isnan(best) || fabs(z - near) < fabs(best - near))
+            best = z;
+    }
+    free(M);
+    free(E);
+    free(ar);
+    free(ai);
+    free(be);
+    return best;
+}
+
+/* hqparams against independent references: 1/T_theta2 against the real zero
+ * of theta/delta_e from the Rosenbrock pencil (and the 2-DOF numerator zero
+ * written from A and B, 1 %), n/alpha = (V/g)/T_theta2 (eq 5.3) from that
+ * zero, CAP = omega_sp^2/(n/alpha) with omega_sp from LAPACK dgeev of A. */
 static void test_hqparams(void **state)
 {
     (void)state;
@@ -307,12 +369,31 @@ static void test_hqparams(void **state)
     double Aaa = LHQ_A(m, 1, 1), Aqa = LHQ_A(m, 2, 1), Ba = LHQ_B(m, 1, 0), Bq = LHQ_B(m, 2, 0);
     double z2 = -(Aaa * Bq - Aqa * Ba) / Bq; /* q/delta_e = (Bq s + Aqa Ba - Aaa Bq)/den */
     check_close("1/T_theta2 against the 2-DOF zero", h.inv_t_theta2, z2, 0.01 * z2);
-    check_close("n/alpha = (V/g)/T_theta2 (eq 5.3)", h.n_alpha, ac->V / ac->g * h.inv_t_theta2,
-                1e-12 * h.n_alpha);
+    /* the zero of theta/delta_e: s = -1/T_theta2 (eigenvalue rounding ~1e-12
+     * of the pencil's norm; 1e-9 relative) */
+    double zt = -real_zero_near(m, LHQ_X_THETA, 0, -z2);
+    check_close("1/T_theta2 against the Rosenbrock zero of theta/delta_e", h.inv_t_theta2, zt,
+                1e-9 * zt);
+    double na = ac->V / ac->g * zt;
+    check_close("n/alpha = (V/g)/T_theta2 (eq 5.3), independent zero", h.n_alpha, na, 1e-9 * na);
     check_close("n/alpha from the constant-speed model", h.n_alpha_tf, h.n_alpha,
                 0.02 * h.n_alpha);
-    const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
-    check_close("CAP", h.cap, sp->omega_n * sp->omega_n / h.n_alpha, 1e-12);
+    /* omega_sp: the complex pair of A of the largest modulus at 1 g (short
+     * period 2.94 rad/s against the dutch roll's 2.38, Table 3-1) */
+    {
+        double Ac[64], wr[8], wi[8];
+        for (int i = 0; i < 8; i++)
+            for (int j = 0; j < 8; j++)
+                Ac[i + 8 * j] = LHQ_A(m, i, j);
+        assert_int_equal(LAPACKE_dgeev(LAPACK_COL_MAJOR, 'N', 'N', 8, Ac, 8, wr, wi, NULL, 1,
+                                       NULL, 1), 0);
+        double wsp = 0;
+        for (int i = 0; i < 8; i++)
+            if (wi[i] != 0.0)
+                wsp = fmax(wsp, hypot(wr[i], wi[i]));
+        check_close("CAP = omega_sp^2 / (n/alpha), independent omega_sp and n/alpha", h.cap,
+                    wsp * wsp / na, 1e-9 * h.cap);
+    }
     assert_int_equal(h.pitch_in, 0);
     assert_int_equal(h.rudder_in, 1);
     assert_int_equal(h.aileron_in, 2);
