@@ -479,9 +479,8 @@ static void test_seed_conclusions(void **state)
 
 /* The short-period regions of Figure 1 (Category A): CAP 0.28-3.6 with
  * omega >= 1 (Level 1), 0.16-10 with omega >= 0.6 (Level 2), CAP >= 0.16
- * (Level 3); the Level 1 floor meets the lower CAP line at n/alpha 1/0.28 =
- * 3.5714 g/rad, the Level 2 one at 0.36/0.16 = 2.25 (the reference notes'
- * vertices).  Category C's Level 2 floor is recalled (tag M). */
+ * (Level 3); the Level 1 floor meets the lower CAP line at the vertex the
+ * UAS polygons print, n/alpha 3.5714 g/rad, the Level 2 one at 2.25.  Category C's Level 2 floor is recalled (tag M). */
 static void test_sp_regions(void **state)
 {
     (void)state;
@@ -491,10 +490,23 @@ static void test_sp_regions(void **state)
     check_close("Cat A L1 CAP min", r.cap_min, 0.28, 0);
     check_close("Cat A L1 CAP max", r.cap_max, 3.6, 0);
     check_close("Cat A L1 omega floor", r.omega_min, 1.0, 0);
-    check_close("L1 vertex n/alpha", r.omega_min * r.omega_min / r.cap_min, 3.5714, 1e-4);
+    /* The region's corner against the vertex as printed in the independent
+     * source (UASLab CapCrit.m, Level 1 polygon (n/alpha, omega) = (3.5714,
+     * 1.0); shared/reference/mil-f-8785c.md section 2.2): the vertex lies on
+     * the omega floor and on the lower CAP line, CAP = omega^2/(n/alpha) to
+     * the vertex's printed digits (half a unit of 3.5714: 5e-5, i.e.
+     * 0.28 * 5e-5 / 3.5714 = 3.9e-6 in CAP). */
+    check_close("L1 vertex omega (UAS 1.0)", r.omega_min, 1.0, 0);
+    check_close("L1 vertex on the lower CAP line", 1.0 * 1.0 / 3.5714, r.cap_min,
+                r.cap_min * 0.5e-4 / 3.5714);
     assert_true(r.confirmed);
     assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_A, 2, &r, &e), LHQ_OK);
-    check_close("L2 vertex n/alpha", r.omega_min * r.omega_min / r.cap_min, 2.25, 1e-12);
+    /* Level 2 vertex as printed (2.25, 0.6): half a unit of 2.25 is 5e-3,
+     * 0.16 * 5e-3 / 2.25 = 3.6e-4 in CAP */
+    check_close("Cat A L2 CAP min (mil-f-8785c.md 2.2, V1)", r.cap_min, 0.16, 0);
+    check_close("L2 vertex omega (UAS 0.6)", r.omega_min, 0.6, 0);
+    check_close("L2 vertex on the lower CAP line", 0.6 * 0.6 / 2.25, r.cap_min,
+                r.cap_min * 0.5e-2 / 2.25);
     check_close("Cat A L2 CAP max", r.cap_max, 10.0, 0);
     assert_int_equal(lhq_hq_sp_region(LHQ_CLASS_IV, LHQ_CAT_A, 3, &r, &e), LHQ_OK);
     check_close("Cat A L3 CAP min", r.cap_min, 0.16, 0);
