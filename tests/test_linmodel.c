@@ -71,13 +71,18 @@ static void test_table_2_6(void **state) { (void)state; check_tables(1); }
 static void test_table_2_7(void **state) { (void)state; check_tables(2); }
 static void test_table_2_8(void **state) { (void)state; check_tables(3); }
 
-/* B(7,3): the printed .45114/.34555/.17345 need the program's L_r (line
- * 4150); eq B115 (the default) gives N'_da = (N_da Ix + L_da Ixz)/I1. */
+/* B(7,3): the seed's .45114/.34555 (1, 2 g) and, at 3 g, .17345 need the
+ * program's L_r (line 4150); eq B115 (the default) gives N'_da = (N_da Ix +
+ * L_da Ixz)/I1.  The 3 g value is NOT as printed: the OCR text prints .17745
+ * (Table 2-8); .17345 is the reconciled reading (tests/reference/
+ * seed-tables.json, copied from shared/reference: "'.17745' 3->7
+ * (suspected)").  Which reading the seed's other numbers support is tested
+ * in test_b73_3g_reading. */
 static void test_b73_profiles(void **state)
 {
     (void)state;
     lhq_point *p = malloc(sizeof *p), *d = malloc(sizeof *d);
-    static const double printed[3] = {0.45114, 0.34555, 0.17345};
+    static const double printed[3] = {0.45114, 0.34555, 0.17345}; /* 3 g: reconciled */
     for (int g = 1; g <= 3; g++) {
         model_at(ac, g, LHQ_COMPAT_RIEMER1984, p);
         model_at(ac, g, LHQ_COMPAT_NONE, d);
@@ -98,6 +103,61 @@ static void test_b73_profiles(void **state)
     check_close("1 g B(7,3) eq B115", LHQ_B(&d->model, 6, 2), -0.329, 0.0015);
     free(p);
     free(d);
+}
+
+/* The 3 g B(7,3): printed .17745, reconciled .17345.  What each reading
+ * implies downstream:
+ *  - line 4150 on the data package: the program's formula, which gives the
+ *    1 g value to every printed digit (.45114), gives .17345 at 3 g to half a
+ *    unit of the fifth decimal, 400 units of it from .17745;
+ *  - Table 3-1, Full Aug, 3 g: B(7,3) enters A through the roll-rate
+ *    feedback.  Both readings are put through the same assembly; each root
+ *    is compared with the table (1 % or half a printed unit).  The table is
+ *    reproduced with .17345; with .17745 the roots move by far less than the
+ *    table's precision (the roll-rate gain .1 scales the change to 4e-5 in
+ *    A(7,6)), so Table 3-1 cannot tell the two readings apart and the
+ *    decision rests on the first point. */
+static void test_b73_3g_reading(void **state)
+{
+    (void)state;
+    struct fy_node *b = ref_at(NULL, "/tables_2_6_2_7_2_8/3g/B/6/2");
+    const double printed = ref_num(b, "/printed"), reconciled = ref_num(b, "/value");
+    assert_true(fabs(printed - 0.17745) < 1e-12 && fabs(reconciled - 0.17345) < 1e-12);
+    lhq_point *p = malloc(sizeof *p), *q = malloc(sizeof *q);
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 3.0};
+    lhq_error e;
+    int full = lhq_point_config(ac, "full");
+    if (lhq_point_model(ac, &s, LHQ_COMPAT_RIEMER1984, full, p, &e))
+        fail_msg("%s", e.msg);
+    check_close("3 g B(7,3) by line 4150 against the reconciled reading",
+                LHQ_B(&p->basic, 6, 2), reconciled, 0.5e-5 + 1e-12);
+    assert_true(fabs(LHQ_B(&p->basic, 6, 2) - printed) > 100 * 0.5e-5);
+    const double reading[2] = {reconciled, printed};
+    unsigned out[2];
+    double roll[2], dr[2];
+    for (int k = 0; k < 2; k++) {
+        memcpy(q, p, sizeof *q);
+        LHQ_B(&q->basic, 6, 2) = reading[k];
+        lhq_accel_rows acc;
+        lhq_accel_rows_at(ac, &q->trim, &acc);
+        if (lhq_fcs_assemble(ac, &q->trim, &q->basic, &acc, full, LHQ_COMPAT_RIEMER1984,
+                             &q->work, &q->model, &q->surf, &e))
+            fail_msg("%s", e.msg);
+        lhq_ss_round(&q->model, 5);
+        if (lhq_modes_analyze(&q->model, &q->modal, &e))
+            fail_msg("%s", e.msg);
+        out[k] = ref_table_3_1_outside(&q->modal, "full_augmentation", 3, LHQ_MODE_SPIRAL);
+        roll[k] = lhq_modes_find(&q->modal, LHQ_MODE_ROLL)->re;
+        dr[k] = lhq_modes_find(&q->modal, LHQ_MODE_DUTCH_ROLL)->re;
+    }
+    printf("  3 g full aug with B(7,3) = %.5f: roll %.5f, dutch roll re %.5f, roots outside "
+           "Table 3-1 %#x\n  3 g full aug with B(7,3) = %.5f: roll %.5f, dutch roll re %.5f, "
+           "roots outside Table 3-1 %#x\n", reading[0], roll[0], dr[0], out[0], reading[1],
+           roll[1], dr[1], out[1]);
+    assert_int_equal(out[0], 0);
+    assert_int_equal(out[1], 0); /* Table 3-1 does not decide between the readings */
+    free(p);
+    free(q);
 }
 
 /* The program's explicit elimination (lines 2610-4260, with the OCR'd names
@@ -336,6 +396,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_2_6),       cmocka_unit_test(test_table_2_7),
         cmocka_unit_test(test_table_2_8),       cmocka_unit_test(test_b73_profiles),
+        cmocka_unit_test(test_b73_3g_reading),
         cmocka_unit_test(test_against_program_elimination),
         cmocka_unit_test(test_one_g_structure), cmocka_unit_test(test_si_twin_same_matrices),
         cmocka_unit_test(test_table_2_3_body),
