@@ -16,7 +16,10 @@ pyjson() { python3 -c "import json,sys; d=json.load(sys.stdin); $1"; }
 check "trim --json fields" "\"$bin\" trim \"$a7d\" --n 1,2,3 --json | pyjson \"c=d['cases']; assert len(c)==3; [c[0][k] for k in ['n','alpha_deg','beta_deg','phi_deg','phi_stab_deg','n_body','p_deg_s','q_deg_s','r_deg_s','delta_e_deg','delta_r_deg','delta_a_deg']]; assert abs(c[1]['alpha_deg']-7.47)<1e-3\""
 check "modes --json fields" "\"$bin\" modes \"$a7d\" --n 1,2,3 --compat riemer1984 --json | pyjson \"c=d['cases']; assert [x['compat'] for x in c]==['riemer1984']*3; m=c[2]['modes']; names=[x['name'] for x in m]; assert sorted(names[:5])==sorted(['phugoid','short_period','dutch_roll','spiral','roll']), names; [m[0][k] for k in ['eigenvalue','omega_n','zeta','period_s','time_constant_s']]; assert c[0]['fcs']=='basic'\""
 check "linearize --format json" "\"$bin\" linearize \"$a7d\" --n 2 --format json | pyjson \"assert len(d['A'])==8 and len(d['A'][0])==8 and len(d['B'][0])==3; assert d['states'][0]=={'name':'V','unit':'ft/s'}; assert d['inputs'][2]['name']=='delta_a'\""
-check "gains --json fields" "\"$bin\" gains \"$a7d\" --n 1,2 --fcs mechanical --json | pyjson \"g=d['cases'][0]['gains']; assert len(g)==9; e=[x for x in g if x['input']=='delta_ep' and x['output']=='delta_e'][0]; assert abs(e['db']+56.12)<0.01 and abs(e['rad_per_lb']-0.0015625)<1e-9; assert d['fcs']=='mechanical'\""
+# 1 g mechanical elevator: K_T (1/2)/(1/2 K_fs) = .05/32 rad/lb analytically (eqs 2.30-2.31,
+# K_T .05, K_fs 32; the s -> 0 limit taken at s = 1e-9), 20 log10 of it in dB, and the seed's
+# Chapter III table prints 56.1 (its sign convention: minus the gain in dB)
+check "gains --json fields" "\"$bin\" gains \"$a7d\" --n 1,2 --fcs mechanical --json | pyjson \"g=d['cases'][0]['gains']; assert len(g)==9; e=[x for x in g if x['input']=='delta_ep' and x['output']=='delta_e'][0]; G=0.05*0.5/16; import math; assert abs(e['rad_per_lb']-G)<=1e-9*G and abs(e['db']-20*math.log10(G))<=1e-9*abs(e['db']) and abs(-e['db']-56.1)<=0.05; assert d['fcs']=='mechanical'\""
 check "modes --fcs JSON cases and 17 states" "\"$bin\" modes \"$a7d\" --n 1,2 --fcs basic,full --json | pyjson \"c=d['cases']; assert [(x['n'],x['fcs'],x['n_states']) for x in c]==[(1,'basic',8),(1,'full',17),(2,'basic',8),(2,'full',17)]; names=[m['name'] for m in c[1]['modes']]; assert 'spiral_fcs' in names; o=[m for m in c[1]['modes'] if m['name']=='other']; assert all('dominant_state' in m for m in o)\""
 check "linearize --fcs full 17 states" "\"$bin\" linearize \"$a7d\" --n 3 --fcs full --format json | pyjson \"assert len(d['A'])==17 and [s['name'] for s in d['states']][8:]==['delta_em2','delta_e2','delta_am2','delta_am3','delta_a2','delta_a3','delta_r3','delta_r6','delta_r8']; assert [u['name'] for u in d['inputs']]==['delta_ep','delta_rp','delta_ap'] and d['inputs'][0]['unit']=='lb'\""
 check "linearize --format csv" "\"$bin\" linearize \"$a7d\" --n 2 --format csv | head -1 | grep -qx 'matrix,row,V,alpha,q,theta,beta,p,r,phi'"
@@ -50,7 +53,17 @@ printf 't_s,delta_ep\n0,5\n0.99,5\n1,-5\n1.99,-5\n2,0\n' >$tmp/doublet.csv
 check "sim --input-csv equals the built-in doublet" "\"$bin\" sim \"$a7d\" --n 2 --fcs full --input-csv $tmp/doublet.csv --duration 5 >$tmp/a.csv && \"$bin\" sim \"$a7d\" --n 2 --fcs full --input doublet --on delta_ep --magnitude 5 --period 2 --duration 5 >$tmp/b.csv && cmp $tmp/a.csv $tmp/b.csv"
 check "sim --ic dutch_roll:beta_deg=5 starts at 5 deg of sideslip" "\"$bin\" sim \"$a7d\" --n 1 --ic dutch_roll:beta_deg=5 --x0 V=3 --json | pyjson \"c=d['columns']; r=d['rows'][0]; assert abs(r[c.index('beta')]-0.08726646259971647)<1e-12 and r[c.index('V')]==3\""
 check "hq --json fields" "\"$bin\" hq \"$a7d\" --n 1,2,3 --fcs full --compat riemer1984 --json | pyjson \"r=d['results']; [r[0][k] for k in ['criterion','paragraph','mode','n','fcs','value','level','confirmed']]; o=d['overall']; assert [x['level'] for x in o][0]==1 and o[1]['level']>1 and d['class']=='IV' and d['category']=='A'\""
-check "hq --roll-input adds 3.3.2.2 and 3.3.4.1 rows" "\"$bin\" hq \"$a7d\" --n 1 --roll-input 20 --json | pyjson \"r={x['criterion']:x for x in d['results']}; rp=r['roll_performance']; ro=r['roll_rate_oscillation']; assert rp['paragraph']=='3.3.4.1' and 0<rp['value']<5 and 0<ro['value']<=1\""
+# the time to bank 90 deg of hq's linear step roll (20 deg of aileron, 10 s at 0.01 s) against
+# the same step flown by sim, the crossing located in its rows by linear interpolation of phi
+# (within a 0.01 s step the interpolation error is below p' dt^2 / 8p, ~1e-4 s: held to 1e-3)
+t90rows() { python3 -c "
+import json,sys,math
+d=json.load(sys.stdin); c=d['columns']; r=d['rows']; F=c.index('phi'); f0=r[0][F]; a=math.radians(float(sys.argv[1]))
+for i in range(1,len(r)):
+  if abs(r[i][F]-f0)>=a:
+    x0=abs(r[i-1][F]-f0); x1=abs(r[i][F]-f0); print(r[i-1][0]+(r[i][0]-r[i-1][0])*(a-x0)/(x1-x0)); break
+" "$1"; }
+check "hq --roll-input adds 3.3.2.2 and 3.3.4.1 rows" "t=\$(\"$bin\" sim \"$a7d\" --n 1 --input step --on delta_a --magnitude 20 --duration 10 --dt 0.01 --json | t90rows 90) && \"$bin\" hq \"$a7d\" --n 1 --roll-input 20 --json | pyjson \"r={x['criterion']:x for x in d['results']}; rp=r['roll_performance']; ro=r['roll_rate_oscillation']; assert rp['paragraph']=='3.3.4.1' and abs(rp['value']-\$t)<1e-3 and 0<ro['value']<=1, (rp['value'], \$t)\""
 check "hq --plot draws the Figure 1 chart" "\"$bin\" hq \"$a7d\" --n 1,2,3 --fcs mechanical,full --plot $tmp/cap.svg && svgok $tmp/cap.svg"
 check "flighttest --json rows from the data file" "\"$bin\" flighttest \"$a7d\" --compat riemer1984 --json | pyjson \"r=d['rows']; assert len(r)==37; x=[q for q in r if q['quantity'].startswith('dutch roll zeta') and q['n']==1 and q['fcs']=='full'][0]; assert abs(x['measured']-0.303)<1e-12 and abs(x['difference']-(x['predicted']-x['measured']))<1e-12\""
 check "report writes a page whose figures all exist" "\"$bin\" report \"$a7d\" --out $tmp/rep 2>/dev/null >/dev/null && python3 -c \"
@@ -72,17 +85,52 @@ check "nllinearize json: 8 states, same order as linearize" "\"$bin\" nllineariz
 check "nllinearize --fcs full: 17 states" "\"$bin\" nllinearize \"$a7d\" --n 3 --fcs full --format json | pyjson \"assert len(d['A'])==17 and d['inputs'][0]['name']=='delta_ep'\""
 check "nlsim csv header and rows" "[ \"\$(\"$bin\" nlsim \"$a7d\" --n 1 --preset roll-half --duration 2 --csv | head -1)\" = 't_s,V,alpha,q,theta,beta,p,r,phi,psi,x_north,y_east,h,n_z_g,a_y_ft_s2,delta_e_rad,delta_r_rad,delta_a_rad' ] && [ \$(\"$bin\" nlsim \"$a7d\" --n 1 --preset roll-half --duration 2 --csv | wc -l) -eq 202 ]"
 check "nlsim never exceeds the aileron travel" "\"$bin\" nlsim \"$a7d\" --n 3 --input step --on delta_a --magnitude -40 --duration 3 --csv | python3 -c \"import csv,sys,math; r=list(csv.DictReader(sys.stdin)); assert all(abs(float(x['delta_a_rad']))<=25*math.pi/180*(1+1e-9) for x in r); assert min(float(x['delta_a_rad']) for x in r) < -24.9*math.pi/180\""
-check "nlsim --json summary and overlay figure" "\"$bin\" nlsim \"$a7d\" --n 3 --preset roll-full --duration 4 --release-at 1.5 --json --plot $tmp/nl.svg --overlay-linear | pyjson \"s=d['summary']; assert 0.1<s['roll_time_constant_s']<1 and s['t_bank_90_s']>0 and s['peak_beta_deg']>1 and 'linear' in s\" && svgok $tmp/nl.svg"
 check "nlsim --fcs mechanical: aileron held at the 16 deg mechanical travel" "\"$bin\" nlsim \"$a7d\" --n 1 --fcs mechanical --preset roll-full --magnitude 40 --duration 2 --json | pyjson \"s=d['summary']; r=d['rows']; c=d['columns'].index('delta_a_rad'); import math; assert max(abs(x[c]) for x in r) <= 16*math.pi/180*(1+1e-12); assert s['limit_events']>=1 and d['input']=='delta_ap'\""
 # the Table 4-1 step rolls (issue 6): 1 and 3 g, mechanical (18 lb: the force that just
-# reaches the 16 deg mechanical travel) and full augmentation (25 lb), released at 3 s
+# reaches the 16 deg mechanical travel) and full augmentation (25 lb), released at 3 s.
+# The summary against its own rows, recomputed here (docs/json.md: perturbations from the
+# first row; times to bank by linear interpolation of phi, the roll time constant where
+# |p - p0| first reaches 63.2 % of its peak before the release, held to 1e-3 s, see t90rows); mechanical: the
+# aileron never at its travel (saturated_samples 0, |delta_a| <= 16 deg) and the linear
+# prediction's surface within the 16 deg; full: the aileron held at its 25 deg travel.
+nlsummary() { python3 -c "
+import json,sys,math
+d=json.load(sys.stdin); s=d['summary']; c=d['columns']; r=d['rows']; x0=r[0]
+def col(k): return [x[c.index(k)] for x in r]
+te=float(sys.argv[2])
+def peak(k, tmax=1e308): return max(abs(x[c.index(k)]-x0[c.index(k)]) for x in r if x[0]<=tmax)
+assert abs(s['peak_p_deg_s']-math.degrees(peak('p',te)))<=1e-9*s['peak_p_deg_s'], (s['peak_p_deg_s'], math.degrees(peak('p',te)))
+assert abs(s['peak_beta_deg']-math.degrees(peak('beta')))<=1e-9*s['peak_beta_deg'], (s['peak_beta_deg'], math.degrees(peak('beta')))
+F=c.index('phi')
+def cross(i, lvl):
+  for j in range(1,len(r)):
+    if abs(r[j][i]-x0[i])>=lvl:
+      a=abs(r[j-1][i]-x0[i]); b=abs(r[j][i]-x0[i]); return r[j-1][0]+(r[j][0]-r[j-1][0])*(lvl-a)/(b-a)
+for ang in (30,50,90):
+  t=cross(F, math.radians(ang)); assert abs(s['t_bank_%d_s'%ang]-t)<1e-3, (ang, s['t_bank_%d_s'%ang], t)
+t=cross(c.index('p'), 0.632*peak('p',te)); assert abs(s['roll_time_constant_s']-t)<1e-3, (s['roll_time_constant_s'], t)
+da=max(abs(v) for v in col('delta_a_rad'))
+assert 'linear' in s
+if sys.argv[1]=='any':
+  pass
+elif sys.argv[1]=='mechanical':
+  assert s['saturated_samples']==0 and da<=math.radians(16)*(1+1e-12) and s['linear']['peak_surface_deg']<=16, (s, math.degrees(da))
+else:
+  assert s['saturated_samples']>0 and abs(da-math.radians(25))<=1e-12, (s, math.degrees(da))
+" "$1" "$2"; }
+check "nlsim --json summary and overlay figure" "\"$bin\" nlsim \"$a7d\" --n 3 --preset roll-full --duration 4 --release-at 1.5 --json --plot $tmp/nl.svg --overlay-linear | nlsummary any 1.5 && svgok $tmp/nl.svg"
 for cfg in "mechanical 18" "full 25"; do set -- $cfg
   for g in 1 3; do
-    check "nlsim Table 4-1 step roll $1 $g g" "\"$bin\" nlsim \"$a7d\" --n $g --fcs $1 --preset roll-full --magnitude $2 --duration 8 --release-at 3 --json | pyjson \"s=d['summary']; assert 0.2<s['roll_time_constant_s']<1.0 and 0.5<s['t_bank_90_s']<3 and 0.5<s['peak_beta_deg']<15, s\""
+    check "nlsim Table 4-1 step roll $1 $g g" "\"$bin\" nlsim \"$a7d\" --n $g --fcs $1 --preset roll-full --magnitude $2 --duration 8 --release-at 3 --json | nlsummary $1 3"
   done
 done
-check "nlsim full 3 g: rudder commanded beyond the 6 deg travel once the stop is removed" "\"$bin\" nlsim \"$a7d\" --n 3 --fcs full --preset roll-full --magnitude 40 --duration 4 --release-at 2 --unlimit delta_r --json | pyjson \"assert d['summary']['peak_delta_r_deg']>6.5\""
-check "hq --roll-model nonlinear hands the non-linear step roll to 3.3.4.1" "\"$bin\" hq \"$a7d\" --n 1,3 --fcs full --roll-input 25 --roll-model nonlinear --json | pyjson \"assert d['roll_model']=='nonlinear'; r=[x for x in d['results'] if x['criterion']=='roll_performance']; assert len(r)==2 and all(0.5<x['value']<3 for x in r)\""
+# the rudder's travel is 6 deg (data/a7d.yaml surface_limits, Table E1): held there with the
+# stop, beyond it without
+check "nlsim full 3 g: rudder commanded beyond the 6 deg travel once the stop is removed" "\"$bin\" nlsim \"$a7d\" --n 3 --fcs full --preset roll-full --magnitude 40 --duration 4 --release-at 2 --json | pyjson \"assert abs(d['summary']['peak_delta_r_deg']-6)<1e-9\" && \"$bin\" nlsim \"$a7d\" --n 3 --fcs full --preset roll-full --magnitude 40 --duration 4 --release-at 2 --unlimit delta_r --json | pyjson \"assert d['summary']['peak_delta_r_deg']>6+1e-6\""
+# the non-linear model rolls more slowly than the linear one in every case (the aileron
+# stops, the large-angle kinematics: docs/validation.md), and the same step flown by nlsim
+# (25 lb, 10 s) banks 90 deg at the time hq reports, located in its rows (t90rows)
+check "hq --roll-model nonlinear hands the non-linear step roll to 3.3.4.1" "t1=\$(\"$bin\" nlsim \"$a7d\" --n 1 --fcs full --input step --on delta_ap --magnitude 25 --duration 10 --json | t90rows 90) && \"$bin\" hq \"$a7d\" --n 1,3 --fcs full --roll-input 25 --roll-model linear --json >$tmp/hql.json && \"$bin\" hq \"$a7d\" --n 1,3 --fcs full --roll-input 25 --roll-model nonlinear --json | pyjson \"assert d['roll_model']=='nonlinear'; r=[x for x in d['results'] if x['criterion']=='roll_performance']; l=[x for x in json.load(open('$tmp/hql.json'))['results'] if x['criterion']=='roll_performance']; assert len(r)==2 and len(l)==2 and all(a['value']>b['value'] for a,b in zip(r,l)), (r,l); assert abs(r[0]['value']-\$t1)<1e-3, (r[0]['value'], \$t1)\""
 # scalar-derivative files: nllinearize equals linearize at the same (non-linear) trim to 1e-6
 tdir=$(cd "$(dirname "$0")" && pwd)/data
 cmpjson() { python3 -c "
