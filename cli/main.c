@@ -106,5 +106,6 @@ static int close_stdout(int rc)
 
 int main(int argc, char **argv)
 {
+    lhq_nl_init(); /* once, before anything else: docs/threads.md */
     return close_stdout(dispatch(argc, argv));
 }

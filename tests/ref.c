@@ -8,6 +8,13 @@
 
 static struct fy_document *ref_doc;
 
+/* The library's one-time setup (docs/threads.md), once per test program
+ * before its main: every test binary links this file. */
+__attribute__((constructor)) static void test_process_init(void)
+{
+    lhq_nl_init();
+}
+
 struct fy_node *ref_root(void)
 {
     if (!ref_doc) {

@@ -26,6 +26,16 @@
 enum { LHQ_NL_V, LHQ_NL_ALPHA, LHQ_NL_Q, LHQ_NL_THETA, LHQ_NL_BETA, LHQ_NL_P, LHQ_NL_R,
        LHQ_NL_PHI, LHQ_NL_PSI, LHQ_NL_XN, LHQ_NL_YE, LHQ_NL_H, LHQ_NL_NX };
 
+/* Once per process, before any thread calls the library, and not itself
+ * thread-safe: turns GSL's error handler off (gsl_set_error_handler_off).
+ * The library never relies on that handler -- it checks every GSL status
+ * and never sets the handler, which is process-wide -- but GSL's default
+ * handler aborts the program on the errors GSL reports through it (an
+ * allocation failure inside the solver or the integrator); after this call
+ * they come back as a status the library reports (LHQ_ENOMEM).  A program that installs a
+ * handler of its own needs not call it (docs/threads.md). */
+void lhq_nl_init(void);
+
 /* Names and units of the non-linear states, in order. */
 const char *lhq_nl_state_name(int i);
 const char *lhq_nl_state_unit(int i);

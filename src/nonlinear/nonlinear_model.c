@@ -17,6 +17,13 @@ static const char *const state_units[LHQ_NL_NX] = {"ft/s", "rad", "rad/s", "rad"
                                                    "rad/s", "rad/s", "rad", "rad", "ft", "ft",
                                                    "ft"};
 
+void lhq_nl_init(void)
+{
+    /* GSL's default handler aborts; with it off a failure inside GSL (an
+     * allocation) reaches the library as a status it reports */
+    gsl_set_error_handler_off();
+}
+
 const char *lhq_nl_state_name(int i)
 {
     return i >= 0 && i < LHQ_NL_NX ? state_names[i] : "?";
@@ -264,7 +271,8 @@ lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                                                            LHQ_NLTRIM_NU);
     if (!s)
         return lhq_error_set(err, LHQ_ENOMEM, "nltrim: cannot allocate the GSL solver");
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
+    /* every GSL status is checked here; GSL's error handler is not touched
+     * (process-wide state, docs/threads.md) */
     int gs = gsl_multiroot_fsolver_set(s, &fn, &xv.vector);
     int it = 0, done = 0;
     while (gs == GSL_SUCCESS && it < NLTRIM_MAX_ITER) {
@@ -277,7 +285,6 @@ lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
         if (gs == GSL_ENOPROG || gs == GSL_ENOPROGJ)
             break;
     }
-    gsl_set_error_handler(old);
     if (!done) {
         lhq_status r;
         if (c.st)

@@ -180,7 +180,6 @@ static lhq_status run_fcs(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX],
             gsl_odeiv2_evolve_free(evo);
         return lhq_error_set(err, LHQ_ENOMEM, "nlsim: cannot allocate the GSL integrator");
     }
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
     double y[LHQ_MAX_X + LHQ_NL_NX], ysave[LHQ_MAX_X + LHQ_NL_NX], scratch[LHQ_MAX_X + LHQ_NL_NX];
     memset(y, 0, sizeof y);
     memcpy(y, x0, sizeof(double) * LHQ_NL_NX);
@@ -281,7 +280,6 @@ static lhq_status run_fcs(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX],
         if (rc == LHQ_OK)
             t = t1; /* land exactly on the sample */
     }
-    gsl_set_error_handler(old);
     gsl_odeiv2_evolve_free(evo);
     gsl_odeiv2_control_free(ctl);
     gsl_odeiv2_step_free(stp);
@@ -332,7 +330,6 @@ lhq_status lhq_nlsim_each(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX],
                                                          s->dt / 10.0, ea, er);
     if (!d)
         return lhq_error_set(err, LHQ_ENOMEM, "nlsim: cannot allocate the GSL integrator");
-    gsl_error_handler_t *old = gsl_set_error_handler_off();
     double y[LHQ_NL_NX], t = 0.0;
     memcpy(y, x0, sizeof y);
     lhq_nlsim_stats st = {0, 0, y[LHQ_NL_ALPHA], y[LHQ_NL_ALPHA], 0};
@@ -364,7 +361,6 @@ lhq_status lhq_nlsim_each(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX],
             break;
         }
     }
-    gsl_set_error_handler(old);
     gsl_odeiv2_driver_free(d);
     st.evaluations = c.nev;
     if (stats)
