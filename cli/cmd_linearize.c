@@ -233,6 +233,7 @@ int cmd_linearize(int argc, char **argv)
         }
         pt->trim.compat = o.compat;
         lhq_accel_rows acc;
+        lhq_point_work ws;
         if (lhq_linearize(ac, &pt->trim, o.compat, &pt->basic, &e) != LHQ_OK) {
             fprintf(stderr, "loadhq: %s\n", e.msg);
             goto out;
@@ -240,7 +241,7 @@ int cmd_linearize(int argc, char **argv)
         lhq_accel_rows_at(ac, &pt->trim, &acc);
         if (cfg[0] == LHQ_FCS_BASIC)
             pt->model = pt->basic;
-        else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], o.compat, &pt->work,
+        else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], o.compat, &ws.fcs,
                                   &pt->model, &pt->surf, &e) != LHQ_OK) {
             fprintf(stderr, "loadhq: %s\n", e.msg);
             goto out;

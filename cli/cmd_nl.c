@@ -274,9 +274,10 @@ int cmd_nllinearize(int argc, char **argv)
         pt->model = pt->basic;
     } else {
         lhq_accel_rows acc;
+        lhq_point_work ws;
         if (lhq_nl_accel_rows(&m, t, &acc, &e) ||
             lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], LHQ_COMPAT_NONE,
-                             &pt->work, &pt->model, &pt->surf, &e))
+                             &ws.fcs, &pt->model, &pt->surf, &e))
             goto fail;
     }
     cli_print_model(o.format, ac, o.file, "none", fnames[0], &pt->trim, &pt->model,

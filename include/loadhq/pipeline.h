@@ -14,14 +14,22 @@
 /* Configuration index meaning "no flight control system". */
 #define LHQ_FCS_BASIC (-1)
 
+/* The results of one point: what a sweep keeps per point (77 KB; the
+ * assembly workspace lives in lhq_point_work, one per thread). */
 typedef struct {
     lhq_trim trim;
     lhq_ss basic;      /* the 8-state aircraft (inputs: surfaces) */
     lhq_ss model;      /* the model analysed: basic, or aircraft + control system */
     lhq_modal modal;
     lhq_surfaces surf; /* surface deflections as outputs of `model` */
-    lhq_fcs_work work; /* assembly workspace */
 } lhq_point;
+
+/* Scratch of one point's analysis, caller-owned so that the analysis never
+ * allocates: reused from point to point, one per thread (docs/threads.md).
+ * Nothing in it is read after the call returns. */
+typedef struct {
+    lhq_fcs_work fcs;  /* assembly of the control system's loop (81 KB) */
+} lhq_point_work;
 
 /* Index of a configuration name: "basic" is LHQ_FCS_BASIC; -2 when the
  * file defines no such configuration. */
@@ -32,10 +40,19 @@ int lhq_point_config(const lhq_aircraft *ac, const char *name);
  * unless ac->allow_extrapolation.  Under riemer1984:round the 8-state A and B are rounded to
  * 5 decimals before assembly and the assembled matrices again after, as the
  * seed's printed matrices were. */
-lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
-                           lhq_compat compat, int config, lhq_point *out, lhq_error *err);
+lhq_status lhq_point_model_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                              lhq_compat compat, int config, lhq_point_work *ws,
+                              lhq_point *out, lhq_error *err);
 
 /* The same, then the modal analysis. */
+lhq_status lhq_point_run_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                            lhq_compat compat, int config, lhq_point_work *ws, lhq_point *out,
+                            lhq_error *err);
+
+/* lhq_point_model_ws and lhq_point_run_ws with a workspace on the stack
+ * (sizeof(lhq_point_work), 81 KB: within any default thread stack). */
+lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                           lhq_compat compat, int config, lhq_point *out, lhq_error *err);
 lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                          lhq_compat compat, int config, lhq_point *out, lhq_error *err);
 

@@ -11,8 +11,9 @@ int lhq_point_config(const lhq_aircraft *ac, const char *name)
     return i >= 0 ? i : -2;
 }
 
-lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
-                           int config, lhq_point *out, lhq_error *err)
+lhq_status lhq_point_model_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                              lhq_compat compat, int config, lhq_point_work *ws,
+                              lhq_point *out, lhq_error *err)
 {
     lhq_status st = lhq_trim_solve(ac, spec, compat, &out->trim, err);
     if (st || (st = lhq_trim_check_data(ac, &out->trim, 0, err)))
@@ -31,7 +32,7 @@ lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lh
     }
     lhq_accel_rows acc;
     lhq_accel_rows_at(ac, &out->trim, &acc);
-    st = lhq_fcs_assemble(ac, &out->trim, &out->basic, &acc, config, compat, &out->work,
+    st = lhq_fcs_assemble(ac, &out->trim, &out->basic, &acc, config, compat, &ws->fcs,
                           &out->model, &out->surf, err);
     if (st)
         return st;
@@ -40,11 +41,26 @@ lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lh
     return LHQ_OK;
 }
 
-lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
-                         int config, lhq_point *out, lhq_error *err)
+lhq_status lhq_point_run_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                            lhq_compat compat, int config, lhq_point_work *ws, lhq_point *out,
+                            lhq_error *err)
 {
-    lhq_status st = lhq_point_model(ac, spec, compat, config, out, err);
+    lhq_status st = lhq_point_model_ws(ac, spec, compat, config, ws, out, err);
     if (st)
         return st;
     return lhq_modes_analyze(&out->model, &out->modal, err);
+}
+
+lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
+                           int config, lhq_point *out, lhq_error *err)
+{
+    lhq_point_work ws;
+    return lhq_point_model_ws(ac, spec, compat, config, &ws, out, err);
+}
+
+lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
+                         int config, lhq_point *out, lhq_error *err)
+{
+    lhq_point_work ws;
+    return lhq_point_run_ws(ac, spec, compat, config, &ws, out, err);
 }
