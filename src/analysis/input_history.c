@@ -159,7 +159,9 @@ lhq_status lhq_input_csv(const char *path, const lhq_ss *ss, double dt, int nste
         nrows++;
     }
     if (ferror(fp)) {
-        st = lhq_error_set(err, LHQ_EIO, "%s: read error: %s", path, strerror(errno));
+        char eb[LHQ_STRERROR_BUF];
+        st = lhq_error_set(err, LHQ_EIO, "%s: read error: %s", path,
+                           lhq_strerror(errno, eb, sizeof eb));
         goto out;
     }
     if (nrows == 0) {

@@ -19,18 +19,30 @@ static const char *kind_of(mode_t m)
            : S_ISBLK(m) ? "a block device" : S_ISSOCK(m) ? "a socket" : "not a file";
 }
 
+const char *lhq_strerror(int e, char *buf, size_t n)
+{
+    /* the XSI strerror_r (no _GNU_SOURCE here): it fills buf, also with
+     * "Unknown error N" for a value it does not know */
+    snprintf(buf, n, "Unknown error %d", e);
+    (void)strerror_r(e, buf, n);
+    buf[n - 1] = '\0';
+    return buf;
+}
+
 lhq_status lhq_open_regular(const char *path, FILE **out, lhq_error *err)
 {
     *out = NULL;
+    char eb[LHQ_STRERROR_BUF];
     int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
     if (fd < 0)
         return lhq_error_set(err, LHQ_EIO, "%s: cannot open the file: %s", path,
-                             strerror(errno));
+                             lhq_strerror(errno, eb, sizeof eb));
     struct stat sb;
     if (fstat(fd, &sb) != 0) {
         int e = errno;
         close(fd);
-        return lhq_error_set(err, LHQ_EIO, "%s: cannot open the file: %s", path, strerror(e));
+        return lhq_error_set(err, LHQ_EIO, "%s: cannot open the file: %s", path,
+                             lhq_strerror(e, eb, sizeof eb));
     }
     if (!S_ISREG(sb.st_mode)) {
         close(fd);
@@ -45,7 +57,8 @@ lhq_status lhq_open_regular(const char *path, FILE **out, lhq_error *err)
     if (!f) {
         int e = errno;
         close(fd);
-        return lhq_error_set(err, LHQ_EIO, "%s: cannot open the file: %s", path, strerror(e));
+        return lhq_error_set(err, LHQ_EIO, "%s: cannot open the file: %s", path,
+                             lhq_strerror(e, eb, sizeof eb));
     }
     *out = f;
     return LHQ_OK;
@@ -100,7 +113,9 @@ lhq_status lhq_read_regular(const char *path, size_t max, char **out, size_t *ou
     fclose(f);
     if (bad) {
         free(buf);
-        return lhq_error_set(err, LHQ_EIO, "%s: read error: %s", path, strerror(e));
+        char eb[LHQ_STRERROR_BUF];
+        return lhq_error_set(err, LHQ_EIO, "%s: read error: %s", path,
+                             lhq_strerror(e, eb, sizeof eb));
     }
     *out = buf;
     *outlen = len;

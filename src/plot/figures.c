@@ -3,12 +3,14 @@
 #include "loadhq/plot.h"
 #include "loadhq/text.h"
 #include "loadhq/units.h"
+#include "io/file_io.h"
 
 #include <assert.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
 #include <plplot/plplot.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <stdint.h>
@@ -94,8 +96,9 @@ static lhq_status fig_fail(fig_out *fo, int errnum, lhq_error *err)
         free(fo->tmp);
         fo->tmp = NULL;
     }
+    char eb[LHQ_STRERROR_BUF];
     return lhq_error_set(err, LHQ_EIO, "plot: cannot write '%s': %s", fo->path,
-                         strerror(errnum));
+                         lhq_strerror(errnum, eb, sizeof eb));
 }
 
 /* Create the temporary "DIR/.NAME.XXXXXX" for the target "DIR/NAME" with
@@ -148,6 +151,15 @@ static lhq_status open_tmp(fig_out *fo, lhq_error *err)
     return LHQ_OK;
 }
 
+/* PLplot keeps its state in process-wide variables: the current stream
+ * (plsstrm/plmkstrm only choose which of its streams that is, again
+ * process-wide), the device, the abort handler.  So figures are drawn one at
+ * a time: begin() takes this lock once the temporary file is open, finish()
+ * gives it back after plend(); every figure function runs begin ... finish
+ * with no return in between.  The only mutable static state of the library
+ * (docs/threads.md). */
+static pthread_mutex_t plplot_lock = PTHREAD_MUTEX_INITIALIZER;
+
 /* Start a figure into a temporary file beside `path` (see fig_sink). */
 static lhq_status begin(fig_out *fo, const char *path, int w, int h, lhq_error *err)
 {
@@ -158,6 +170,7 @@ static lhq_status begin(fig_out *fo, const char *path, int w, int h, lhq_error *
     if (st || (st = open_tmp(fo, err)))
         return st;
     static const char *const dev[3] = {"svgcairo", "pngcairo", "pdfcairo"};
+    pthread_mutex_lock(&plplot_lock);
     plsabort(quiet_abort);
     plsdev(dev[fo->f]);
     plsfile(fo->fp);
@@ -212,6 +225,7 @@ static lhq_status finish(fig_out *fo, lhq_error *err)
     plend();
     if (!fo->sink.closed)
         fclose(fo->fp); /* plend closes it; this only guards against a PLplot that does not */
+    pthread_mutex_unlock(&plplot_lock);
     if (fo->sink.err)
         return fig_fail(fo, fo->sink.err, err);
     int fd = open(fo->tmp, O_RDONLY);
