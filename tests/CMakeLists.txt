@@ -15,6 +15,13 @@ foreach(t test_basics test_aircraft test_trim test_linmodel test_modes test_fcs 
   set_tests_properties(${t} PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
 endforeach()
 
+# One aircraft analysed from several threads at once (docs/threads.md).
+find_package(Threads REQUIRED)
+add_executable(test_threads test_threads.c)
+target_link_libraries(test_threads PRIVATE lhq_testref Threads::Threads)
+add_test(NAME test_threads COMMAND test_threads)
+set_tests_properties(test_threads PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
+
 add_test(NAME cli_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:loadhq_cli>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)

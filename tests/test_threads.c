@@ -1,0 +1,351 @@
+/* Thread safety (docs/threads.md): one loaded A-7D shared read-only by
+ * several threads, each with its own points, workspaces and errors, gives
+ * results bitwise identical to the same calls run alone -- the independent
+ * method here is the serial run.  The jobs cover the linear point at several
+ * load factors, every configuration and two compatibility profiles, a point
+ * the library refuses (the error message is compared too), and the GSL path
+ * (the non-linear trim, a non-linear roll step of the basic aircraft and one
+ * with the control system in the loop).  Bitwise, not to a tolerance: the
+ * library has no shared mutable state, so any difference is a race.
+ *
+ * Also: the per-point analysis (lhq_point_run_ws) allocates nothing once
+ * warm, counted by interposing malloc in this program. */
+#include "ref.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- allocation counting ------------------------------------------ */
+
+/* Under a sanitizer, whose runtime owns malloc, nothing is interposed and
+ * the counting test is skipped. */
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+#define COUNT_ALLOCS 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
+    __has_feature(memory_sanitizer)
+#define COUNT_ALLOCS 0
+#endif
+#endif
+#ifndef COUNT_ALLOCS
+#define COUNT_ALLOCS 1
+#endif
+
+#if COUNT_ALLOCS
+/* glibc's allocator under its own names, so that these wrappers can count
+ * every allocation of the thread that asks (the library's, GSL's, LAPACK's
+ * and OpenBLAS's alike) and hand on to it. */
+extern void *__libc_malloc(size_t n);
+extern void *__libc_calloc(size_t n, size_t m);
+extern void *__libc_realloc(void *p, size_t n);
+extern void *__libc_memalign(size_t a, size_t n);
+static _Thread_local int counting;
+static _Thread_local long allocations;
+
+void *malloc(size_t n)
+{
+    allocations += counting;
+    return __libc_malloc(n);
+}
+
+void *calloc(size_t n, size_t m)
+{
+    allocations += counting;
+    return __libc_calloc(n, m);
+}
+
+void *realloc(void *p, size_t n)
+{
+    allocations += counting;
+    return __libc_realloc(p, n);
+}
+
+void *aligned_alloc(size_t a, size_t n)
+{
+    allocations += counting;
+    return __libc_memalign(a, n);
+}
+
+int posix_memalign(void **p, size_t a, size_t n)
+{
+    allocations += counting;
+    *p = __libc_memalign(a, n);
+    return *p ? 0 : 12; /* ENOMEM */
+}
+#endif
+
+/* ---- the jobs ------------------------------------------------------- */
+
+typedef enum { JOB_POINT, JOB_NLTRIM, JOB_NLROLL } job_kind;
+
+typedef struct {
+    job_kind kind;
+    double n;           /* load factor */
+    int config;         /* LHQ_FCS_BASIC or a configuration index */
+    lhq_compat compat;  /* JOB_POINT */
+    int lateral;        /* JOB_NLTRIM: lhq_nltrim_lateral */
+    int input;          /* JOB_NLROLL: the input stepped */
+    double magnitude;   /* JOB_NLROLL: rad (basic) or the pilot input's unit */
+} job;
+
+#define MAX_JOBS 96
+#define RES_MAX (16 + LHQ_MAX_X * (LHQ_MAX_X + LHQ_MAX_U) + LHQ_MAX_X * (LHQ_MAX_X + 8))
+
+typedef struct {
+    lhq_status st;
+    char msg[LHQ_ERRMSG_MAX];
+    int nv;
+    double v[RES_MAX];  /* the numbers of the answer, compared bit for bit */
+} result;
+
+static void put(result *r, double x)
+{
+    if (r->nv < RES_MAX)
+        r->v[r->nv++] = x;
+}
+
+static void put_n(result *r, const double *x, int n)
+{
+    for (int i = 0; i < n; i++)
+        put(r, x[i]);
+}
+
+/* Each thread's own: the point, its workspace and the error. */
+typedef struct {
+    lhq_point *pt;
+    lhq_point_work *ws;
+} own;
+
+static void digest_point(const lhq_point *p, result *r)
+{
+    const lhq_trim *t = &p->trim;
+    const double tv[] = {t->n, t->alpha, t->de, t->phi_s, t->phi, t->theta, t->n_body,
+                         t->turn_rate, t->p, t->q, t->r, t->beta, t->dr, t->da};
+    put_n(r, tv, (int)(sizeof tv / sizeof tv[0]));
+    const lhq_ss *m = &p->model;
+    put(r, m->nx);
+    put(r, m->nu);
+    put_n(r, m->A, m->nx * m->nx);
+    put_n(r, m->B, m->nx * m->nu);
+    const lhq_modal *md = &p->modal;
+    put_n(r, md->wr, md->n);
+    put_n(r, md->wi, md->n);
+    put_n(r, md->vr, md->n * md->n);
+    for (int k = 0; k < md->nmodes; k++) {
+        const lhq_mode *o = &md->modes[k];
+        const double mv[] = {o->kind, o->re, o->im, o->omega_n, o->zeta,
+                             o->aircraft_participation};
+        put_n(r, mv, (int)(sizeof mv / sizeof mv[0]));
+    }
+}
+
+static void run_job(const lhq_aircraft *ac, const job *j, own *o, result *r)
+{
+    memset(r, 0, sizeof *r);
+    lhq_error e;
+    memset(&e, 0, sizeof e);
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, j->n};
+    if (j->kind == JOB_POINT) {
+        r->st = lhq_point_run_ws(ac, &s, j->compat, j->config, o->ws, o->pt, &e);
+        if (!r->st)
+            digest_point(o->pt, r);
+    } else if (j->kind == JOB_NLTRIM) {
+        lhq_nltrim t;
+        r->st = lhq_nltrim_solve(ac, &s, (lhq_nltrim_lateral)j->lateral, LHQ_TABLES_CLAMP, &t,
+                                 &e);
+        if (!r->st) {
+            const double tv[] = {t.alpha, t.beta, t.theta, t.phi, t.p, t.q, t.r, t.u.de, t.u.dr,
+                                 t.u.da, t.u.thrust, t.a_y, t.n_z, t.iterations};
+            put_n(r, tv, (int)(sizeof tv / sizeof tv[0]));
+            put_n(r, t.residual, LHQ_NLTRIM_NU);
+        }
+    } else {
+        double tb[LHQ_N_BANK], ratio;
+        r->st = lhq_nl_roll_step(ac, &s, j->config, j->input, j->magnitude, 0.02, 1.5,
+                                 LHQ_TABLES_CLAMP, tb, &ratio, &e);
+        if (!r->st) {
+            put_n(r, tb, LHQ_N_BANK);
+            put(r, ratio);
+        }
+    }
+    if (r->st)
+        snprintf(r->msg, sizeof r->msg, "%s", e.msg);
+}
+
+static int make_jobs(const lhq_aircraft *ac, job *jobs)
+{
+    int nj = 0;
+    /* 4 g: the trim alpha beyond the file's tables, refused */
+    const double loads[] = {1.0, 1.5, 2.0, 2.5, 3.0, 4.0};
+    const lhq_compat compats[] = {LHQ_COMPAT_NONE, LHQ_COMPAT_RIEMER1984};
+    for (int a = 0; a < 6; a++)
+        for (int c = LHQ_FCS_BASIC; c < ac->fcs.nconfigs; c++)
+            for (int k = 0; k < 2 && nj < MAX_JOBS; k++)
+                jobs[nj++] = (job){JOB_POINT, loads[a], c, compats[k], 0, 0, 0.0};
+    const int full = lhq_fcs_config_index(&ac->fcs, "full");
+    assert_true(full >= 0);
+    jobs[nj++] = (job){JOB_NLTRIM, 2.0, LHQ_FCS_BASIC, 0, LHQ_NLTRIM_COORDINATED, 0, 0.0};
+    jobs[nj++] = (job){JOB_NLTRIM, 3.0, LHQ_FCS_BASIC, 0, LHQ_NLTRIM_ZERO_AILERON, 0, 0.0};
+    /* a 5 deg aileron step of the basic aircraft; 10 lb on the stick (delta_ap,
+     * input 2) with the control system in the loop */
+    jobs[nj++] = (job){JOB_NLROLL, 2.0, LHQ_FCS_BASIC, 0, 0, 2, 5.0 * LHQ_DEG};
+    jobs[nj++] = (job){JOB_NLROLL, 2.0, full, 0, 0, 2, 10.0};
+    assert_true(nj <= MAX_JOBS);
+    return nj;
+}
+
+/* ---- the threads ---------------------------------------------------- */
+
+typedef struct {
+    const lhq_aircraft *ac;
+    const job *jobs;
+    int njobs, first; /* runs every job, starting at `first` */
+    result *res;      /* njobs results, by job index */
+    int ok;
+} worker;
+
+static void *work(void *arg)
+{
+    worker *w = arg;
+    /* the same alignment in every thread, so that a vector kernel takes the
+     * same path over the same numbers */
+    own o = {aligned_alloc(64, (sizeof(lhq_point) + 63) / 64 * 64),
+             aligned_alloc(64, (sizeof(lhq_point_work) + 63) / 64 * 64)};
+    w->ok = o.pt && o.ws;
+    for (int i = 0; i < w->njobs && w->ok; i++) {
+        int j = (w->first + i) % w->njobs;
+        run_job(w->ac, &w->jobs[j], &o, &w->res[j]);
+    }
+    free(o.pt);
+    free(o.ws);
+    return NULL;
+}
+
+/* Run the workers in threads of their own (the serial reference too, so that
+ * every run starts from a fresh thread's stack). */
+static void run_threads(worker *w, int nt)
+{
+    pthread_t th[8];
+    assert_true(nt <= 8);
+    for (int t = 0; t < nt; t++)
+        assert_int_equal(pthread_create(&th[t], NULL, work, &w[t]), 0);
+    for (int t = 0; t < nt; t++) {
+        assert_int_equal(pthread_join(th[t], NULL), 0);
+        assert_true(w[t].ok);
+    }
+}
+
+static void same_result(const job *j, int t, const result *got, const result *want)
+{
+    char what[96];
+    snprintf(what, sizeof what, "thread %d, job kind %d n %g config %d compat %u", t, j->kind,
+             j->n, j->config, j->compat);
+    if (got->st != want->st)
+        fail_msg("%s: status %d, serial %d", what, got->st, want->st);
+    if (got->st && strcmp(got->msg, want->msg) != 0)
+        fail_msg("%s: message '%s', serial '%s'", what, got->msg, want->msg);
+    if (got->nv != want->nv)
+        fail_msg("%s: %d numbers, serial %d", what, got->nv, want->nv);
+    for (int i = 0; i < got->nv; i++)
+        if (memcmp(&got->v[i], &want->v[i], sizeof(double)) != 0)
+            fail_msg("%s: number %d is %.17g, serial %.17g", what, i, got->v[i], want->v[i]);
+}
+
+#define NTHREADS 4
+
+static void test_concurrent_equals_serial(void **state)
+{
+    const lhq_aircraft *ac = *state;
+    job jobs[MAX_JOBS];
+    const int nj = make_jobs(ac, jobs);
+    result *ser = calloc((size_t)nj, sizeof *ser);
+    result *con = calloc((size_t)nj * NTHREADS, sizeof *con);
+    assert_non_null(ser);
+    assert_non_null(con);
+
+    worker w0 = {ac, jobs, nj, 0, ser, 0};
+    run_threads(&w0, 1);
+    /* the reference itself answers: every job succeeds but the 4 g points */
+    int nok = 0, nrefused = 0, nl = 0;
+    for (int j = 0; j < nj; j++) {
+        nok += ser[j].st == LHQ_OK;
+        nrefused += ser[j].st != LHQ_OK && jobs[j].n == 4.0;
+        nl += ser[j].st == LHQ_OK && jobs[j].kind != JOB_POINT;
+    }
+    assert_true(nok + nrefused == nj);
+    assert_true(nrefused >= 1);
+    assert_int_equal(nl, 4);
+
+    /* every thread runs every job, each starting at a different one, so that
+     * different paths (a point, the trim, the integrator) run at the same time */
+    worker w[NTHREADS];
+    for (int t = 0; t < NTHREADS; t++)
+        w[t] = (worker){ac, jobs, nj, t * nj / NTHREADS, con + (size_t)t * (size_t)nj, 0};
+    run_threads(w, NTHREADS);
+    for (int t = 0; t < NTHREADS; t++)
+        for (int j = 0; j < nj; j++)
+            same_result(&jobs[j], t, &con[(size_t)t * (size_t)nj + (size_t)j], &ser[j]);
+    free(ser);
+    free(con);
+}
+
+/* issue 10 item 2: the per-point analysis takes caller-owned workspaces and
+ * does not allocate.  The first call warms what a library sets up once per
+ * thread; every later point, basic or with the control system, of either
+ * profile, allocates nothing. */
+static void test_point_does_not_allocate(void **state)
+{
+#if COUNT_ALLOCS
+    const lhq_aircraft *ac = *state;
+    lhq_point *pt = malloc(sizeof *pt);
+    lhq_point_work *ws = malloc(sizeof *ws);
+    assert_non_null(pt);
+    assert_non_null(ws);
+    lhq_error e;
+    lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 2.0};
+    assert_int_equal(lhq_point_run_ws(ac, &s, LHQ_COMPAT_NONE, 0, ws, pt, &e), LHQ_OK);
+    const double loads[] = {1.0, 2.5, 3.0};
+    for (int a = 0; a < 3; a++)
+        for (int c = LHQ_FCS_BASIC; c < ac->fcs.nconfigs; c++)
+            for (int k = 0; k < 2; k++) {
+                s.value = loads[a];
+                lhq_compat cp = k ? LHQ_COMPAT_RIEMER1984 : LHQ_COMPAT_NONE;
+                allocations = 0;
+                counting = 1;
+                lhq_status st = lhq_point_run_ws(ac, &s, cp, c, ws, pt, &e);
+                st = st ? st : lhq_point_run(ac, &s, cp, c, pt, &e); /* the stack variant */
+                counting = 0;
+                if (st)
+                    fail_msg("n %g config %d: %s", loads[a], c, e.msg);
+                if (allocations)
+                    fail_msg("n %g config %d compat %u: %ld allocations in one point",
+                             loads[a], c, cp, allocations);
+            }
+    /* the counter sees the allocations of a shared library: the non-linear
+     * trim allocates GSL's solver (libgsl) */
+    lhq_nltrim t;
+    allocations = 0;
+    counting = 1;
+    lhq_status st = lhq_nltrim_solve(ac, &s, LHQ_NLTRIM_COORDINATED, LHQ_TABLES_CLAMP, &t, &e);
+    counting = 0;
+    assert_int_equal(st, LHQ_OK);
+    assert_true(allocations >= 1);
+    free(pt);
+    free(ws);
+#else
+    (void)state;
+    skip();
+#endif
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_point_does_not_allocate),
+        cmocka_unit_test(test_concurrent_equals_serial),
+    };
+    return cmocka_run_group_tests(tests, a7d_group_setup, a7d_group_teardown);
+}
