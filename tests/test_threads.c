@@ -17,6 +17,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 /* ---- allocation counting ------------------------------------------ */
 
@@ -341,11 +342,89 @@ static void test_point_does_not_allocate(void **state)
 #endif
 }
 
+/* ---- figures ------------------------------------------------------ */
+
+/* PLplot's state is process-wide; the plot layer draws one figure at a time
+ * (docs/threads.md).  Figures asked for from several threads at once all
+ * come out whole (the plot layer checks each file's trailer before renaming
+ * it into place). */
+#define FIG_THREADS 3
+#define FIG_EACH 3
+
+typedef struct {
+    const char *dir;
+    int id, ok;
+    char msg[LHQ_ERRMSG_MAX];
+} fig_job;
+
+static void *draw(void *arg)
+{
+    fig_job *f = arg;
+    enum { NPTS = 50 };
+    double t[NPTS], y0[NPTS], y1[NPTS];
+    for (int i = 0; i < NPTS; i++) {
+        t[i] = 0.1 * i;
+        y0[i] = sin(t[i] + f->id);
+        y1[i] = cos(t[i] * f->id);
+    }
+    const double *y[2] = {y0, y1};
+    const char *names[2] = {"a", "b"}, *units[2] = {"deg", "g"};
+    f->ok = 1;
+    for (int k = 0; k < FIG_EACH && f->ok; k++) {
+        char path[600], title[64];
+        snprintf(path, sizeof path, "%s/fig_%d_%d.svg", f->dir, f->id, k);
+        snprintf(title, sizeof title, "thread %d figure %d", f->id, k);
+        lhq_error e;
+        if (lhq_plot_strip(path, title, 2, names, units, NPTS, t, y, &e) != LHQ_OK) {
+            f->ok = 0;
+            snprintf(f->msg, sizeof f->msg, "%s", e.msg);
+        }
+    }
+    return NULL;
+}
+
+static void test_concurrent_figures(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/lhq_threads_XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    pthread_t th[FIG_THREADS];
+    fig_job f[FIG_THREADS];
+    for (int i = 0; i < FIG_THREADS; i++) {
+        f[i] = (fig_job){dir, i + 1, 0, ""};
+        assert_int_equal(pthread_create(&th[i], NULL, draw, &f[i]), 0);
+    }
+    for (int i = 0; i < FIG_THREADS; i++)
+        assert_int_equal(pthread_join(th[i], NULL), 0);
+    for (int i = 0; i < FIG_THREADS; i++) {
+        if (!f[i].ok)
+            fail_msg("figure thread %d: %s", f[i].id, f[i].msg);
+        for (int k = 0; k < FIG_EACH; k++) {
+            char path[600], title[64];
+            snprintf(path, sizeof path, "%s/fig_%d_%d.svg", dir, f[i].id, k);
+            snprintf(title, sizeof title, "thread %d figure %d", f[i].id, k);
+            FILE *fp = fopen(path, "rb");
+            assert_non_null(fp);
+            static char buf[1 << 20];
+            size_t n = fread(buf, 1, sizeof buf - 1, fp);
+            fclose(fp);
+            buf[n] = '\0';
+            /* cairo draws text as glyphs: the title's own words are not in the
+             * file, so the check is that the file is a whole SVG */
+            assert_non_null(strstr(buf, "<svg"));
+            assert_non_null(strstr(buf, "</svg>"));
+            assert_int_equal(unlink(path), 0);
+        }
+    }
+    assert_int_equal(rmdir(dir), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_point_does_not_allocate),
         cmocka_unit_test(test_concurrent_equals_serial),
+        cmocka_unit_test(test_concurrent_figures),
     };
     return cmocka_run_group_tests(tests, a7d_group_setup, a7d_group_teardown);
 }
