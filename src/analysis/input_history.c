@@ -60,8 +60,11 @@ static lhq_status read_line(FILE *fp, char *buf, const char *path, int *lineno, 
                                  *lineno, CSV_LINE - 2);
         buf[n++] = (char)c;
     }
-    if (c == EOF && ferror(fp))
-        return lhq_error_set(err, LHQ_EIO, "%s:%d: %s", path, *lineno, strerror(errno));
+    if (c == EOF && ferror(fp)) {
+        char eb[LHQ_STRERROR_BUF];
+        return lhq_error_set(err, LHQ_EIO, "%s:%d: read error: %s", path, *lineno,
+                             lhq_strerror(errno, eb, sizeof eb));
+    }
     buf[n] = '\0';
     *got = c != EOF || n > 0;
     return LHQ_OK;
