@@ -124,6 +124,7 @@ static void test_b73_3g_reading(void **state)
     const double printed = ref_num(b, "/printed"), reconciled = ref_num(b, "/value");
     assert_true(fabs(printed - 0.17745) < 1e-12 && fabs(reconciled - 0.17345) < 1e-12);
     lhq_point *p = malloc(sizeof *p), *q = malloc(sizeof *q);
+    lhq_point_work *ws = malloc(sizeof *ws);
     lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 3.0};
     lhq_error e;
     int full = lhq_point_config(ac, "full");
@@ -141,7 +142,7 @@ static void test_b73_3g_reading(void **state)
         lhq_accel_rows acc;
         lhq_accel_rows_at(ac, &q->trim, &acc);
         if (lhq_fcs_assemble(ac, &q->trim, &q->basic, &acc, full, LHQ_COMPAT_RIEMER1984,
-                             &q->work, &q->model, &q->surf, &e))
+                             &ws->fcs, &q->model, &q->surf, &e))
             fail_msg("%s", e.msg);
         lhq_ss_round(&q->model, 5);
         if (lhq_modes_analyze(&q->model, &q->modal, &e))
@@ -158,6 +159,7 @@ static void test_b73_3g_reading(void **state)
     assert_int_equal(out[1], 0); /* Table 3-1 does not decide between the readings */
     free(p);
     free(q);
+    free(ws);
 }
 
 /* The program's explicit elimination (lines 2610-4260, with the OCR'd names
