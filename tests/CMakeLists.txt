@@ -43,6 +43,9 @@ add_test(NAME check_limits_doc
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_limits_doc.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME check_layers
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-layers.sh ${PROJECT_SOURCE_DIR})
+# docs quoting program output are generated (scripts/gen-doc-tables.sh); stale ones fail
+add_test(NAME check_doc_tables
+  COMMAND sh ${PROJECT_SOURCE_DIR}/scripts/gen-doc-tables.sh --check --cli $<TARGET_FILE:loadhq_cli>)
 add_executable(test_text test_text.c)
 target_link_libraries(test_text PRIVATE lhq_testref)
 add_test(NAME test_text COMMAND test_text)
