@@ -402,7 +402,7 @@ BLOCKS = {
     "compat-a12": cmp_a12,
 }
 
-EXTRA = []  # (module path) of further generators, e.g. scripts/gen_seed_eq_table.py
+EXTRA = ["scripts/gen_seed_refs.py"]  # further generators (files defining BLOCKS)
 
 MARK = re.compile(r"<!-- BEGIN generated: ([A-Za-z0-9_.-]+) \(scripts/gen-doc-tables\.sh\) -->"
                   r"(.*?)<!-- END generated: \1 -->", re.S)
@@ -438,11 +438,13 @@ def main(argv):
         i += 1
     ROOT = os.path.abspath(ROOT)
     CLI = os.path.abspath(CLI) if os.sep in CLI else CLI
+    stale, seen, errors = [], set(), []
     for path in EXTRA:
         ns = {"ROOT": ROOT}
         exec(open(os.path.join(ROOT, path)).read(), ns)
         BLOCKS.update(ns["BLOCKS"])
-    stale, seen, errors = [], set(), []
+        for check_fn in ns.get("CHECKS", []):
+            errors += check_fn()
     for f in doc_files():
         path = os.path.join(ROOT, f)
         text = open(path, encoding="utf-8").read()
