@@ -372,6 +372,140 @@ def cmp_a12():
     return "%.5f against the printed %.5f (%.2f %%)" % (a, p, abs(a - p) / abs(p) * 100)
 
 
+def sim_peak_p(compat):
+    d = run("sim", DATA, "--n", "2", "--fcs", "full", "--preset", "pitch-doublet", "--compat", compat)
+    i = d["columns"].index("p")
+    return max(abs(r[i]) for r in d["rows"])
+
+
+def val_doublet():
+    return ("%.2fe-3 rad/s (%.2fe-3 with the seed's B78-B86" %
+            (1e3 * sim_peak_p("none"), 1e3 * sim_peak_p("riemer1984:partials")))
+
+
+def val_doublet_riemer():
+    return "%.2fe-3 rad/s" % (1e3 * sim_peak_p("riemer1984"))
+
+
+def val_sp_period():
+    m = modes("riemer1984", "full", "2")[("full", 2)]["short_period"]
+    return "%.3f s" % m["period_s"]
+
+
+def val_doublet_nl():
+    d = run("nlsim", DATA, "--n", "2", "--fcs", "full", "--input", "doublet", "--on", "delta_ep",
+            "--magnitude", "5", "--period", "2.583", "--dt", "0.1")
+    return "%.1fe-3 rad/s" % (1e3 * d["summary"]["peak_p_deg_s"] * 3.141592653589793 / 180)
+
+
+def nl_A(n, i, j):
+    return run("nllinearize", DATA, "--n", str(n))["A"][i][j]
+
+
+def val_dpda_2g():
+    return "∂ṗ/∂α = %.2f 1/s² at 2 g" % nl_A(2, 5, 1)
+
+
+def val_dpda_23():
+    return "∂ṗ/∂α = %.2f at 2 g and %.2f 1/s² at 3 g" % (nl_A(2, 5, 1), nl_A(3, 5, 1))
+
+
+def nltrim3():
+    return run("nltrim", DATA, "--n", "3")["cases"][0]
+
+
+def val_nltrim():
+    c = nltrim3()
+    return "(%.2f° against %.2f°)" % (c["alpha_deg"], c["linear"]["alpha_deg"])
+
+
+# ---- docs/nonlinear-model.md -------------------------------------------------------------
+
+def nl_trim3():
+    c = nltrim3()
+    return "α %.2f° against %.2f°, θ %.2f° against %.2f°" % (
+        c["alpha_deg"], c["linear"]["alpha_deg"], c["theta_deg"], c["linear"]["theta_deg"])
+
+
+def nl_thrust3():
+    return "%.0f lb at 3 g" % nltrim3()["thrust_lb"]
+
+
+def nl_alpha_column():
+    an = run("linearize", DATA, "--n", "3", "--trim", "nonlinear")["A"]
+    nu = run("nllinearize", DATA, "--n", "3")["A"]
+
+    def g(x):
+        if x == 0:
+            return "0"
+        if abs(x) < 1e-4:
+            m, e = ("%.1e" % x).split("e")
+            s = m + "e" + str(int(e))
+        elif abs(x) < 1e-3:
+            s = "%.1g" % x
+        else:
+            s = "%.3g" % x if abs(x) < 1 else "%.1f" % x
+        return MINUS + s[1:] if s.startswith("-") else s
+    rows = [("A(1,2) ∂V̇/∂α", 0, "C_D table slope (0.23-1.1 /rad between breakpoints) against C_Dα"),
+            ("A(5,2) ∂β̇/∂α", 4, "∂C_Y/∂α terms × trim β, p, r"),
+            ("A(6,2) ∂ṗ/∂α", 5, "∂C_l/∂α × trim δa, δr, p, r, β (C_lδa, C_lδr, C_lr vary by 20-60 % "
+                               "over the tables)"),
+            ("A(7,2) ∂ṙ/∂α", 6, "∂C_n/∂α terms")]
+    lines = ["| element | analytic | numerical | from |", "|---|---|---|---|"]
+    for label, i, why in rows:
+        lines.append("| %s | %s | %s | %s |" % (label, g(an[i][1]), g(nu[i][1]), why))
+    return "\n".join(lines) + "\n"
+
+
+def nl_dpda():
+    return "%.2f at 2 g, %.2f at 3 g, %s at 1 g" % (nl_A(2, 5, 1), nl_A(3, 5, 1),
+                                                  ("%.2g" % nl_A(1, 5, 1)).replace("-", MINUS))
+
+
+def roll_full(fcs, n, mag, *extra):
+    return run("nlsim", DATA, "--n", str(n), "--fcs", fcs, "--preset", "roll-full", "--magnitude",
+               str(mag), "--release-at", "3", *extra)["summary"]
+
+
+def nl_roll_table():
+    lines = ["| configuration, force | n | τ fitted (s) | time to 90° (s) | peak β (deg) |"
+             " linear: τ, t90, β |", "|---|---|---|---|---|---|"]
+    for fcs, mag in (("mechanical", 18), ("full", 25)):
+        for n in (1, 3):
+            s = roll_full(fcs, n, mag)
+            li = s["linear"]
+            lines.append("| %s, %d lb | %d | %.2f | %.2f | %.1f | %.2f, %.2f, %.1f |" % (
+                fcs, mag, n, s["roll_time_constant_s"], s["t_bank_90_s"], s["peak_beta_deg"],
+                li["roll_time_constant_s"], li["t_bank_90_s"], li["peak_beta_deg"]))
+    return "\n".join(lines) + "\n"
+
+
+def nl_roll_tau_1g():
+    return "%.2f s" % roll_full("mechanical", 1, 18)["roll_time_constant_s"]
+
+
+def nl_roll_tau_3g():
+    m = modes("none", "mechanical")
+    return "(%.2f s; the modal τ_R of the linear model grows %.2f → %.2f s" % (
+        roll_full("mechanical", 3, 18)["roll_time_constant_s"],
+        -1 / m[("mechanical", 1)]["roll"]["eigenvalue"][0],
+        -1 / m[("mechanical", 3)]["roll"]["eigenvalue"][0])
+
+
+def nl_unlimit():
+    s = run("nlsim", DATA, "--n", "3", "--fcs", "full", "--preset", "roll-full", "--magnitude", "40",
+            "--release-at", "2", "--unlimit", "delta_r")["summary"]
+    return "commands %.1f° (the linear model %.1f°)" % (s["peak_delta_r_deg"],
+                                                      s["linear"]["peak_delta_r_deg"])
+
+
+def nl_full_force():
+    f = [abs(run("nlsim", DATA, "--n", "1", "--fcs", c, "--preset", "roll-full", "--duration",
+                 "1")["magnitude"]) for c in ("mechanical", "full")]
+    return "%.1f lb mechanical, which overdrives the 16° mechanical stop; %.1f lb fully augmented" % (
+        f[0], f[1])
+
+
 BLOCKS = {
     "validation-fcs-moves": val_fcs_moves,
     "validation-seed-spiral": val_seed_spiral,
@@ -400,6 +534,22 @@ BLOCKS = {
     "compat-partials-full": cmp_partials_full,
     "compat-spiral-pair": cmp_spiral_pair,
     "compat-a12": cmp_a12,
+    "validation-doublet": val_doublet,
+    "validation-doublet-riemer": val_doublet_riemer,
+    "validation-sp-period": val_sp_period,
+    "validation-doublet-nl": val_doublet_nl,
+    "validation-dpda-2g": val_dpda_2g,
+    "validation-dpda-23": val_dpda_23,
+    "validation-nltrim": val_nltrim,
+    "nl-trim3": nl_trim3,
+    "nl-thrust3": nl_thrust3,
+    "nl-alpha-column": nl_alpha_column,
+    "nl-dpda": nl_dpda,
+    "nl-roll-table": nl_roll_table,
+    "nl-roll-tau-1g": nl_roll_tau_1g,
+    "nl-roll-tau-3g": nl_roll_tau_3g,
+    "nl-unlimit": nl_unlimit,
+    "nl-full-force": nl_full_force,
 }
 
 EXTRA = ["scripts/gen_seed_refs.py"]  # further generators (files defining BLOCKS)
