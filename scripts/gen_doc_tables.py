@@ -506,6 +506,41 @@ def nl_full_force():
         f[0], f[1])
 
 
+
+def dr_1g_full():
+    d = run("eigvec", DATA, "--n", "1", "--fcs", "full", "--compat", "riemer1984")
+    m = [m for m in d["cases"][0]["modes"] if m["name"] == "dutch_roll"][0]
+    return {c["state"]: c for c in m["components"]}
+
+
+def val_eigvec_beta():
+    return "|β|/|φ| = %s" % num(dr_1g_full()["beta"]["magnitude"], 4)
+
+
+def val_eigvec_phase_beta():
+    return "loadhq %.0f°" % dr_1g_full()["beta"]["phase_deg"]
+
+
+def val_eigvec_phase_p():
+    return "loadhq %.1f°" % dr_1g_full()["p"]["phase_deg"]
+
+
+def val_eigvec_3g():
+    m = modes("riemer1984", "basic")[("basic", 3)]
+    return "(3 g: %.2f and %.2f rad/s)" % (m["short_period"]["omega_n"], m["dutch_roll"]["omega_n"])
+
+
+
+def val_bode_1541():
+    def db(out):
+        d = run("bode", DATA, "--n", "1", "--fcs", "full", "--out", out, "--in", "delta_rp",
+                "--w", "1.541:2:2", "--compat", "riemer1984")
+        c = d["cases"][0]
+        assert c["omega_rad_s"][0] == 1.541
+        return num(c["magnitude_db"][0], 2, lead0=True)
+    return "%s and %s dB at 1.541 rad/s" % (db("phi"), db("beta"))
+
+
 BLOCKS = {
     "validation-fcs-moves": val_fcs_moves,
     "validation-seed-spiral": val_seed_spiral,
@@ -550,6 +585,11 @@ BLOCKS = {
     "nl-roll-tau-3g": nl_roll_tau_3g,
     "nl-unlimit": nl_unlimit,
     "nl-full-force": nl_full_force,
+    "validation-eigvec-beta": val_eigvec_beta,
+    "validation-eigvec-phase-beta": val_eigvec_phase_beta,
+    "validation-eigvec-phase-p": val_eigvec_phase_p,
+    "validation-eigvec-3g": val_eigvec_3g,
+    "validation-bode-1541": val_bode_1541,
 }
 
 EXTRA = ["scripts/gen_seed_refs.py"]  # further generators (files defining BLOCKS)
