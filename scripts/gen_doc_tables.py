@@ -541,6 +541,36 @@ def val_bode_1541():
     return "%s and %s dB at 1.541 rad/s" % (db("phi"), db("beta"))
 
 
+
+def val_eigvec_v():
+    d = run("eigvec", DATA, "--n", "1", "--fcs", "basic,mechanical,full", "--compat", "riemer1984")
+    v = {}
+    for c in d["cases"]:
+        m = [m for m in c["modes"] if m["name"] == "short_period"][0]
+        v[c["fcs"]] = [x["magnitude"] for x in m["components"] if x["state"] == "V"][0]
+    return "%s computed (basic %s, full %s" % (num(v["mechanical"], 4), num(v["basic"], 4),
+                                              num(v["full"], 4))
+
+
+# ---- docs/a7d-data.md --------------------------------------------------------------------
+
+def a7d_lateral_trim():
+    ref = json.load(open(os.path.join(ROOT, "tests/reference/seed-tables.json")))["table_2_4"]
+    seed = {r["n_stab"]: r for r in ref["rows"]}
+    cs = {c["n"]: c for c in run("trim", DATA, "--n", "1.5,2.5", "--compat", "riemer1984")["cases"]}
+    worst = max(abs(cs[n][k] - seed[n][k]["value"]) for n in (1.5, 2.5)
+                for k in ("beta_deg", "delta_r_deg"))
+    return ("δa %s° against %s° at 1.5 g, %s° against %s° at 2.5 g; β and δr within %s°" % (
+        num(cs[1.5]["delta_a_deg"], 3), num(seed[1.5]["delta_a_deg"]["value"], 3),
+        num(cs[2.5]["delta_a_deg"], 3), num(seed[2.5]["delta_a_deg"]["value"], 3),
+        num(worst, 3)))
+
+
+def nl_kink():
+    c = run("nltrim", DATA, "--n", "2")["cases"][0]
+    return "%.2f° above the non-linear 2 g trim" % (c["linear"]["alpha_deg"] - c["alpha_deg"])
+
+
 BLOCKS = {
     "validation-fcs-moves": val_fcs_moves,
     "validation-seed-spiral": val_seed_spiral,
@@ -590,6 +620,9 @@ BLOCKS = {
     "validation-eigvec-phase-p": val_eigvec_phase_p,
     "validation-eigvec-3g": val_eigvec_3g,
     "validation-bode-1541": val_bode_1541,
+    "validation-eigvec-v": val_eigvec_v,
+    "a7d-lateral-trim": a7d_lateral_trim,
+    "nl-kink": nl_kink,
 }
 
 EXTRA = ["scripts/gen_seed_refs.py"]  # further generators (files defining BLOCKS)
