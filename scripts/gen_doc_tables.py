@@ -28,9 +28,14 @@ def run(*args):
     key = tuple(args)
     if key not in _cache:
         fmt = ["--format", "json"] if args[0] in ("linearize", "nllinearize") else ["--json"]
-        out = subprocess.run([CLI] + list(args) + fmt, cwd=ROOT, check=True,
-                             stdout=subprocess.PIPE).stdout
-        _cache[key] = json.loads(out)
+        try:
+            out = subprocess.run([CLI] + list(args) + fmt, cwd=ROOT, check=True,
+                                 stdout=subprocess.PIPE).stdout
+            _cache[key] = json.loads(out)
+        except (subprocess.CalledProcessError, ValueError) as e:
+            _cache[key] = e   # a failed command is run once, every block using it fails
+    if isinstance(_cache[key], Exception):
+        raise _cache[key]
     return _cache[key]
 
 
@@ -678,7 +683,14 @@ def main(argv):
                 errors.append("%s: no generator for block %s" % (f, name))
                 return m.group(0)
             seen.add(name)
-            body = BLOCKS[name]()
+            try:
+                body = BLOCKS[name]()
+            except (subprocess.CalledProcessError, KeyError, IndexError, ValueError,
+                    TypeError) as e:
+                # the CLI failed or its JSON changed shape: name the block, keep the text
+                errors.append("%s: block %s could not be generated: %s: %s"
+                              % (f, name, type(e).__name__, e))
+                return m.group(0)
             # a block of lines keeps a blank line on each side, so that Markdown ends a table
             # or list before the END marker
             body = "\n\n" + body + "\n" if body.endswith("\n") else body
