@@ -26,6 +26,8 @@ if(LOADHQ_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link) # coverage for the whole library
 endif()
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
+include(GNUInstallDirs)
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
@@ -51,13 +53,45 @@ set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs
                      src/nonlinear/nonlinear_sim.c)
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
-add_library(loadhq
+# libloadhq is compiled once (position-independent, symbols hidden unless a
+# public header exports them: include/loadhq/export.h) and linked twice: the
+# shared library that is installed and that the CLI uses, and a static one
+# for the tests, benchmarks and fuzzer, which also reach internal helpers.
+# PLplot is only in libloadhq_plot (src/plot), so the core needs no plotting.
+set(LOADHQ_DEPS PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
+set(lhq_include $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+add_library(loadhq_objects OBJECT
   ${LOADHQ_CORE} ${LOADHQ_IO} ${LOADHQ_MODEL} ${LOADHQ_TRIM} ${LOADHQ_LINEAR}
-  ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA} ${LOADHQ_PLOT}
+  ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA}
 )
-target_include_directories(loadhq PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(loadhq PUBLIC PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS PkgConfig::PLPLOT m)
+add_library(loadhq_plot_objects OBJECT ${LOADHQ_PLOT})
+target_link_libraries(loadhq_objects PRIVATE ${LOADHQ_DEPS})
+target_link_libraries(loadhq_plot_objects PRIVATE PkgConfig::PLPLOT)
+foreach(o loadhq_objects loadhq_plot_objects)
+  target_include_directories(${o} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  set_target_properties(${o} PROPERTIES POSITION_INDEPENDENT_CODE ON C_VISIBILITY_PRESET hidden)
+endforeach()
+
+add_library(loadhq SHARED $<TARGET_OBJECTS:loadhq_objects>)
+target_link_libraries(loadhq PRIVATE ${LOADHQ_DEPS})
+add_library(loadhq_plot SHARED $<TARGET_OBJECTS:loadhq_plot_objects>)
+target_link_libraries(loadhq_plot PUBLIC loadhq PRIVATE PkgConfig::PLPLOT m)
+set_target_properties(loadhq_plot PROPERTIES EXPORT_NAME plot INSTALL_RPATH "$ORIGIN")
+foreach(l loadhq loadhq_plot)
+  target_include_directories(${l} PUBLIC ${lhq_include})
+  set_target_properties(${l} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+endforeach()
+add_library(loadhq::loadhq ALIAS loadhq)
+add_library(loadhq::plot ALIAS loadhq_plot)
+
+add_library(loadhq_static STATIC $<TARGET_OBJECTS:loadhq_objects>)
+target_link_libraries(loadhq_static PUBLIC ${LOADHQ_DEPS})
+add_library(loadhq_plot_static STATIC $<TARGET_OBJECTS:loadhq_plot_objects>)
+target_link_libraries(loadhq_plot_static PUBLIC loadhq_static PkgConfig::PLPLOT)
+foreach(l loadhq_static loadhq_plot_static)
+  target_include_directories(${l} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+endforeach()
 
 add_executable(loadhq_cli
   cli/main.c
@@ -77,26 +111,36 @@ add_executable(loadhq_cli
   cli/cmd_flighttest.c
   cli/cmd_report.c
   cli/cmd_nl.c
+  cli/datadir.c
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
-target_link_libraries(loadhq_cli PRIVATE loadhq)
-target_compile_definitions(loadhq_cli PRIVATE LOADHQ_DATADIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+target_link_libraries(loadhq_cli PRIVATE loadhq loadhq_plot m)
+# Found beside the program wherever the tree is moved: $ORIGIN in the build
+# tree (CMAKE_BUILD_RPATH_USE_ORIGIN), PREFIX/lib when installed.
+set_target_properties(loadhq_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The data folder is looked up beside the program (cli/datadir.c), never
+# compiled in: BUILD/data names the source tree's data/ for a build tree.
+if(NOT CMAKE_CURRENT_BINARY_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/data SYMBOLIC)
+endif()
 
 add_executable(bench_pipeline bench/pipeline.c)
-target_link_libraries(bench_pipeline PRIVATE loadhq)
+target_link_libraries(bench_pipeline PRIVATE loadhq_static)
 add_executable(bench_freqresp bench/freqresp.c)
-target_link_libraries(bench_freqresp PRIVATE loadhq)
+target_link_libraries(bench_freqresp PRIVATE loadhq_static)
 add_executable(bench_sim bench/sim.c)
-target_link_libraries(bench_sim PRIVATE loadhq)
+target_link_libraries(bench_sim PRIVATE loadhq_static)
 add_executable(bench_nlsim bench/nlsim.c)
-target_link_libraries(bench_nlsim PRIVATE loadhq)
+target_link_libraries(bench_nlsim PRIVATE loadhq_static)
 
 if(LOADHQ_FUZZ)
   add_executable(fuzz_aircraft tests/fuzz/fuzz_aircraft.c)
   target_compile_options(fuzz_aircraft PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_aircraft PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(fuzz_aircraft PRIVATE loadhq)
+  target_link_libraries(fuzz_aircraft PRIVATE loadhq_static)
 endif()
+
+include(cmake/install.cmake)
 
 if(LOADHQ_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
 /* loadhq CLI — argument parsing shared by the verbs. */
 #include "cli.h"
+#include "datadir.h"
 
 #include <errno.h>
 #include <math.h>
@@ -251,9 +252,9 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
         }
     }
     if (!o->file && strcmp(verb, "report") == 0)
-        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the README's main job */
+        o->file = cli_data_file(verb, "a7d.yaml"); /* the README's main job */
     if (!o->file && o->seed_figure)
-        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
+        o->file = cli_data_file(verb, "a7d.yaml"); /* the seed's figures are of the A-7D */
     if (!o->file) {
         cli_error(verb, "missing aircraft file (e.g. loadhq %s data/a7d.yaml)", verb);
         return -1;

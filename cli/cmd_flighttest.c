@@ -1,5 +1,6 @@
 /* loadhq flighttest — predictions beside the measured values of a flight test. */
 #include "cli.h"
+#include "datadir.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -34,7 +35,7 @@ int cmd_flighttest(int argc, char **argv)
         ft_help();
         return CLI_OK;
     }
-    const char *data = o.ftdata ? o.ftdata : LOADHQ_DATADIR "/a7d-flight-test.yaml";
+    const char *data = o.ftdata ? o.ftdata : cli_data_file("flighttest", "a7d-flight-test.yaml");
     lhq_aircraft *ac = malloc(sizeof *ac);
     lhq_flighttest *ft = malloc(sizeof *ft);
     lhq_point *p = malloc(sizeof *p);

@@ -1,7 +1,7 @@
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 
 add_library(lhq_testref STATIC ref.c)
-target_link_libraries(lhq_testref PUBLIC loadhq PkgConfig::CMOCKA)
+target_link_libraries(lhq_testref PUBLIC loadhq_static PkgConfig::CMOCKA)
 target_compile_definitions(lhq_testref PUBLIC
   LHQ_TEST_REF="${CMAKE_CURRENT_SOURCE_DIR}/reference/seed-tables.json"
   LHQ_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -28,6 +28,9 @@
 
 #include "loadhq/aircraft.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* Body-axis derivatives (program lines 330-470): the lateral set rotated from
  * stability to body axes at the trim alpha, non-dimensional. */
 typedef struct {
@@ -80,4 +83,5 @@ lhq_status lhq_aero_coeffs(const lhq_aircraft *ac, double alpha, lhq_tables_mode
 lhq_status lhq_aero_cd(const lhq_aircraft *ac, double alpha, lhq_tables_mode mode, double *cd,
                        lhq_error *err);
 
+LHQ_END_DECLS
 #endif

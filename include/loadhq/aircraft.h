@@ -17,6 +17,9 @@
 #include "loadhq/units.h"
 #include "loadhq/fcs.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* Stability-axis non-dimensional derivatives, per rad; p and r derivatives
  * per (p b / 2V), (r b / 2V); q and alpha-dot per (q c / 2V); "_V" per (V/Ve). */
 typedef enum {
@@ -107,4 +110,5 @@ lhq_status lhq_aircraft_coeffs(const lhq_aircraft *ac, double alpha,
  * attack alpha to body axes.  in/out: Ix, Iy, Iz, Ixz (Ixz = integral x z dm). */
 void lhq_inertia_stability_to_body(const double in[4], double alpha, double out[4]);
 
+LHQ_END_DECLS
 #endif

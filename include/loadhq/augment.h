@@ -11,6 +11,9 @@
 #include "loadhq/trim.h"
 #include "loadhq/linmodel.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* Workspace of one assembly (caller-owned, so that assembling never
  * allocates): every signal w of the network is written as
  * w = M [x xi u] + Mw w, every control-system state as
@@ -75,4 +78,5 @@ enum { LHQ_FCSW_RATES = 0, LHQ_FCSW_AZ = LHQ_NX_AIRCRAFT, LHQ_FCSW_AY = LHQ_NX_A
 lhq_status lhq_fcs_network(const lhq_aircraft *ac, const lhq_trim *t, unsigned switches,
                            lhq_fcs_work *w, int surf[LHQ_NU_AIRCRAFT], lhq_error *err);
 
+LHQ_END_DECLS
 #endif

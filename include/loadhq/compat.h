@@ -28,6 +28,9 @@
 
 #include "loadhq/error.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* A profile is a set of named deviations; riemer1984 is all five.  The
  * elements can be asked for one at a time to see what each one moves. */
 typedef unsigned lhq_compat;
@@ -47,4 +50,5 @@ lhq_status lhq_compat_parse(const char *name, lhq_compat *out, lhq_error *err);
  * static storage that holds every combination (no buffer needed). */
 const char *lhq_compat_name(lhq_compat c);
 
+LHQ_END_DECLS
 #endif

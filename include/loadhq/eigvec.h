@@ -13,6 +13,9 @@
 
 #include "loadhq/modes.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef struct {
     int n;
     int ref;                          /* reference state index */
@@ -27,4 +30,5 @@ int lhq_eigvec_reference(lhq_mode_kind k);
 lhq_status lhq_eigvec_of(const lhq_ss *ss, const lhq_modal *m, const lhq_mode *md,
                          lhq_eigvec *out, lhq_error *err);
 
+LHQ_END_DECLS
 #endif

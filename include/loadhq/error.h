@@ -7,9 +7,8 @@
 #ifndef LOADHQ_ERROR_H
 #define LOADHQ_ERROR_H
 
-#ifdef __cplusplus
-extern "C" {
-#endif
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
 
 typedef enum {
     LHQ_OK = 0,
@@ -43,7 +42,5 @@ lhq_status lhq_error_set(lhq_error *err, lhq_status code, const char *fmt, ...)
 /* Clear err to LHQ_OK and an empty message. */
 void lhq_error_clear(lhq_error *err);
 
-#ifdef __cplusplus
-}
-#endif
+LHQ_END_DECLS
 #endif

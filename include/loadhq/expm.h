@@ -11,6 +11,9 @@
 
 #include "loadhq/linmodel.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 #define LHQ_EXPM_MAX (LHQ_MAX_X + LHQ_MAX_U)
 
 /* Caller-owned workspace (no allocation per call). */
@@ -46,4 +49,5 @@ lhq_status lhq_expm(int n, const double *a, double *out, lhq_expm_work *w, lhq_e
 lhq_status lhq_zoh(const lhq_ss *ss, double T, double *phi, double *gamma, lhq_expm_work *w,
                    lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -24,6 +24,9 @@
 
 #include "loadhq/limits.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef enum {
     LHQ_BLK_SUM = 0,        /* y = sum g_i u_i */
     LHQ_BLK_LAG,            /* y = k/(s+a) sum g_i u_i, a > 0; state = y */
@@ -117,4 +120,5 @@ typedef struct {
  * it means no flight control system. */
 int lhq_fcs_config_index(const lhq_fcs *f, const char *name);
 
+LHQ_END_DECLS
 #endif

@@ -7,6 +7,9 @@
 
 #include "loadhq/limits.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* One measured quantity: NaN where the table has no value. */
 typedef struct {
     double n, weight, alpha_deg, p_deg_s, q_deg_s, r_deg_s, elevator_deg;
@@ -28,4 +31,5 @@ typedef struct {
 
 lhq_status lhq_flighttest_load(const char *path, lhq_flighttest *ft, lhq_error *err);
 
+LHQ_END_DECLS
 #endif

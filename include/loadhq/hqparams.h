@@ -5,6 +5,9 @@
 
 #include "loadhq/tf.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef struct {
     double n_alpha;          /* (V/g)/T_theta2, g/rad (eq 5.3) */
     double inv_t_theta2;     /* 1/T_theta2, 1/s: the short-period zero of theta/pitch input */
@@ -21,4 +24,5 @@ typedef struct {
 lhq_status lhq_hqparams_compute(const lhq_aircraft *ac, const lhq_point *p, int config,
                                 lhq_hqparams *out, lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -12,6 +12,9 @@
 
 #include "loadhq/limits.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 enum { LHQ_X_V, LHQ_X_ALPHA, LHQ_X_Q, LHQ_X_THETA, LHQ_X_BETA, LHQ_X_P,
        LHQ_X_R, LHQ_X_PHI, LHQ_NX_AIRCRAFT };
 enum { LHQ_U_DE, LHQ_U_DR, LHQ_U_DA, LHQ_NU_AIRCRAFT };
@@ -58,4 +61,5 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *trim,
 /* Round every element of A and B half up to `decimals` places. */
 void lhq_ss_round(lhq_ss *ss, int decimals);
 
+LHQ_END_DECLS
 #endif

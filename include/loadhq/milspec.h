@@ -11,6 +11,9 @@
 #include "loadhq/error.h"
 #include "loadhq/sim.h" /* LHQ_N_BANK, lhq_bank_angles */
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef enum { LHQ_CLASS_I = 0, LHQ_CLASS_IIC, LHQ_CLASS_IIL, LHQ_CLASS_III, LHQ_CLASS_IV,
                LHQ_CLASS_COUNT } lhq_ac_class;
 typedef enum { LHQ_CAT_A = 0, LHQ_CAT_B, LHQ_CAT_C, LHQ_CAT_COUNT } lhq_category;
@@ -71,4 +74,5 @@ typedef struct {
 lhq_status lhq_hq_sp_region(lhq_ac_class cls, lhq_category cat, int level, lhq_sp_region *out,
                             lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -14,6 +14,9 @@
 
 #include "loadhq/linmodel.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef enum {
     LHQ_MODE_OTHER = 0,
     LHQ_MODE_PHUGOID,
@@ -69,4 +72,5 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *out, lhq_error *err);
 /* Mode of a given kind, or NULL. */
 const lhq_mode *lhq_modes_find(const lhq_modal *m, lhq_mode_kind k);
 
+LHQ_END_DECLS
 #endif

@@ -22,6 +22,9 @@
 #include "loadhq/nlmodel.h"
 #include "loadhq/augment.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 #define LHQ_NLFCS_NELEM (LHQ_FCS_MAX_BLOCKS + LHQ_NU_AIRCRAFT)
 
 /* Which side of each non-linear element the loop is on: per block (a
@@ -68,4 +71,5 @@ lhq_status lhq_nlfcs_derivs(const lhq_nlfcs *c, const double *y, const double *u
 /* 1 when two modes are the same. */
 int lhq_nlfcs_mode_equal(const lhq_nlfcs_mode *a, const lhq_nlfcs_mode *b);
 
+LHQ_END_DECLS
 #endif

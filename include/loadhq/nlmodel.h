@@ -23,6 +23,9 @@
 #include "loadhq/linmodel.h"
 #include "loadhq/augment.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 enum { LHQ_NL_V, LHQ_NL_ALPHA, LHQ_NL_Q, LHQ_NL_THETA, LHQ_NL_BETA, LHQ_NL_P, LHQ_NL_R,
        LHQ_NL_PHI, LHQ_NL_PSI, LHQ_NL_XN, LHQ_NL_YE, LHQ_NL_H, LHQ_NL_NX };
 
@@ -112,4 +115,5 @@ lhq_status lhq_nl_linearize(const lhq_nl_model *m, const lhq_nltrim *t, lhq_ss *
 lhq_status lhq_nl_accel_rows(const lhq_nl_model *m, const lhq_nltrim *t, lhq_accel_rows *out,
                              lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -14,6 +14,9 @@
 #include "loadhq/sim.h"
 #include "loadhq/nlfcs.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* Columns of one output row. */
 enum { LHQ_NLSIM_T = 0, LHQ_NLSIM_X0 = 1, LHQ_NLSIM_NZ = 1 + LHQ_NL_NX, LHQ_NLSIM_AY,
        LHQ_NLSIM_DE, LHQ_NLSIM_DR, LHQ_NLSIM_DA, LHQ_NLSIM_NCOL };
@@ -80,4 +83,5 @@ lhq_status lhq_nl_roll_step(const lhq_aircraft *ac, const lhq_turn_spec *spec, i
                             lhq_tables_mode tables, double t_bank[LHQ_N_BANK], double *p_ratio,
                             lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -11,6 +11,9 @@
 #include "loadhq/modes.h"
 #include "loadhq/augment.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* Configuration index meaning "no flight control system". */
 #define LHQ_FCS_BASIC (-1)
 
@@ -39,4 +42,5 @@ lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
 lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                          lhq_compat compat, int config, lhq_point *out, lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -13,6 +13,9 @@
 #include "loadhq/limits.h"
 #include "loadhq/milspec.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef enum { LHQ_FIG_SVG = 0, LHQ_FIG_PNG, LHQ_FIG_PDF } lhq_fig_format;
 
 /* From ".svg", ".png", ".pdf" (LHQ_EVALUE otherwise). */
@@ -87,4 +90,5 @@ typedef struct {
 lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart *ch,
                         lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -7,6 +7,9 @@
 #include "loadhq/expm.h"
 #include "loadhq/tf.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* The bank angles a step roll is timed through (t_bank of lhq_roll_step), deg:
  * 30, 45, 50, 60, 90 and 25 (25 last so that the older indices stay; Class II-C
  * Category C of MIL-F-8785C Table IX asks for 25). */
@@ -117,4 +120,5 @@ lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double d
                          double duration, double t_bank[LHQ_N_BANK], double *p_ratio, lhq_expm_work *w,
                          lhq_error *err);
 
+LHQ_END_DECLS
 #endif

@@ -11,6 +11,9 @@
 
 #include "loadhq/limits.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef struct {
     int n;                    /* 1 = constant, else number of breakpoints */
     double x[LHQ_TABLE_MAX];  /* breakpoints, rad, strictly increasing */
@@ -35,4 +38,5 @@ lhq_status lhq_table_mean(const lhq_table *t, double a, double b, int allow_extr
 /* 1 when x is inside [x0, xn] (always 1 for a constant). */
 int lhq_table_contains(const lhq_table *t, double x);
 
+LHQ_END_DECLS
 #endif

@@ -12,6 +12,9 @@
 #include <string.h>
 #include "loadhq/error.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 /* Copy src[0..len) and a NUL into dst (cap bytes).  LHQ_ERANGE, and dst
  * empty, when len + 1 > cap: the caller names the field and the limit. */
 lhq_status lhq_strlcpy_checked(char *dst, size_t cap, const char *src, size_t len);
@@ -36,4 +39,5 @@ void lhq_utf8_fit(char *dst, size_t cap, const char *src);
  * ran out of room. */
 void lhq_utf8_clip(char *s);
 
+LHQ_END_DECLS
 #endif

@@ -13,6 +13,9 @@
 
 #include "loadhq/pipeline.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef struct {
     char name[LHQ_NAME_MAX];
     char unit[LHQ_NAME_MAX];
@@ -70,4 +73,5 @@ lhq_status lhq_freq_eval(lhq_freq_work *w, double omega, double *re, double *im)
 lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
                           double *phase_deg);
 
+LHQ_END_DECLS
 #endif

@@ -12,6 +12,9 @@
 
 #include "loadhq/aircraft.h"
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 typedef enum {
     LHQ_TURN_LOAD_FACTOR = 0,  /* value: n (stability axes), >= 1 */
     LHQ_TURN_BANK = 1,         /* value: stability-axis bank angle, rad */
@@ -80,4 +83,5 @@ void lhq_trim_beyond_text(const lhq_aircraft *ac, const lhq_trim *t, unsigned bi
 lhq_status lhq_trim_check_data(const lhq_aircraft *ac, const lhq_trim *t, unsigned excused,
                                lhq_error *err);
 
+LHQ_END_DECLS
 #endif

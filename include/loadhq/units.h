@@ -7,6 +7,9 @@
 #ifndef LOADHQ_UNITS_H
 #define LOADHQ_UNITS_H
 
+#include "loadhq/export.h"
+LHQ_BEGIN_DECLS
+
 #define LHQ_PI 3.14159265358979323846
 #define LHQ_DEG (LHQ_PI / 180.0) /* rad per degree */
 
@@ -43,4 +46,5 @@ const char *lhq_unit_label(lhq_quantity q);
 /* Round half up to `decimals` places, as Applesoft's INT(X*10^d+.5)/10^d. */
 double lhq_round_half_up(double x, int decimals);
 
+LHQ_END_DECLS
 #endif
