@@ -27,7 +27,6 @@ if(LOADHQ_FUZZ)
 endif()
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 include(GNUInstallDirs)
-set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
@@ -77,10 +76,15 @@ add_library(loadhq SHARED $<TARGET_OBJECTS:loadhq_objects>)
 target_link_libraries(loadhq PRIVATE ${LOADHQ_DEPS})
 add_library(loadhq_plot SHARED $<TARGET_OBJECTS:loadhq_plot_objects>)
 target_link_libraries(loadhq_plot PUBLIC loadhq PRIVATE PkgConfig::PLPLOT m)
+# libloadhq_plot finds libloadhq beside itself.  Each RPATH is the same in
+# the build tree and installed (BUILD_WITH_INSTALL_RPATH): CMake's rewriting
+# at install pads the build RPATH with empty entries, which the loader reads
+# as the current folder.
 set_target_properties(loadhq_plot PROPERTIES EXPORT_NAME plot INSTALL_RPATH "$ORIGIN")
 foreach(l loadhq loadhq_plot)
   target_include_directories(${l} PUBLIC ${lhq_include})
-  set_target_properties(${l} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+  set_target_properties(${l} PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+                                        BUILD_WITH_INSTALL_RPATH ON)
 endforeach()
 add_library(loadhq::loadhq ALIAS loadhq)
 add_library(loadhq::plot ALIAS loadhq_plot)
@@ -115,9 +119,10 @@ add_executable(loadhq_cli
 )
 set_target_properties(loadhq_cli PROPERTIES OUTPUT_NAME loadhq)
 target_link_libraries(loadhq_cli PRIVATE loadhq loadhq_plot m)
-# Found beside the program wherever the tree is moved: $ORIGIN in the build
-# tree (CMAKE_BUILD_RPATH_USE_ORIGIN), PREFIX/lib when installed.
-set_target_properties(loadhq_cli PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The libraries, wherever the tree is moved: PREFIX/lib when installed,
+# beside the program in the build tree.
+set_target_properties(loadhq_cli PROPERTIES BUILD_WITH_INSTALL_RPATH ON
+                      INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN")
 # The data folder is looked up beside the program (cli/datadir.c), never
 # compiled in: BUILD/data names the source tree's data/ for a build tree.
 if(NOT CMAKE_CURRENT_BINARY_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)

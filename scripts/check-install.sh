@@ -96,4 +96,8 @@ for lib in libloadhq.so libloadhq_plot.so; do
   echo "check-install: $lib exports $(wc -l <<<"$syms") lhq_* symbols" >&2
 done
 ! grep -q 'NEEDED.*plplot' <<<"$(readelf -d "$P/lib/libloadhq.so")" || fail "libloadhq.so needs PLplot"
+# An empty RUNPATH entry would make the loader search the current folder.
+for f in "$P/bin/loadhq" "$P/lib/libloadhq.so" "$P/lib/libloadhq_plot.so" "$build/loadhq"; do
+  ! grep -Eq 'RUNPATH.*\[(:|.*::|.*:\])' <<<"$(readelf -d "$f")" || fail "$f: empty RUNPATH entry"
+done
 echo "check-install: ok" >&2
