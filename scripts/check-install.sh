@@ -12,6 +12,7 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-$root/build}
+mkdir -p "$build" && build=$(cd "$build" && pwd)
 py=/usr/bin/python3; [ -x "$py" ] || py=python3
 if [ ! -f "$build/CMakeCache.txt" ]; then
   cmake -S "$root" -B "$build" >/dev/null
@@ -98,6 +99,7 @@ done
 ! grep -q 'NEEDED.*plplot' <<<"$(readelf -d "$P/lib/libloadhq.so")" || fail "libloadhq.so needs PLplot"
 # An empty RUNPATH entry would make the loader search the current folder.
 for f in "$P/bin/loadhq" "$P/lib/libloadhq.so" "$P/lib/libloadhq_plot.so" "$build/loadhq"; do
-  ! grep -Eq 'RUNPATH.*\[(:|.*::|.*:\])' <<<"$(readelf -d "$f")" || fail "$f: empty RUNPATH entry"
+  dyn=$(readelf -d "$f") || fail "$f: not readable"
+  ! grep -Eq 'RUNPATH.*\[(:|.*::|.*:\])' <<<"$dyn" || fail "$f: empty RUNPATH entry"
 done
 echo "check-install: ok" >&2
