@@ -18,11 +18,11 @@ endforeach()
 # One aircraft analysed from several threads at once (docs/threads.md).
 find_package(Threads REQUIRED)
 add_executable(test_threads test_threads.c)
-target_link_libraries(test_threads PRIVATE lhq_testref Threads::Threads)
+target_link_libraries(test_threads PRIVATE lhq_testref loadhq_plot_static Threads::Threads)
 add_test(NAME test_threads COMMAND test_threads)
 set_tests_properties(test_threads PROPERTIES ENVIRONMENT "CMOCKA_MESSAGE_OUTPUT=stdout")
 add_test(NAME check_static_state
-  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-static-state.sh $<TARGET_FILE:loadhq>)
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check-static-state.sh $<TARGET_FILE:loadhq> $<TARGET_FILE:loadhq_plot>)
 
 add_test(NAME cli_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_errors.sh $<TARGET_FILE:loadhq_cli>

@@ -7,6 +7,8 @@
 #ifndef LOADHQ_ERROR_H
 #define LOADHQ_ERROR_H
 
+#include <stddef.h>
+
 #include "loadhq/export.h"
 LHQ_BEGIN_DECLS
 
@@ -31,6 +33,12 @@ typedef struct {
     lhq_status code;
     char msg[LHQ_ERRMSG_MAX];
 } lhq_error;
+
+/* The text of errno value e, as strerror gives it, written into buf (n bytes;
+ * 128 hold every message of glibc): strerror may return a buffer shared by
+ * all threads (POSIX), strerror_r does not. */
+#define LHQ_STRERROR_BUF 128
+const char *lhq_strerror(int e, char *buf, size_t n);
 
 /* Short stable name of a status code ("missing-field", ...). */
 const char *lhq_status_name(lhq_status code);

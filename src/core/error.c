@@ -4,6 +4,7 @@
 
 #include <stdarg.h>
 #include <stdio.h>
+#include <string.h>
 
 const char *lhq_status_name(lhq_status code)
 {
@@ -48,4 +49,14 @@ void lhq_error_clear(lhq_error *err)
         err->code = LHQ_OK;
         err->msg[0] = '\0';
     }
+}
+
+const char *lhq_strerror(int e, char *buf, size_t n)
+{
+    /* the XSI strerror_r (no _GNU_SOURCE here): it fills buf, also with
+     * "Unknown error N" for a value it does not know */
+    snprintf(buf, n, "Unknown error %d", e);
+    (void)strerror_r(e, buf, n);
+    buf[n - 1] = '\0';
+    return buf;
 }

@@ -19,16 +19,6 @@ static const char *kind_of(mode_t m)
            : S_ISBLK(m) ? "a block device" : S_ISSOCK(m) ? "a socket" : "not a file";
 }
 
-const char *lhq_strerror(int e, char *buf, size_t n)
-{
-    /* the XSI strerror_r (no _GNU_SOURCE here): it fills buf, also with
-     * "Unknown error N" for a value it does not know */
-    snprintf(buf, n, "Unknown error %d", e);
-    (void)strerror_r(e, buf, n);
-    buf[n - 1] = '\0';
-    return buf;
-}
-
 lhq_status lhq_open_regular(const char *path, FILE **out, lhq_error *err)
 {
     *out = NULL;

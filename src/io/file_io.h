@@ -17,10 +17,5 @@ lhq_status lhq_open_regular(const char *path, FILE **out, lhq_error *err);
 lhq_status lhq_read_regular(const char *path, size_t max, char **buf, size_t *len,
                             lhq_error *err);
 
-/* The text of errno value e, as strerror gives it, written into buf (n bytes;
- * 128 hold every message of glibc): strerror may return a buffer shared by
- * all threads (POSIX), strerror_r does not. */
-#define LHQ_STRERROR_BUF 128
-const char *lhq_strerror(int e, char *buf, size_t n);
 
 #endif
