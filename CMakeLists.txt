@@ -62,6 +62,7 @@ target_link_libraries(loadhq PUBLIC PkgConfig::FYAML PkgConfig::GSL PkgConfig::L
 add_executable(loadhq_cli
   cli/main.c
   cli/args.c
+  cli/verb.c
   cli/jsonout.c
   cli/escape.c
   cli/cmd_trim.c

@@ -93,8 +93,8 @@ static int allowed_opt(const char *const *allowed, const char *name)
     return 0;
 }
 
-int cli_parse(int argc, char **argv, int first, const char *verb, const char *const *allowed,
-              cli_opts *o)
+int cli_parse_options(int argc, char **argv, int first, const char *verb,
+                      const char *const *allowed, cli_opts *o)
 {
     memset(o, 0, sizeof *o);
     o->format = "text";
@@ -250,19 +250,39 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
             return -1;
         }
     }
-    if (!o->file && strcmp(verb, "report") == 0)
-        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the README's main job */
-    if (!o->file && o->seed_figure)
-        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
-    if (!o->file) {
-        cli_error(verb, "missing aircraft file (e.g. loadhq %s data/a7d.yaml)", verb);
-        return -1;
-    }
+    return 0;
+}
+
+void cli_missing_file_error(const char *verb)
+{
+    cli_error(verb, "missing aircraft file (e.g. loadhq %s data/a7d.yaml)", verb);
+}
+
+void cli_default_case(cli_opts *o)
+{
     if (!o->have_cases) {
         o->cases[0].kind = LHQ_TURN_LOAD_FACTOR;
         o->cases[0].value = 1.0;
         o->ncases = 1;
     }
+}
+
+int cli_parse(int argc, char **argv, int first, const char *verb, const char *const *allowed,
+              cli_opts *o)
+{
+    if (cli_parse_options(argc, argv, first, verb, allowed, o))
+        return -1;
+    if (o->help)
+        return 0;
+    if (!o->file && strcmp(verb, "report") == 0)
+        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the README's main job */
+    if (!o->file && o->seed_figure)
+        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
+    if (!o->file) {
+        cli_missing_file_error(verb);
+        return -1;
+    }
+    cli_default_case(o);
     return 0;
 }
 

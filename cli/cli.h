@@ -50,6 +50,14 @@ typedef struct {
 int cli_parse(int argc, char **argv, int first, const char *verb, const char *const *allowed,
               cli_opts *o);
 
+/* cli_parse in steps, for the verb scaffold (verb.h): the options alone
+ * (stops at -h/--help, setting o->help; no file needed), the missing-file
+ * usage error, and the default case n = 1 when no --n/--bank/--turn-rate. */
+int cli_parse_options(int argc, char **argv, int first, const char *verb,
+                      const char *const *allowed, cli_opts *o);
+void cli_missing_file_error(const char *verb);
+void cli_default_case(cli_opts *o);
+
 #define CLI_MAX_FCS LHQ_CLI_MAX_FCS
 
 /* Resolve o->fcs (comma list) against the file: configuration indices

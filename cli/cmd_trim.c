@@ -1,5 +1,5 @@
 /* loadhq trim — steady level turn trim, Tables 2-2 and 2-4 of the seed. */
-#include "cli.h"
+#include "verb.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -7,137 +7,158 @@
 static const char *const trim_opts[] = {"--n", "--bank", "--turn-rate", "--compat", "--json",
                                         "--csv", "--format", NULL};
 
-static void trim_help(void)
-{
-    puts("usage: loadhq trim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
-         "                   [--compat none|riemer1984] [--json | --csv]\n"
-         "\n"
-         "Trim of a steady level turn (seed Appendix D, eqs D16-D55).\n"
-         "  --n LIST          stability-axis load factors, e.g. 1,1.5,2 or 1:3:0.5 (default 1)\n"
-         "  --bank LIST       stability-axis bank angles, deg (negative: left turn)\n"
-         "  --turn-rate LIST  turn rates, deg/s (negative: left turn)\n"
-         "  --compat P        riemer1984 reproduces the thesis (theta_e = alpha_e kinematics)\n"
-         "  --json, --csv     machine-readable output (docs/json.md)\n"
-         "A point beyond the data (tables, CL_max, surface_limits) is flagged (BEYOND THE\n"
-         "DATA; JSON beyond_data); the analysis verbs refuse it unless --allow-extrapolation.\n"
-         "Angles print in degrees, rates in deg/s.");
-}
+static const char trim_help[] =
+    "usage: loadhq trim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
+    "                   [--compat none|riemer1984] [--json | --csv]\n"
+    "\n"
+    "Trim of a steady level turn (seed Appendix D, eqs D16-D55).\n"
+    "  --n LIST          stability-axis load factors, e.g. 1,1.5,2 or 1:3:0.5 (default 1)\n"
+    "  --bank LIST       stability-axis bank angles, deg (negative: left turn)\n"
+    "  --turn-rate LIST  turn rates, deg/s (negative: left turn)\n"
+    "  --compat P        riemer1984 reproduces the thesis (theta_e = alpha_e kinematics)\n"
+    "  --json, --csv     machine-readable output (docs/json.md)\n"
+    "A point beyond the data (tables, CL_max, surface_limits) is flagged (BEYOND THE\n"
+    "DATA; JSON beyond_data); the analysis verbs refuse it unless --allow-extrapolation.\n"
+    "Angles print in degrees, rates in deg/s.";
 
 static double d(double rad)
 {
     return cli_nz(rad / LHQ_DEG);
 }
 
-int cmd_trim(int argc, char **argv)
+static int trim_check(cli_ctx *c)
 {
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "trim", trim_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        trim_help();
-        return CLI_OK;
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format m is for linearize only");
+    return CLI_OK;
+}
+
+static void trim_json(const cli_ctx *c, const lhq_trim *tr, jout *j)
+{
+    j_start(j, stdout);
+    j_obj(j);
+    j_kstr(j, "aircraft", c->ac->name);
+    j_kstr(j, "file", c->o.file);
+    j_kstr(j, "compat", lhq_compat_name(c->o.compat));
+    j_karr(j, "cases");
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_trim *t = &tr[i];
+        j_obj(j);
+        j_knum(j, "n", t->n);
+        j_knum(j, "alpha_deg", d(t->alpha));
+        j_knum(j, "beta_deg", d(t->beta));
+        j_knum(j, "phi_deg", d(t->phi));
+        j_knum(j, "phi_stab_deg", d(t->phi_s));
+        j_knum(j, "theta_deg", d(t->theta));
+        j_knum(j, "n_body", t->n_body);
+        j_knum(j, "turn_rate_deg_s", d(t->turn_rate));
+        j_knum(j, "p_deg_s", d(t->p));
+        j_knum(j, "q_deg_s", d(t->q));
+        j_knum(j, "r_deg_s", d(t->r));
+        j_knum(j, "delta_alpha_deg", d(t->dalpha));
+        j_knum(j, "delta_delta_e_deg", d(t->dde));
+        j_knum(j, "delta_e_deg", d(t->de));
+        j_knum(j, "delta_r_deg", d(t->dr));
+        j_knum(j, "delta_a_deg", d(t->da));
+        j_kint(j, "iterations", t->iterations);
+        cli_beyond_json(j, "beyond_data", t->beyond);
+        j_end(j);
     }
-    if (strcmp(o.format, "m") == 0) {
-        cli_error("trim", "--format m is for linearize only");
-        return CLI_EUSAGE;
+    j_end(j);
+    j_end(j);
+}
+
+static void trim_csv(const cli_ctx *c, const lhq_trim *tr)
+{
+    puts("n,alpha_deg,beta_deg,phi_deg,phi_stab_deg,theta_deg,n_body,turn_rate_deg_s,"
+         "p_deg_s,q_deg_s,r_deg_s,delta_alpha_deg,delta_delta_e_deg,delta_e_deg,"
+         "delta_r_deg,delta_a_deg,iterations");
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_trim *t = &tr[i];
+        printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
+               "%.10g,%.10g,%.10g,%.10g,%d\n",
+               t->n, d(t->alpha), d(t->beta), d(t->phi), d(t->phi_s), d(t->theta), t->n_body,
+               d(t->turn_rate), d(t->p), d(t->q), d(t->r), d(t->dalpha), d(t->dde),
+               d(t->de), d(t->dr), d(t->da), t->iterations);
     }
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_trim *tr = malloc(sizeof(lhq_trim) * (size_t)o.ncases);
-    int rc = CLI_EDATA;
-    if (!ac || !tr)
-        goto out;
-    if (cli_load(&o, ac))
-        goto out;
-    for (int i = 0; i < o.ncases; i++) {
-        lhq_error e;
-        if (lhq_trim_solve(ac, &o.cases[i], o.compat, &tr[i], &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
+}
+
+static void trim_text(const cli_ctx *c, const lhq_trim *tr)
+{
+    const int nc = c->o.ncases;
+    printf("%s — steady level turn trim (compat: %s)\n\n", c->ac->name,
+           lhq_compat_name(c->o.compat));
+    puts("Delta alpha solver (seed Table 2-2 layout; deltas from the 1 g trim)");
+    puts("  DELTA ALPHA  DELTA STAB   STABILITY AXIS        BODY AXIS");
+    puts("  (DEG)        (DEG)        LOAD (G)  BANK (DEG)  LOAD (G)  BANK (DEG)");
+    for (int i = 0; i < nc; i++) {
+        const lhq_trim *t = &tr[i];
+        printf("  %9.2f  %10.2f   %8.2f  %10.1f  %8.2f  %10.1f\n", d(t->dalpha), d(t->dde),
+               t->n, d(t->phi_s), cli_nz(t->n_body), d(t->phi));
     }
-    if (strcmp(o.format, "json") == 0) {
+    puts("\nBody axes equilibrium values (seed Table 2-4 layout; load factor in stability axes)");
+    puts("  LOAD    ALPHA    BETA     BANK     P        Q        R        ELEV     RUDDER   "
+         "AILERON  THETA    TURN RATE  ITER");
+    puts("  (G)     (DEG)    (DEG)    (DEG)    (DEG/S)  (DEG/S)  (DEG/S)  (DEG)    (DEG)    "
+         "(DEG)    (DEG)    (DEG/S)");
+    for (int i = 0; i < nc; i++) {
+        const lhq_trim *t = &tr[i];
+        printf("  %-6.3g %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  "
+               "%9.3f  %4d\n",
+               t->n, d(t->alpha), d(t->beta), d(t->phi), d(t->p), d(t->q), d(t->r), d(t->de),
+               d(t->dr), d(t->da), d(t->theta), d(t->turn_rate), t->iterations);
+    }
+    for (int i = 0, first = 1; i < nc; i++) {
+        /* analyses refuse these points unless --allow-extrapolation */
+        char what[LHQ_ERRMSG_MAX];
+        if (!tr[i].beyond)
+            continue;
+        lhq_trim_beyond_text(c->ac, &tr[i], tr[i].beyond, what, sizeof what);
+        printf("%sBEYOND THE DATA at n = %g: %s\n", first ? "\n" : "", tr[i].n, what);
+        first = 0;
+    }
+}
+
+static int trim_print(const cli_ctx *c, const lhq_trim *tr)
+{
+    if (cli_format_is(c, "json")) {
         jout j;
-        j_start(&j, stdout);
-        j_obj(&j);
-        j_kstr(&j, "aircraft", ac->name);
-        j_kstr(&j, "file", o.file);
-        j_kstr(&j, "compat", lhq_compat_name(o.compat));
-        j_karr(&j, "cases");
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_trim *t = &tr[i];
-            j_obj(&j);
-            j_knum(&j, "n", t->n);
-            j_knum(&j, "alpha_deg", d(t->alpha));
-            j_knum(&j, "beta_deg", d(t->beta));
-            j_knum(&j, "phi_deg", d(t->phi));
-            j_knum(&j, "phi_stab_deg", d(t->phi_s));
-            j_knum(&j, "theta_deg", d(t->theta));
-            j_knum(&j, "n_body", t->n_body);
-            j_knum(&j, "turn_rate_deg_s", d(t->turn_rate));
-            j_knum(&j, "p_deg_s", d(t->p));
-            j_knum(&j, "q_deg_s", d(t->q));
-            j_knum(&j, "r_deg_s", d(t->r));
-            j_knum(&j, "delta_alpha_deg", d(t->dalpha));
-            j_knum(&j, "delta_delta_e_deg", d(t->dde));
-            j_knum(&j, "delta_e_deg", d(t->de));
-            j_knum(&j, "delta_r_deg", d(t->dr));
-            j_knum(&j, "delta_a_deg", d(t->da));
-            j_kint(&j, "iterations", t->iterations);
-            cli_beyond_json(&j, "beyond_data", t->beyond);
-            j_end(&j);
-        }
-        j_end(&j);
-        j_end(&j);
+        trim_json(c, tr, &j);
         if (j_finish(&j))
-            goto out;
-    } else if (strcmp(o.format, "csv") == 0) {
-        puts("n,alpha_deg,beta_deg,phi_deg,phi_stab_deg,theta_deg,n_body,turn_rate_deg_s,"
-             "p_deg_s,q_deg_s,r_deg_s,delta_alpha_deg,delta_delta_e_deg,delta_e_deg,"
-             "delta_r_deg,delta_a_deg,iterations");
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_trim *t = &tr[i];
-            printf("%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,"
-                   "%.10g,%.10g,%.10g,%.10g,%d\n",
-                   t->n, d(t->alpha), d(t->beta), d(t->phi), d(t->phi_s), d(t->theta), t->n_body,
-                   d(t->turn_rate), d(t->p), d(t->q), d(t->r), d(t->dalpha), d(t->dde),
-                   d(t->de), d(t->dr), d(t->da), t->iterations);
-        }
+            return CLI_EDATA;
+    } else if (cli_format_is(c, "csv")) {
+        trim_csv(c, tr);
     } else {
-        printf("%s — steady level turn trim (compat: %s)\n\n", ac->name,
-               lhq_compat_name(o.compat));
-        puts("Delta alpha solver (seed Table 2-2 layout; deltas from the 1 g trim)");
-        puts("  DELTA ALPHA  DELTA STAB   STABILITY AXIS        BODY AXIS");
-        puts("  (DEG)        (DEG)        LOAD (G)  BANK (DEG)  LOAD (G)  BANK (DEG)");
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_trim *t = &tr[i];
-            printf("  %9.2f  %10.2f   %8.2f  %10.1f  %8.2f  %10.1f\n", d(t->dalpha), d(t->dde),
-                   t->n, d(t->phi_s), cli_nz(t->n_body), d(t->phi));
-        }
-        puts("\nBody axes equilibrium values (seed Table 2-4 layout; load factor in stability axes)");
-        puts("  LOAD    ALPHA    BETA     BANK     P        Q        R        ELEV     RUDDER   "
-             "AILERON  THETA    TURN RATE  ITER");
-        puts("  (G)     (DEG)    (DEG)    (DEG)    (DEG/S)  (DEG/S)  (DEG/S)  (DEG)    (DEG)    "
-             "(DEG)    (DEG)    (DEG/S)");
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_trim *t = &tr[i];
-            printf("  %-6.3g %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  %7.3f  "
-                   "%9.3f  %4d\n",
-                   t->n, d(t->alpha), d(t->beta), d(t->phi), d(t->p), d(t->q), d(t->r), d(t->de),
-                   d(t->dr), d(t->da), d(t->theta), d(t->turn_rate), t->iterations);
-        }
-        for (int i = 0, first = 1; i < o.ncases; i++) {
-            /* analyses refuse these points unless --allow-extrapolation */
-            char what[LHQ_ERRMSG_MAX];
-            if (!tr[i].beyond)
-                continue;
-            lhq_trim_beyond_text(ac, &tr[i], tr[i].beyond, what, sizeof what);
-            printf("%sBEYOND THE DATA at n = %g: %s\n", first ? "\n" : "", tr[i].n, what);
-            first = 0;
-        }
+        trim_text(c, tr);
     }
-    rc = CLI_OK;
-out:
-    free(ac);
+    return CLI_OK;
+}
+
+static int trim_run(cli_ctx *c)
+{
+    lhq_trim *tr = malloc(sizeof(lhq_trim) * (size_t)c->o.ncases);
+    int rc = tr ? CLI_OK : CLI_EDATA;
+    for (int i = 0; rc == CLI_OK && i < c->o.ncases; i++) {
+        lhq_error e;
+        if (lhq_trim_solve(c->ac, &c->o.cases[i], c->o.compat, &tr[i], &e) != LHQ_OK)
+            rc = cli_fail(&e);
+    }
+    if (rc == CLI_OK)
+        rc = trim_print(c, tr);
     free(tr);
     return rc;
+}
+
+static const cli_verb trim_verb = {
+    .name = "trim",
+    .help = trim_help,
+    .options = trim_opts,
+    .flags = CLI_VERB_AIRCRAFT,
+    .check = trim_check,
+    .run = trim_run,
+};
+
+int cmd_trim(int argc, char **argv)
+{
+    return cli_verb_main(&trim_verb, argc, argv);
 }
