@@ -276,8 +276,6 @@ int cli_parse(int argc, char **argv, int first, const char *verb, const char *co
         return 0;
     if (!o->file && strcmp(verb, "report") == 0)
         o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the README's main job */
-    if (!o->file && o->seed_figure)
-        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
     if (!o->file) {
         cli_missing_file_error(verb);
         return -1;

@@ -1,6 +1,6 @@
 /* loadhq bode — frequency response of one output/input pair, one curve per
  * case, as CSV, JSON, a table or a figure; the seed's Figures F1-F46. */
-#include "cli.h"
+#include "verb.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -41,222 +41,262 @@ static const struct {
     {"F45", 3, "mechanical", "phi", "delta_ep"},  {"F46", 3, "full", "phi", "delta_ep"},
 };
 
-static void bode_help(void)
+static const char bode_help[] =
+    "usage: loadhq bode FILE --out NAME --in NAME [--n LIST] [--fcs LIST]\n"
+    "                   [--w LO:HI:COUNT] [--plot FILE.svg|.png|.pdf] [--csv | --json]\n"
+    "       loadhq bode [FILE] --seed-figure F1..F46 [--plot FILE] [--csv]\n"
+    "\n"
+    "Frequency response (magnitude dB, phase deg) of one output against one input\n"
+    "(names as for loadhq tf), one curve per load factor and configuration.\n"
+    "  --w LO:HI:COUNT  rad/s, log-spaced (default 0.01:100:500)\n"
+    "  --seed-figure F  the case of the seed's Figure F (Appendix F, docs/figures.md)\n"
+    "The response is evaluated from one Hessenberg reduction of A; the phase follows\n"
+    "the branch given by the poles and zeros.  CSV columns: case (n/fcs),\n"
+    "omega_rad_s, magnitude_db, phase_deg.";
+
+typedef struct {
+    char title_fig[96];  /* "seed Figure F1: " with --seed-figure */
+    double lo, hi;       /* --w */
+    int npts;
+    int ncurve;
+    double *om, *mag[LHQ_PLOT_MAX_SERIES], *ph[LHQ_PLOT_MAX_SERIES];
+    char labels[LHQ_PLOT_MAX_SERIES][64];
+    char unit_out[LHQ_NAME_MAX], unit_in[LHQ_NAME_MAX];
+} bode_state;
+
+/* --seed-figure F: the case of the seed's figure replaces --out, --in, --fcs, --n */
+static int bode_seed_figure(cli_ctx *c, bode_state *st)
 {
-    puts("usage: loadhq bode FILE --out NAME --in NAME [--n LIST] [--fcs LIST]\n"
-         "                   [--w LO:HI:COUNT] [--plot FILE.svg|.png|.pdf] [--csv | --json]\n"
-         "       loadhq bode [FILE] --seed-figure F1..F46 [--plot FILE] [--csv]\n"
-         "\n"
-         "Frequency response (magnitude dB, phase deg) of one output against one input\n"
-         "(names as for loadhq tf), one curve per load factor and configuration.\n"
-         "  --w LO:HI:COUNT  rad/s, log-spaced (default 0.01:100:500)\n"
-         "  --seed-figure F  the case of the seed's Figure F (Appendix F, docs/figures.md)\n"
-         "The response is evaluated from one Hessenberg reduction of A; the phase follows\n"
-         "the branch given by the poles and zeros.  CSV columns: case (n/fcs),\n"
-         "omega_rad_s, magnitude_db, phase_deg.");
+    cli_opts *o = &c->o;
+    size_t k;
+    for (k = 0; k < sizeof seed_figs / sizeof seed_figs[0]; k++)
+        if (strcmp(seed_figs[k].id, o->seed_figure) == 0)
+            break;
+    if (k == sizeof seed_figs / sizeof seed_figs[0])
+        return cli_usage(c, "--seed-figure: '%s' is not one of F1..F46", o->seed_figure);
+    if (!o->file)
+        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
+    o->out = seed_figs[k].out;
+    o->in = seed_figs[k].in;
+    o->fcs = seed_figs[k].fcs;
+    o->cases[0].kind = LHQ_TURN_LOAD_FACTOR;
+    o->cases[0].value = seed_figs[k].n;
+    o->ncases = 1;
+    if (!o->compat_given) {
+        o->compat = LHQ_COMPAT_RIEMER1984;
+        o->compat_given = 1;
+    }
+    snprintf(st->title_fig, sizeof st->title_fig, "seed Figure %s: ", seed_figs[k].id);
+    return CLI_OK;
 }
 
-int cmd_bode(int argc, char **argv)
+static int bode_check(cli_ctx *c)
 {
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "bode", bode_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        bode_help();
-        return CLI_OK;
+    bode_state *st = c->state;
+    const cli_opts *o = &c->o;
+    if (o->seed_figure) {
+        int rc = bode_seed_figure(c, st);
+        if (rc != CLI_OK)
+            return rc;
     }
-    char title_fig[96] = "";
-    if (o.seed_figure) {
-        size_t k;
-        for (k = 0; k < sizeof seed_figs / sizeof seed_figs[0]; k++)
-            if (strcmp(seed_figs[k].id, o.seed_figure) == 0)
-                break;
-        if (k == sizeof seed_figs / sizeof seed_figs[0]) {
-            cli_error("bode", "--seed-figure: '%s' is not one of F1..F46", o.seed_figure);
-            return CLI_EUSAGE;
-        }
-        o.out = seed_figs[k].out;
-        o.in = seed_figs[k].in;
-        o.fcs = seed_figs[k].fcs;
-        o.cases[0].kind = LHQ_TURN_LOAD_FACTOR;
-        o.cases[0].value = seed_figs[k].n;
-        o.ncases = 1;
-        if (!o.compat_given) {
-            o.compat = LHQ_COMPAT_RIEMER1984;
-            o.compat_given = 1;
-        }
-        snprintf(title_fig, sizeof title_fig, "seed Figure %s: ", seed_figs[k].id);
-    }
-    if (!o.out || !o.in) {
-        cli_error("bode", "give --out and --in (or --seed-figure)");
-        return CLI_EUSAGE;
-    }
-    double lo = 0.01, hi = 100.0;
-    int npts = 500;
-    if (o.w) {
+    if (!o->file)
+        return cli_missing_file(c);
+    if (!o->out || !o->in)
+        return cli_usage(c, "give --out and --in (or --seed-figure)");
+    st->lo = 0.01;
+    st->hi = 100.0;
+    st->npts = 500;
+    if (o->w) {
         char *e1, *e2, *e3;
-        lo = strtod(o.w, &e1);
-        hi = *e1 == ':' ? strtod(e1 + 1, &e2) : (e2 = e1, NAN);
-        npts = *e2 == ':' ? (int)strtol(e2 + 1, &e3, 10) : (e3 = e2, 0);
-        if (*e3 || !(lo > 0) || !(hi > lo) || npts < 2 || npts > 4096) {
-            cli_error("bode", "--w: expected LO:HI:COUNT with 0 < LO < HI, 2 <= COUNT <= 4096 "
-                      "(got '%s')", o.w);
-            return CLI_EUSAGE;
+        st->lo = strtod(o->w, &e1);
+        st->hi = *e1 == ':' ? strtod(e1 + 1, &e2) : (e2 = e1, NAN);
+        st->npts = *e2 == ':' ? (int)strtol(e2 + 1, &e3, 10) : (e3 = e2, 0);
+        if (*e3 || !(st->lo > 0) || !(st->hi > st->lo) || st->npts < 2 || st->npts > 4096)
+            return cli_usage(c, "--w: expected LO:HI:COUNT with 0 < LO < HI, 2 <= COUNT <= 4096 "
+                             "(got '%s')", o->w);
+    }
+    return CLI_OK;
+}
+
+/* curve k: the response of --out to --in at case k (load factor k / nf,
+ * configuration k % nf); usage errors for names the model does not have */
+static int bode_curve(cli_ctx *c, bode_state *st, int k, lhq_point *p, lhq_freq_work *fw)
+{
+    const cli_opts *o = &c->o;
+    const int nf = c->nf, npts = st->npts;
+    lhq_error e;
+    if (lhq_point_run(c->ac, &o->cases[k / nf], o->compat, c->cfg[k % nf], p, &e) != LHQ_OK)
+        return cli_fail(&e);
+    int in = lhq_input_index(&p->model, o->in);
+    lhq_output y;
+    lhq_tf t;
+    if (in < 0)
+        return cli_usage(c, "--in: '%s' is not an input of the %s model", o->in,
+                         c->fnames[k % nf]);
+    if (lhq_output_row(c->ac, p, o->out, &y, &e) != LHQ_OK)
+        return cli_usage(c, "--out: %s", e.msg);
+    snprintf(st->unit_out, sizeof st->unit_out, "%s", y.unit);
+    snprintf(st->unit_in, sizeof st->unit_in, "%s", p->model.u[in].unit);
+    if (lhq_tf_compute(&p->model, &y, in, &t, &e) != LHQ_OK ||
+        lhq_freq_prepare(&p->model, &y, in, fw, &e) != LHQ_OK)
+        return cli_fail(&e);
+    double *mag = st->mag[k] = malloc(sizeof(double) * (size_t)npts);
+    double *ph = st->ph[k] = malloc(sizeof(double) * (size_t)npts);
+    if (!mag || !ph)
+        return CLI_EDATA;
+    st->ncurve = k + 1;
+    for (int i = 0; i < npts; i++) {
+        lhq_status bs = lhq_bode_point(fw, &t, st->om[i], &mag[i], &ph[i]);
+        if (bs == LHQ_ESINGULAR) {
+            mag[i] = ph[i] = NAN; /* a pole on the j omega axis: a gap */
+        } else if (bs != LHQ_OK) {
+            lhq_error_set(&e, bs, "%s: bode: the response of %s to %s at %g rad/s is not "
+                          "finite (the model overflows double precision)", c->ac->source,
+                          o->out, o->in, st->om[i]);
+            return cli_fail(&e);
         }
     }
-    lhq_aircraft *ac = malloc(sizeof *ac);
+    snprintf(st->labels[k], sizeof st->labels[k], "%g/%s", p->trim.n, c->fnames[k % nf]);
+    return CLI_OK;
+}
+
+static int bode_plot(const cli_ctx *c, const bode_state *st)
+{
+    char title[400];
+    snprintf(title, sizeof title, "%s%.*s/%.*s at %.*s, (%s)/(%s)", st->title_fig,
+             LHQ_UTF8_ARG(c->o.out, 30), LHQ_UTF8_ARG(c->o.in, 30),
+             LHQ_UTF8_ARG(c->ac->name, 60), st->unit_out, st->unit_in);
+    lhq_utf8_clip(title);
+    const char *lp[LHQ_PLOT_MAX_SERIES];
+    const double *mp[LHQ_PLOT_MAX_SERIES], *pp[LHQ_PLOT_MAX_SERIES];
+    for (int k = 0; k < st->ncurve; k++) {
+        lp[k] = st->labels[k];
+        mp[k] = st->mag[k];
+        pp[k] = st->ph[k];
+    }
+    lhq_error e;
+    if (lhq_plot_bode(c->o.plot, title, st->ncurve, lp, st->npts, st->om, mp, pp, &e) != LHQ_OK)
+        return cli_fail(&e);
+    return CLI_OK;
+}
+
+static void bode_csv(const bode_state *st)
+{
+    puts("case,omega_rad_s,magnitude_db,phase_deg");
+    for (int k = 0; k < st->ncurve; k++)
+        for (int i = 0; i < st->npts; i++) {
+            esc_csv(stdout, st->labels[k]);
+            if (isnan(st->mag[k][i])) /* a pole on the j omega axis: empty fields */
+                printf(",%.10g,,\n", st->om[i]);
+            else
+                printf(",%.10g,%.10g,%.10g\n", st->om[i], st->mag[k][i], st->ph[k][i]);
+        }
+}
+
+static void j_numbers(jout *j, const char *key, const double *v, int n)
+{
+    j_karr(j, key);
+    for (int i = 0; i < n; i++)
+        j_num(j, v[i]);
+    j_end(j);
+}
+
+static int bode_json(const cli_ctx *c, const bode_state *st)
+{
+    jout j;
+    j_start(&j, stdout);
+    j_obj(&j);
+    j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "output", c->o.out);
+    j_kstr(&j, "input", c->o.in);
+    j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
+    j_karr(&j, "cases");
+    for (int k = 0; k < st->ncurve; k++) {
+        j_obj(&j);
+        j_kstr(&j, "case", st->labels[k]);
+        j_numbers(&j, "omega_rad_s", st->om, st->npts);
+        j_numbers(&j, "magnitude_db", st->mag[k], st->npts);
+        j_numbers(&j, "phase_deg", st->ph[k], st->npts);
+        j_end(&j);
+    }
+    j_end(&j);
+    j_end(&j);
+    return j_finish(&j) ? CLI_EDATA : CLI_OK;
+}
+
+static void bode_text(const cli_ctx *c, const bode_state *st)
+{
+    printf("%s%s/%s (%s/%s), compat %s\n", st->title_fig, c->o.out, c->o.in, st->unit_out,
+           st->unit_in, lhq_compat_name(c->o.compat));
+    printf("  %-12s", "OMEGA (R/S)");
+    for (int k = 0; k < st->ncurve; k++)
+        printf("  %-12s %-12s", st->labels[k], "");
+    printf("\n  %-12s", "");
+    for (int k = 0; k < st->ncurve; k++)
+        printf("  %-12s %-12s", "MAG (DB)", "PHASE (DEG)");
+    putchar('\n');
+    int step = st->npts > 40 ? st->npts / 40 : 1;
+    for (int i = 0; i < st->npts; i += step) {
+        printf("  %-12.5g", st->om[i]);
+        for (int k = 0; k < st->ncurve; k++)
+            if (isnan(st->mag[k][i])) /* a pole on the j omega axis */
+                printf("  %-12s %-12s", "-", "-");
+            else
+                printf("  %-12.3f %-12.2f", st->mag[k][i], st->ph[k][i]);
+        putchar('\n');
+    }
+}
+
+static int bode_curves(cli_ctx *c, bode_state *st)
+{
+    if (c->o.ncases * c->nf > LHQ_PLOT_MAX_SERIES)
+        return cli_usage(c, "at most %d curves (load factors x configurations)",
+                         LHQ_PLOT_MAX_SERIES);
+    const double l0 = log10(st->lo), l1 = log10(st->hi);
+    for (int i = 0; i < st->npts; i++)
+        st->om[i] = pow(10.0, l0 + (l1 - l0) * i / (st->npts - 1));
     lhq_point *p = malloc(sizeof *p);
     lhq_freq_work *fw = malloc(sizeof *fw);
-    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    double *om = malloc(sizeof(double) * (size_t)npts);
-    int ncurve = 0;
-    double *mag[LHQ_PLOT_MAX_SERIES] = {0}, *ph[LHQ_PLOT_MAX_SERIES] = {0};
-    char labels[LHQ_PLOT_MAX_SERIES][64];
-    char unit_out[LHQ_NAME_MAX] = "", unit_in[LHQ_NAME_MAX] = "";
-    lhq_error e;
-    if (!ac || !p || !fw || !om || cli_load(&o, ac))
-        goto out;
-    if (cli_fcs_list("bode", &o, ac, cfg, fnames, &nf)) {
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (o.ncases * nf > LHQ_PLOT_MAX_SERIES) {
-        cli_error("bode", "at most %d curves (load factors x configurations)",
-                  LHQ_PLOT_MAX_SERIES);
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    for (int i = 0; i < npts; i++)
-        om[i] = pow(10.0, log10(lo) + (log10(hi) - log10(lo)) * i / (npts - 1));
-    for (int c = 0; c < o.ncases * nf; c++) {
-        if (lhq_point_run(ac, &o.cases[c / nf], o.compat, cfg[c % nf], p, &e) != LHQ_OK)
-            goto fail;
-        int in = lhq_input_index(&p->model, o.in);
-        lhq_output y;
-        lhq_tf t;
-        if (in < 0) {
-            cli_error("bode", "--in: '%s' is not an input of the %s model", o.in, fnames[c % nf]);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        if (lhq_output_row(ac, p, o.out, &y, &e) != LHQ_OK) {
-            cli_error("bode", "--out: %s", e.msg);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        snprintf(unit_out, sizeof unit_out, "%s", y.unit);
-        snprintf(unit_in, sizeof unit_in, "%s", p->model.u[in].unit);
-        if (lhq_tf_compute(&p->model, &y, in, &t, &e) != LHQ_OK ||
-            lhq_freq_prepare(&p->model, &y, in, fw, &e) != LHQ_OK)
-            goto fail;
-        mag[c] = malloc(sizeof(double) * (size_t)npts);
-        ph[c] = malloc(sizeof(double) * (size_t)npts);
-        if (!mag[c] || !ph[c])
-            goto out;
-        ncurve = c + 1;
-        for (int i = 0; i < npts; i++) {
-            lhq_status bs = lhq_bode_point(fw, &t, om[i], &mag[c][i], &ph[c][i]);
-            if (bs == LHQ_ESINGULAR) {
-                mag[c][i] = ph[c][i] = NAN; /* a pole on the j omega axis: a gap */
-            } else if (bs != LHQ_OK) {
-                lhq_error_set(&e, bs, "%s: bode: the response of %s to %s at %g rad/s is not "
-                              "finite (the model overflows double precision)", ac->source,
-                              o.out, o.in, om[i]);
-                goto fail;
-            }
-        }
-        snprintf(labels[c], sizeof labels[c], "%g/%s", p->trim.n, fnames[c % nf]);
-    }
-    if (o.plot) {
-        char title[400];
-        snprintf(title, sizeof title, "%s%.*s/%.*s at %.*s, (%s)/(%s)", title_fig,
-                 LHQ_UTF8_ARG(o.out, 30), LHQ_UTF8_ARG(o.in, 30), LHQ_UTF8_ARG(ac->name, 60),
-                 unit_out, unit_in);
-        lhq_utf8_clip(title);
-        const char *lp[LHQ_PLOT_MAX_SERIES];
-        const double *mp[LHQ_PLOT_MAX_SERIES], *pp[LHQ_PLOT_MAX_SERIES];
-        for (int c = 0; c < ncurve; c++) {
-            lp[c] = labels[c];
-            mp[c] = mag[c];
-            pp[c] = ph[c];
-        }
-        if (lhq_plot_bode(o.plot, title, ncurve, lp, npts, om, mp, pp, &e) != LHQ_OK)
-            goto fail;
-    }
-    if (strcmp(o.format, "csv") == 0) {
-        puts("case,omega_rad_s,magnitude_db,phase_deg");
-        for (int c = 0; c < ncurve; c++)
-            for (int i = 0; i < npts; i++) {
-                esc_csv(stdout, labels[c]);
-                if (isnan(mag[c][i])) /* a pole on the j omega axis: empty fields */
-                    printf(",%.10g,,\n", om[i]);
-                else
-                    printf(",%.10g,%.10g,%.10g\n", om[i], mag[c][i], ph[c][i]);
-            }
-    } else if (strcmp(o.format, "json") == 0) {
-        jout j;
-        j_start(&j, stdout);
-        j_obj(&j);
-        j_kstr(&j, "aircraft", ac->name);
-        j_kstr(&j, "output", o.out);
-        j_kstr(&j, "input", o.in);
-        j_kstr(&j, "compat", lhq_compat_name(o.compat));
-        j_karr(&j, "cases");
-        for (int c = 0; c < ncurve; c++) {
-            j_obj(&j);
-            j_kstr(&j, "case", labels[c]);
-            j_karr(&j, "omega_rad_s");
-            for (int i = 0; i < npts; i++)
-                j_num(&j, om[i]);
-            j_end(&j);
-            j_karr(&j, "magnitude_db");
-            for (int i = 0; i < npts; i++)
-                j_num(&j, mag[c][i]);
-            j_end(&j);
-            j_karr(&j, "phase_deg");
-            for (int i = 0; i < npts; i++)
-                j_num(&j, ph[c][i]);
-            j_end(&j);
-            j_end(&j);
-        }
-        j_end(&j);
-        j_end(&j);
-        if (j_finish(&j))
-            goto out;
-    } else if (!o.plot) {
-        printf("%s%s/%s (%s/%s), compat %s\n", title_fig, o.out, o.in, unit_out, unit_in,
-               lhq_compat_name(o.compat));
-        printf("  %-12s", "OMEGA (R/S)");
-        for (int c = 0; c < ncurve; c++)
-            printf("  %-12s %-12s", labels[c], "");
-        printf("\n  %-12s", "");
-        for (int c = 0; c < ncurve; c++)
-            printf("  %-12s %-12s", "MAG (DB)", "PHASE (DEG)");
-        putchar('\n');
-        int step = npts > 40 ? npts / 40 : 1;
-        for (int i = 0; i < npts; i += step) {
-            printf("  %-12.5g", om[i]);
-            for (int c = 0; c < ncurve; c++)
-                if (isnan(mag[c][i])) /* a pole on the j omega axis */
-                    printf("  %-12s %-12s", "-", "-");
-                else
-                    printf("  %-12.3f %-12.2f", mag[c][i], ph[c][i]);
-            putchar('\n');
-        }
-    }
-    rc = CLI_OK;
-    goto out;
-fail:
-    fprintf(stderr, "loadhq: %s\n", e.msg);
-out:
-    for (int c = 0; c < LHQ_PLOT_MAX_SERIES; c++) {
-        free(mag[c]);
-        free(ph[c]);
-    }
-    free(om);
-    free(ac);
+    int rc = p && fw ? CLI_OK : CLI_EDATA;
+    for (int k = 0; rc == CLI_OK && k < c->o.ncases * c->nf; k++)
+        rc = bode_curve(c, st, k, p, fw);
     free(p);
     free(fw);
     return rc;
+}
+
+static int bode_run(cli_ctx *c)
+{
+    bode_state *st = c->state;
+    st->om = malloc(sizeof(double) * (size_t)st->npts);
+    int rc = st->om ? bode_curves(c, st) : CLI_EDATA;
+    if (rc == CLI_OK && c->o.plot)
+        rc = bode_plot(c, st);
+    if (rc == CLI_OK && cli_format_is(c, "csv"))
+        bode_csv(st);
+    else if (rc == CLI_OK && cli_format_is(c, "json"))
+        rc = bode_json(c, st);
+    else if (rc == CLI_OK && !c->o.plot)
+        bode_text(c, st);
+    for (int k = 0; k < LHQ_PLOT_MAX_SERIES; k++) {
+        free(st->mag[k]);
+        free(st->ph[k]);
+    }
+    free(st->om);
+    return rc;
+}
+
+static const cli_verb bode_verb = {
+    .name = "bode",
+    .help = bode_help,
+    .options = bode_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS | CLI_VERB_FILE_OPTIONAL,
+    .state_size = sizeof(bode_state),
+    .check = bode_check,
+    .run = bode_run,
+};
+
+int cmd_bode(int argc, char **argv)
+{
+    return cli_verb_main(&bode_verb, argc, argv);
 }

@@ -1,5 +1,5 @@
 /* loadhq linearize — the 8x8 A and 8x3 B of the seed's Tables 2-6..2-8. */
-#include "cli.h"
+#include "verb.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -8,23 +8,21 @@ static const char *const lin_opts[] = {"--allow-extrapolation", "--n", "--bank",
                                        "--json", "--csv", "--fcs", "--trim", "--alpha-tables",
                                        NULL};
 
-static void lin_help(void)
-{
-    puts("usage: loadhq linearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
-         "                        [--compat PROFILE] [--format text|json|csv|m]\n"
-         "\n"
-         "Coupled body-axis linear model xdot = A x + B u at a steady level turn\n"
-         "(eqs 2.22-2.29).  States V (ft/s), alpha (rad), q (rad/s), theta (rad),\n"
-         "beta (rad), p (rad/s), r (rad/s), phi (rad); inputs delta_e, delta_r,\n"
-         "delta_a (rad); with --fcs a configuration of the file's flight control\n"
-         "system, the control-system states follow and the inputs are the pilot's.\n"
-         "Under riemer1984 the matrices are rounded to 5 decimals\n"
-         "as printed in the seed.  --format m writes an Octave/MATLAB script.\n"
-         "  --trim linear      the seed's steady-turn trim (default, eqs D23-D55)\n"
-         "  --trim nonlinear   the non-linear model's trim (nltrim): the analytic model at the\n"
-         "                     point where nllinearize differentiates, to compare the two\n"
-         "  --alpha-tables M   with --trim nonlinear: clamp (default), file or extrapolate");
-}
+static const char lin_help[] =
+    "usage: loadhq linearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
+    "                        [--compat PROFILE] [--format text|json|csv|m]\n"
+    "\n"
+    "Coupled body-axis linear model xdot = A x + B u at a steady level turn\n"
+    "(eqs 2.22-2.29).  States V (ft/s), alpha (rad), q (rad/s), theta (rad),\n"
+    "beta (rad), p (rad/s), r (rad/s), phi (rad); inputs delta_e, delta_r,\n"
+    "delta_a (rad); with --fcs a configuration of the file's flight control\n"
+    "system, the control-system states follow and the inputs are the pilot's.\n"
+    "Under riemer1984 the matrices are rounded to 5 decimals\n"
+    "as printed in the seed.  --format m writes an Octave/MATLAB script.\n"
+    "  --trim linear      the seed's steady-turn trim (default, eqs D23-D55)\n"
+    "  --trim nonlinear   the non-linear model's trim (nltrim): the analytic model at the\n"
+    "                     point where nllinearize differentiates, to compare the two\n"
+    "  --alpha-tables M   with --trim nonlinear: clamp (default), file or extrapolate";
 
 static void print_matrix_text(const char *title, const double *M, int rows, int cols,
                               const lhq_signal *rn, const lhq_signal *cn)
@@ -76,184 +74,204 @@ static void m_signals(const char *lead, const lhq_signal *s, int n)
     }
 }
 
+static void model_json(const lhq_aircraft *ac, const char *file, const char *compat,
+                       const char *fcs, const lhq_trim *tr, const lhq_ss *ss)
+{
+    jout jw;
+    j_start(&jw, stdout);
+    j_obj(&jw);
+    j_kstr(&jw, "aircraft", ac->name);
+    j_kstr(&jw, "file", file);
+    j_kstr(&jw, "compat", compat);
+    j_knum(&jw, "n", tr->n);
+    j_kstr(&jw, "fcs", fcs);
+    j_knum(&jw, "alpha_deg", tr->alpha / LHQ_DEG);
+    j_karr(&jw, "states");
+    for (int i = 0; i < ss->nx; i++) {
+        j_obj(&jw);
+        j_kstr(&jw, "name", ss->x[i].name);
+        j_kstr(&jw, "unit", ss->x[i].unit);
+        j_end(&jw);
+    }
+    j_end(&jw);
+    j_karr(&jw, "inputs");
+    for (int j = 0; j < ss->nu; j++) {
+        j_obj(&jw);
+        j_kstr(&jw, "name", ss->u[j].name);
+        j_kstr(&jw, "unit", ss->u[j].unit);
+        j_end(&jw);
+    }
+    j_end(&jw);
+    j_karr(&jw, "A");
+    for (int i = 0; i < ss->nx; i++) {
+        j_arr(&jw);
+        for (int j = 0; j < ss->nx; j++)
+            j_num(&jw, LHQ_A(ss, i, j));
+        j_end(&jw);
+    }
+    j_end(&jw);
+    j_karr(&jw, "B");
+    for (int i = 0; i < ss->nx; i++) {
+        j_arr(&jw);
+        for (int j = 0; j < ss->nu; j++)
+            j_num(&jw, LHQ_B(ss, i, j));
+        j_end(&jw);
+    }
+    j_end(&jw);
+    j_end(&jw);
+    j_finish(&jw);
+}
+
+static void model_csv(const lhq_ss *ss)
+{
+    csv_header(ss->x, ss->nx);
+    for (int i = 0; i < ss->nx; i++) {
+        csv_label("A", ss->x[i].name);
+        for (int j = 0; j < ss->nx; j++)
+            printf(",%.15g", LHQ_A(ss, i, j) + 0.0);
+        putchar('\n');
+    }
+    csv_header(ss->u, ss->nu);
+    for (int i = 0; i < ss->nx; i++) {
+        csv_label("B", ss->x[i].name);
+        for (int j = 0; j < ss->nu; j++)
+            printf(",%.15g", LHQ_B(ss, i, j) + 0.0);
+        putchar('\n');
+    }
+}
+
+static void model_m(const lhq_aircraft *ac, const char *compat, const char *fcs,
+                    const lhq_trim *tr, const lhq_ss *ss)
+{
+    /* every data string is comment text (cli/escape.c) */
+    fputs("% ", stdout);
+    esc_m_comment(stdout, ac->name);
+    printf(", n = %g, fcs ", tr->n);
+    esc_m_comment(stdout, fcs);
+    fputs(", compat ", stdout);
+    esc_m_comment(stdout, compat);
+    printf(" (loadhq %s)\n", LOADHQ_VERSION);
+    m_signals("% states:", ss->x, ss->nx);
+    m_signals("\n% inputs:", ss->u, ss->nu);
+    printf("\nA = [\n");
+    for (int i = 0; i < ss->nx; i++) {
+        for (int j = 0; j < ss->nx; j++)
+            printf(" %.15g", LHQ_A(ss, i, j) + 0.0);
+        printf(";\n");
+    }
+    printf("];\nB = [\n");
+    for (int i = 0; i < ss->nx; i++) {
+        for (int j = 0; j < ss->nu; j++)
+            printf(" %.15g", LHQ_B(ss, i, j) + 0.0);
+        printf(";\n");
+    }
+    printf("];\n");
+}
+
+static void model_text(const lhq_aircraft *ac, const char *compat, const char *fcs,
+                       const lhq_trim *tr, const lhq_ss *ss, const char *what)
+{
+    printf("%s — A and B matrices%s at n = %g g, fcs %s (compat: %s)\n", ac->name, what, tr->n,
+           fcs, compat);
+    printf("trim: alpha %.3f deg, theta %.3f deg, phi %.3f deg, beta %.3f deg\n\n",
+           tr->alpha / LHQ_DEG, tr->theta / LHQ_DEG, tr->phi / LHQ_DEG, tr->beta / LHQ_DEG);
+    print_matrix_text("A-MATRIX (row: state derivative; column: state, unit)", ss->A, ss->nx,
+                      ss->nx, ss->x, ss->x);
+    putchar('\n');
+    print_matrix_text("B-MATRIX (row: state derivative; column: input, unit)", ss->B, ss->nx,
+                      ss->nu, ss->x, ss->u);
+}
+
 /* A model as text, JSON, CSV or an Octave script (shared with nllinearize;
  * `what` is added to the text title). */
 void cli_print_model(const char *format, const lhq_aircraft *ac, const char *file,
                      const char *compat, const char *fcs, const lhq_trim *tr, const lhq_ss *ss,
                      const char *what)
 {
-    if (strcmp(format, "json") == 0) {
-        jout jw;
-        j_start(&jw, stdout);
-        j_obj(&jw);
-        j_kstr(&jw, "aircraft", ac->name);
-        j_kstr(&jw, "file", file);
-        j_kstr(&jw, "compat", compat);
-        j_knum(&jw, "n", tr->n);
-        j_kstr(&jw, "fcs", fcs);
-        j_knum(&jw, "alpha_deg", tr->alpha / LHQ_DEG);
-        j_karr(&jw, "states");
-        for (int i = 0; i < ss->nx; i++) {
-            j_obj(&jw);
-            j_kstr(&jw, "name", ss->x[i].name);
-            j_kstr(&jw, "unit", ss->x[i].unit);
-            j_end(&jw);
-        }
-        j_end(&jw);
-        j_karr(&jw, "inputs");
-        for (int j = 0; j < ss->nu; j++) {
-            j_obj(&jw);
-            j_kstr(&jw, "name", ss->u[j].name);
-            j_kstr(&jw, "unit", ss->u[j].unit);
-            j_end(&jw);
-        }
-        j_end(&jw);
-        j_karr(&jw, "A");
-        for (int i = 0; i < ss->nx; i++) {
-            j_arr(&jw);
-            for (int j = 0; j < ss->nx; j++)
-                j_num(&jw, LHQ_A(ss, i, j));
-            j_end(&jw);
-        }
-        j_end(&jw);
-        j_karr(&jw, "B");
-        for (int i = 0; i < ss->nx; i++) {
-            j_arr(&jw);
-            for (int j = 0; j < ss->nu; j++)
-                j_num(&jw, LHQ_B(ss, i, j));
-            j_end(&jw);
-        }
-        j_end(&jw);
-        j_end(&jw);
-        j_finish(&jw);
-    } else if (strcmp(format, "csv") == 0) {
-        csv_header(ss->x, ss->nx);
-        for (int i = 0; i < ss->nx; i++) {
-            csv_label("A", ss->x[i].name);
-            for (int j = 0; j < ss->nx; j++)
-                printf(",%.15g", LHQ_A(ss, i, j) + 0.0);
-            putchar('\n');
-        }
-        csv_header(ss->u, ss->nu);
-        for (int i = 0; i < ss->nx; i++) {
-            csv_label("B", ss->x[i].name);
-            for (int j = 0; j < ss->nu; j++)
-                printf(",%.15g", LHQ_B(ss, i, j) + 0.0);
-            putchar('\n');
-        }
-    } else if (strcmp(format, "m") == 0) {
-        /* every data string is comment text (cli/escape.c) */
-        fputs("% ", stdout);
-        esc_m_comment(stdout, ac->name);
-        printf(", n = %g, fcs ", tr->n);
-        esc_m_comment(stdout, fcs);
-        fputs(", compat ", stdout);
-        esc_m_comment(stdout, compat);
-        printf(" (loadhq %s)\n", LOADHQ_VERSION);
-        m_signals("% states:", ss->x, ss->nx);
-        m_signals("\n% inputs:", ss->u, ss->nu);
-        printf("\nA = [\n");
-        for (int i = 0; i < ss->nx; i++) {
-            for (int j = 0; j < ss->nx; j++)
-                printf(" %.15g", LHQ_A(ss, i, j) + 0.0);
-            printf(";\n");
-        }
-        printf("];\nB = [\n");
-        for (int i = 0; i < ss->nx; i++) {
-            for (int j = 0; j < ss->nu; j++)
-                printf(" %.15g", LHQ_B(ss, i, j) + 0.0);
-            printf(";\n");
-        }
-        printf("];\n");
-    } else {
-        printf("%s — A and B matrices%s at n = %g g, fcs %s (compat: %s)\n", ac->name, what,
-               tr->n, fcs, compat);
-        printf("trim: alpha %.3f deg, theta %.3f deg, phi %.3f deg, beta %.3f deg\n\n",
-               tr->alpha / LHQ_DEG, tr->theta / LHQ_DEG, tr->phi / LHQ_DEG,
-               tr->beta / LHQ_DEG);
-        print_matrix_text("A-MATRIX (row: state derivative; column: state, unit)", ss->A, ss->nx,
-                          ss->nx, ss->x, ss->x);
-        putchar('\n');
-        print_matrix_text("B-MATRIX (row: state derivative; column: input, unit)", ss->B, ss->nx,
-                          ss->nu, ss->x, ss->u);
-    }
+    if (strcmp(format, "json") == 0)
+        model_json(ac, file, compat, fcs, tr, ss);
+    else if (strcmp(format, "csv") == 0)
+        model_csv(ss);
+    else if (strcmp(format, "m") == 0)
+        model_m(ac, compat, fcs, tr, ss);
+    else
+        model_text(ac, compat, fcs, tr, ss, what);
 }
+
+static int lin_check(cli_ctx *c)
+{
+    if (c->o.ncases != 1)
+        return cli_usage(c, "give a single operating point (got %d)", c->o.ncases);
+    return CLI_OK;
+}
+
+/* --trim nonlinear: the analytic model at the non-linear model's trim (nltrim),
+ * where nllinearize differentiates */
+static int lin_at_nltrim(cli_ctx *c, lhq_point *pt)
+{
+    const cli_opts *o = &c->o;
+    const lhq_aircraft *ac = c->ac;
+    lhq_error e;
+    lhq_tables_mode tm = LHQ_TABLES_CLAMP;
+    if (o->alpha_tables && lhq_tables_mode_parse(o->alpha_tables, &tm, &e))
+        return cli_usage(c, "--alpha-tables: %s", e.msg);
+    lhq_nltrim nt;
+    if (lhq_nltrim_solve(ac, &o->cases[0], LHQ_NLTRIM_COORDINATED, tm, &nt, &e) ||
+        lhq_nltrim_as_trim(ac, &nt, tm, &pt->trim, &e) ||
+        lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e))
+        return cli_fail(&e);
+    pt->trim.compat = o->compat;
+    lhq_accel_rows acc;
+    if (lhq_linearize(ac, &pt->trim, o->compat, &pt->basic, &e) != LHQ_OK)
+        return cli_fail(&e);
+    lhq_accel_rows_at(ac, &pt->trim, &acc);
+    if (c->cfg[0] == LHQ_FCS_BASIC)
+        pt->model = pt->basic;
+    else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, c->cfg[0], o->compat, &pt->work,
+                              &pt->model, &pt->surf, &e) != LHQ_OK)
+        return cli_fail(&e);
+    return CLI_OK;
+}
+
+static int lin_run(cli_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    if (c->nf != 1)
+        return cli_usage(c, "--fcs: give a single configuration (got %d)", c->nf);
+    int nltrim = 0;
+    if (o->trim_kind && strcmp(o->trim_kind, "nonlinear") == 0)
+        nltrim = 1;
+    else if (o->trim_kind && strcmp(o->trim_kind, "linear") != 0)
+        return cli_usage(c, "--trim: expected linear or nonlinear (got '%s')", o->trim_kind);
+    lhq_point *pt = malloc(sizeof *pt);
+    lhq_error e;
+    int rc = CLI_EDATA;
+    if (!pt)
+        return rc;
+    if (nltrim)
+        rc = lin_at_nltrim(c, pt);
+    else if (lhq_point_model(c->ac, &o->cases[0], o->compat, c->cfg[0], pt, &e) != LHQ_OK)
+        rc = cli_fail(&e);
+    else
+        rc = CLI_OK;
+    if (rc == CLI_OK)
+        cli_print_model(o->format, c->ac, o->file, lhq_compat_name(o->compat), c->fnames[0],
+                        &pt->trim, &pt->model,
+                        nltrim ? " (analytic, at the non-linear trim)" : "");
+    free(pt);
+    return rc;
+}
+
+static const cli_verb linearize_verb = {
+    .name = "linearize",
+    .help = lin_help,
+    .options = lin_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .check = lin_check,
+    .run = lin_run,
+};
 
 int cmd_linearize(int argc, char **argv)
 {
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "linearize", lin_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        lin_help();
-        return CLI_OK;
-    }
-    if (o.ncases != 1) {
-        cli_error("linearize", "give a single operating point (got %d)", o.ncases);
-        return CLI_EUSAGE;
-    }
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_point *pt = malloc(sizeof *pt);
-    int rc = CLI_EDATA;
-    if (!ac || !pt || cli_load(&o, ac))
-        goto out;
-    lhq_error e;
-    int cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    if (cli_fcs_list("linearize", &o, ac, cfg, fnames, &nf)) {
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (nf != 1) {
-        cli_error("linearize", "--fcs: give a single configuration (got %d)", nf);
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    int nltrim = 0;
-    if (o.trim_kind && strcmp(o.trim_kind, "nonlinear") == 0)
-        nltrim = 1;
-    else if (o.trim_kind && strcmp(o.trim_kind, "linear") != 0) {
-        cli_error("linearize", "--trim: expected linear or nonlinear (got '%s')", o.trim_kind);
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (nltrim) {
-        lhq_tables_mode tm = LHQ_TABLES_CLAMP;
-        if (o.alpha_tables && lhq_tables_mode_parse(o.alpha_tables, &tm, &e)) {
-            cli_error("linearize", "--alpha-tables: %s", e.msg);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        lhq_nltrim nt;
-        if (lhq_nltrim_solve(ac, &o.cases[0], LHQ_NLTRIM_COORDINATED, tm, &nt, &e) ||
-            lhq_nltrim_as_trim(ac, &nt, tm, &pt->trim, &e) ||
-            lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e)) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-        pt->trim.compat = o.compat;
-        lhq_accel_rows acc;
-        if (lhq_linearize(ac, &pt->trim, o.compat, &pt->basic, &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-        lhq_accel_rows_at(ac, &pt->trim, &acc);
-        if (cfg[0] == LHQ_FCS_BASIC)
-            pt->model = pt->basic;
-        else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], o.compat, &pt->work,
-                                  &pt->model, &pt->surf, &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-    } else if (lhq_point_model(ac, &o.cases[0], o.compat, cfg[0], pt, &e) != LHQ_OK) {
-        fprintf(stderr, "loadhq: %s\n", e.msg);
-        goto out;
-    }
-    cli_print_model(o.format, ac, o.file, lhq_compat_name(o.compat), fnames[0], &pt->trim,
-                    &pt->model, nltrim ? " (analytic, at the non-linear trim)" : "");
-    rc = CLI_OK;
-out:
-    free(ac);
-    free(pt);
-    return rc;
+    return cli_verb_main(&linearize_verb, argc, argv);
 }

@@ -1,5 +1,5 @@
 /* loadhq modes — eigenvalues and named modes, the seed's Table 3-1. */
-#include "cli.h"
+#include "verb.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -8,27 +8,25 @@
 static const char *const modes_opts[] = {"--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                          "--json", "--format", "--plot", NULL};
 
-static void modes_help(void)
-{
-    puts("usage: loadhq modes FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
-         "                    [--fcs NAME[,NAME...]] [--compat PROFILE] [--json]\n"
-         "\n"
-         "Eigenvalues of the coupled model with the phugoid, short period, dutch roll,\n"
-         "spiral and roll modes named from their participation factors (seed Table 3-1).\n"
-         "  --fcs LIST        basic (no flight control system, the default) and/or the\n"
-         "                    configurations the file defines (A-7D: mechanical, full,\n"
-         "                    cas-no-ay, yaw-stab, yaw-stab-no-ay)\n"
-         "  --compat P        riemer1984 reproduces the thesis's numbers (docs/compat.md)\n"
-         "  --allow-extrapolation  analyse a trim beyond the data (tables, CL_max,\n"
-         "                    surface_limits), which is refused otherwise\n"
-         "  --plot FILE       pole map (seed Figure 3-1): the aircraft modes of every\n"
-         "                    configuration at each load factor (.svg, .png or .pdf)\n"
-         "Columns: eigenvalue (1/s), natural frequency (rad/s), damping ratio, damped\n"
-         "period 2 pi/omega_d (s), time constant -1/lambda of real roots (s), time to\n"
-         "half (stable) or double (unstable) amplitude (s).  In augmented models a second\n"
-         "real root with spiral content is spiral_fcs; control-system roots are listed\n"
-         "after the aircraft modes with the state that dominates them.");
-}
+static const char modes_help[] =
+    "usage: loadhq modes FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
+    "                    [--fcs NAME[,NAME...]] [--compat PROFILE] [--json]\n"
+    "\n"
+    "Eigenvalues of the coupled model with the phugoid, short period, dutch roll,\n"
+    "spiral and roll modes named from their participation factors (seed Table 3-1).\n"
+    "  --fcs LIST        basic (no flight control system, the default) and/or the\n"
+    "                    configurations the file defines (A-7D: mechanical, full,\n"
+    "                    cas-no-ay, yaw-stab, yaw-stab-no-ay)\n"
+    "  --compat P        riemer1984 reproduces the thesis's numbers (docs/compat.md)\n"
+    "  --allow-extrapolation  analyse a trim beyond the data (tables, CL_max,\n"
+    "                    surface_limits), which is refused otherwise\n"
+    "  --plot FILE       pole map (seed Figure 3-1): the aircraft modes of every\n"
+    "                    configuration at each load factor (.svg, .png or .pdf)\n"
+    "Columns: eigenvalue (1/s), natural frequency (rad/s), damping ratio, damped\n"
+    "period 2 pi/omega_d (s), time constant -1/lambda of real roots (s), time to\n"
+    "half (stable) or double (unstable) amplitude (s).  In augmented models a second\n"
+    "real root with spiral content is spiral_fcs; control-system roots are listed\n"
+    "after the aircraft modes with the state that dominates them.";
 
 static void fmt_opt(char *buf, size_t n, double v, const char *f)
 {
@@ -114,11 +112,68 @@ static void row(const char *label, const lhq_point *pts, int nn, int nf, int k,
     putchar('\n');
 }
 
-static void print_table(const lhq_aircraft *ac, const cli_opts *o, const lhq_point *pts, int nf,
-                        char fnames[][LHQ_FCS_NAME])
+static const struct {
+    lhq_mode_kind k;
+    const char *title;
+    int osc;
+} mode_rows[] = {{LHQ_MODE_PHUGOID, "PHUGOID", 1},      {LHQ_MODE_SHORT_PERIOD, "SHORT PERIOD", 1},
+                 {LHQ_MODE_DUTCH_ROLL, "DUTCH ROLL", 1}, {LHQ_MODE_SPIRAL, "SPIRAL", 0},
+                 {LHQ_MODE_SPIRAL_FCS, "SPIRAL (FCS-COUPLED ROOT)", 0}, {LHQ_MODE_ROLL, "ROLL", 0}};
+
+/* the rows of one mode kind, for every configuration */
+static void table_mode(const cli_ctx *c, const lhq_point *pts, size_t m)
 {
-    const int nn = o->ncases;
-    printf("%s — modal characteristics (compat: %s)\n", ac->name, lhq_compat_name(o->compat));
+    const int nn = c->o.ncases, nf = c->nf;
+    int any = 0;
+    for (int i = 0; i < nn * nf; i++)
+        any |= lhq_modes_find(&pts[i].modal, mode_rows[m].k) != NULL;
+    if (!any && mode_rows[m].k == LHQ_MODE_SPIRAL_FCS)
+        return;
+    printf("%s\n", mode_rows[m].title);
+    const lhq_mode_kind kind = mode_rows[m].k;
+    for (int k = 0; k < nf; k++) {
+        if (nf > 1)
+            printf(" %s\n", c->fnames[k]);
+        row("eigenvalue (1/s)", pts, nn, nf, k, kind, 0, cell_eig);
+        if (mode_rows[m].osc) {
+            row("omega_n (rad/s)", pts, nn, nf, k, kind, 0, cell_wn);
+            row("zeta", pts, nn, nf, k, kind, 0, cell_zeta);
+            row("period 2pi/wd (s)", pts, nn, nf, k, kind, 0, cell_period);
+        } else {
+            row("time constant (s)", pts, nn, nf, k, kind, 0, cell_tc);
+        }
+        row("time to half/double (s)", pts, nn, nf, k, kind, 0, cell_t2);
+    }
+}
+
+/* control-system roots, per configuration, after the aircraft modes */
+static void table_other(const cli_ctx *c, const lhq_point *pts)
+{
+    const int nn = c->o.ncases, nf = c->nf;
+    for (int k = 0; k < nf; k++) {
+        int nother = 0;
+        for (int i = 0; i < nn; i++) {
+            int cnt = 0;
+            const lhq_modal *md = &pts[i * nf + k].modal;
+            for (int j = 0; j < md->nmodes; j++)
+                cnt += md->modes[j].kind == LHQ_MODE_OTHER;
+            if (cnt > nother)
+                nother = cnt;
+        }
+        if (!nother)
+            continue;
+        printf("OTHER ROOTS%s%s (not aircraft modes; dominant state)\n", nf > 1 ? ", " : "",
+               nf > 1 ? c->fnames[k] : "");
+        for (int r = 0; r < nother; r++)
+            row("eigenvalue (1/s), state", pts, nn, nf, k, LHQ_MODE_OTHER, r, cell_other);
+    }
+}
+
+static void modes_text(const cli_ctx *c, const lhq_point *pts)
+{
+    const int nn = c->o.ncases, nf = c->nf;
+    printf("%s — modal characteristics (compat: %s)\n", c->ac->name,
+           lhq_compat_name(c->o.compat));
     printf("(seed Table 3-1 layout: modes down, load factors across; roots named from "
            "participation factors)\n\n");
     printf("  %-26s", "");
@@ -128,171 +183,134 @@ static void print_table(const lhq_aircraft *ac, const cli_opts *o, const lhq_poi
         printf(" %-*s", COLW, h);
     }
     putchar('\n');
-    static const struct {
-        lhq_mode_kind k;
-        const char *title;
-        int osc;
-    } mk[] = {{LHQ_MODE_PHUGOID, "PHUGOID", 1},      {LHQ_MODE_SHORT_PERIOD, "SHORT PERIOD", 1},
-              {LHQ_MODE_DUTCH_ROLL, "DUTCH ROLL", 1}, {LHQ_MODE_SPIRAL, "SPIRAL", 0},
-              {LHQ_MODE_SPIRAL_FCS, "SPIRAL (FCS-COUPLED ROOT)", 0}, {LHQ_MODE_ROLL, "ROLL", 0}};
-    for (size_t m = 0; m < sizeof mk / sizeof mk[0]; m++) {
-        int any = 0;
-        for (int i = 0; i < nn * nf; i++)
-            any |= lhq_modes_find(&pts[i].modal, mk[m].k) != NULL;
-        if (!any && mk[m].k == LHQ_MODE_SPIRAL_FCS)
-            continue;
-        printf("%s\n", mk[m].title);
-        for (int k = 0; k < nf; k++) {
-            char lab[64];
-            if (nf > 1)
-                printf(" %s\n", fnames[k]);
-            snprintf(lab, sizeof lab, "eigenvalue (1/s)");
-            row(lab, pts, nn, nf, k, mk[m].k, 0, cell_eig);
-            if (mk[m].osc) {
-                row("omega_n (rad/s)", pts, nn, nf, k, mk[m].k, 0, cell_wn);
-                row("zeta", pts, nn, nf, k, mk[m].k, 0, cell_zeta);
-                row("period 2pi/wd (s)", pts, nn, nf, k, mk[m].k, 0, cell_period);
-            } else {
-                row("time constant (s)", pts, nn, nf, k, mk[m].k, 0, cell_tc);
-            }
-            row("time to half/double (s)", pts, nn, nf, k, mk[m].k, 0, cell_t2);
-        }
-    }
-    for (int k = 0; k < nf; k++) {
-        int nother = 0;
-        for (int i = 0; i < nn; i++) {
-            int c = 0;
-            const lhq_modal *md = &pts[i * nf + k].modal;
-            for (int j = 0; j < md->nmodes; j++)
-                c += md->modes[j].kind == LHQ_MODE_OTHER;
-            if (c > nother)
-                nother = c;
-        }
-        if (!nother)
-            continue;
-        printf("OTHER ROOTS%s%s (not aircraft modes; dominant state)\n", nf > 1 ? ", " : "",
-               nf > 1 ? fnames[k] : "");
-        for (int r = 0; r < nother; r++)
-            row("eigenvalue (1/s), state", pts, nn, nf, k, LHQ_MODE_OTHER, r, cell_other);
-    }
+    for (size_t m = 0; m < sizeof mode_rows / sizeof mode_rows[0]; m++)
+        table_mode(c, pts, m);
+    table_other(c, pts);
 }
+
+static void modes_json_mode(jout *j, const lhq_point *p, const lhq_mode *md)
+{
+    j_obj(j);
+    j_kstr(j, "name", lhq_mode_name(md->kind));
+    j_key(j, "eigenvalue");
+    j_pair(j, md->re, md->im);
+    j_knum(j, "omega_n", md->omega_n);
+    j_knum(j, "zeta", md->zeta);
+    j_knum(j, "period_s", md->period);
+    j_knum(j, "time_constant_s", md->time_constant);
+    j_knum(j, "t_half_s", md->t_half);
+    j_knum(j, "t_double_s", md->t_double);
+    j_knum(j, "aircraft_participation", md->aircraft_participation);
+    j_kstr(j, "dominant_state", p->model.x[md->dominant_state].name);
+    j_end(j);
+}
+
+static int modes_json(const cli_ctx *c, const lhq_point *pts)
+{
+    jout j;
+    j_start(&j, stdout);
+    j_obj(&j);
+    j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
+    j_karr(&j, "cases");
+    for (int i = 0; i < c->o.ncases; i++)
+        for (int k = 0; k < c->nf; k++) {
+            const lhq_point *p = &pts[i * c->nf + k];
+            j_obj(&j);
+            j_knum(&j, "n", p->trim.n);
+            j_kstr(&j, "fcs", c->fnames[k]);
+            j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
+            j_knum(&j, "alpha_deg", p->trim.alpha / LHQ_DEG);
+            j_kint(&j, "n_states", p->model.nx);
+            j_karr(&j, "modes");
+            for (int q = 0; q < p->modal.nmodes; q++)
+                modes_json_mode(&j, p, &p->modal.modes[q]);
+            j_end(&j);
+            j_end(&j);
+        }
+    j_end(&j);
+    j_end(&j);
+    return j_finish(&j) ? CLI_EDATA : CLI_OK;
+}
+
+/* the aircraft roots of one case (both of a pair), as Figure 3-1 */
+static void pole_roots(lhq_polemap *pm, int k, int i, const lhq_modal *md)
+{
+    int n = 0;
+    for (int j = 0; j < md->nmodes && n < LHQ_PLOT_MAX_ROOTS - 1; j++) {
+        if (md->modes[j].kind == LHQ_MODE_OTHER)
+            continue; /* the aircraft modes, as Figure 3-1 */
+        pm->re[k][i][n] = md->modes[j].re;
+        pm->im[k][i][n++] = md->modes[j].im;
+        if (md->modes[j].oscillatory) {
+            pm->re[k][i][n] = md->modes[j].re;
+            pm->im[k][i][n++] = -md->modes[j].im;
+        }
+    }
+    pm->nroots[k][i] = n;
+}
+
+static int modes_plot(const cli_ctx *c, const lhq_point *pts)
+{
+    const int nf = c->nf;
+    lhq_polemap *pm = calloc(1, sizeof *pm);
+    if (!pm)
+        return CLI_EDATA;
+    pm->nseries = nf;
+    pm->ncases = c->o.ncases;
+    for (int k = 0; k < nf && k < LHQ_PLOT_MAX_SERIES; k++)
+        pm->labels[k] = c->fnames[k];
+    for (int i = 0; i < pm->ncases; i++) {
+        pm->n[i] = pts[i * nf].trim.n;
+        for (int k = 0; k < nf && k < LHQ_PLOT_MAX_SERIES; k++)
+            pole_roots(pm, k, i, &pts[i * nf + k].modal);
+    }
+    char title[200];
+    snprintf(title, sizeof title, "%.*s: aircraft modes, n = %g to %g g",
+             LHQ_UTF8_ARG(c->ac->name, 120), pm->n[0], pm->n[pm->ncases - 1]);
+    lhq_utf8_clip(title);
+    lhq_error pe;
+    lhq_status pst = lhq_plot_polemap(c->o.plot, title, pm, -1e300, &pe);
+    free(pm);
+    return pst ? cli_fail(&pe) : CLI_OK;
+}
+
+static int modes_check(cli_ctx *c)
+{
+    if (!cli_format_is(c, "json") && !cli_format_is(c, "text"))
+        return cli_usage(c, "--format: expected text or json (got '%s')", c->o.format);
+    return CLI_OK;
+}
+
+static int modes_run(cli_ctx *c)
+{
+    if (c->o.plot && c->o.ncases > LHQ_PLOT_MAX_CASES) /* a pole map holds that many, no more */
+        return cli_usage(c, "--plot: %d load factors exceed the limit of %d (LHQ_PLOT_MAX_CASES)",
+                         c->o.ncases, LHQ_PLOT_MAX_CASES);
+    lhq_point *pts = NULL;
+    int rc = CLI_EDATA;
+    if (!cli_run_points(&c->o, c->ac, c->cfg, c->nf, &pts)) {
+        rc = c->o.plot ? modes_plot(c, pts) : CLI_OK;
+        /* with --plot, the JSON document still follows; the text table does not */
+        if (rc == CLI_OK && cli_format_is(c, "json"))
+            rc = modes_json(c, pts);
+        else if (rc == CLI_OK && !c->o.plot)
+            modes_text(c, pts);
+    }
+    free(pts);
+    return rc;
+}
+
+static const cli_verb modes_verb = {
+    .name = "modes",
+    .help = modes_help,
+    .options = modes_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .check = modes_check,
+    .run = modes_run,
+};
 
 int cmd_modes(int argc, char **argv)
 {
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "modes", modes_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        modes_help();
-        return CLI_OK;
-    }
-    int json = strcmp(o.format, "json") == 0;
-    if (!json && strcmp(o.format, "text") != 0) {
-        cli_error("modes", "--format: expected text or json (got '%s')", o.format);
-        return CLI_EUSAGE;
-    }
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_point *pts = NULL;
-    int rc = CLI_EDATA, nf = 0, cfg[CLI_MAX_FCS];
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    if (!ac || cli_load(&o, ac))
-        goto out;
-    if (cli_fcs_list("modes", &o, ac, cfg, fnames, &nf)) {
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (o.plot && o.ncases > LHQ_PLOT_MAX_CASES) { /* a pole map holds that many, no more */
-        cli_error("modes", "--plot: %d load factors exceed the limit of %d (LHQ_PLOT_MAX_CASES)",
-                  o.ncases, LHQ_PLOT_MAX_CASES);
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (cli_run_points(&o, ac, cfg, nf, &pts))
-        goto out;
-    if (o.plot) {
-        lhq_polemap *pm = calloc(1, sizeof *pm);
-        if (!pm)
-            goto out;
-        pm->nseries = nf;
-        pm->ncases = o.ncases;
-        for (int k = 0; k < nf && k < LHQ_PLOT_MAX_SERIES; k++)
-            pm->labels[k] = fnames[k];
-        for (int i = 0; i < pm->ncases; i++) {
-            pm->n[i] = pts[i * nf].trim.n;
-            for (int k = 0; k < nf && k < LHQ_PLOT_MAX_SERIES; k++) {
-                const lhq_modal *md = &pts[i * nf + k].modal;
-                int c = 0;
-                for (int j = 0; j < md->nmodes && c < LHQ_PLOT_MAX_ROOTS - 1; j++) {
-                    if (md->modes[j].kind == LHQ_MODE_OTHER)
-                        continue; /* the aircraft modes, as Figure 3-1 */
-                    pm->re[k][i][c] = md->modes[j].re;
-                    pm->im[k][i][c++] = md->modes[j].im;
-                    if (md->modes[j].oscillatory) {
-                        pm->re[k][i][c] = md->modes[j].re;
-                        pm->im[k][i][c++] = -md->modes[j].im;
-                    }
-                }
-                pm->nroots[k][i] = c;
-            }
-        }
-        char title[200];
-        snprintf(title, sizeof title, "%.*s: aircraft modes, n = %g to %g g",
-                 LHQ_UTF8_ARG(ac->name, 120), pm->n[0], pm->n[pm->ncases - 1]);
-        lhq_utf8_clip(title);
-        lhq_error pe;
-        lhq_status pst = lhq_plot_polemap(o.plot, title, pm, -1e300, &pe);
-        free(pm);
-        if (pst) {
-            fprintf(stderr, "loadhq: %s\n", pe.msg);
-            goto out;
-        }
-    }
-    if (json) {
-        jout j;
-        j_start(&j, stdout);
-        j_obj(&j);
-        j_kstr(&j, "aircraft", ac->name);
-        j_kstr(&j, "file", o.file);
-        j_karr(&j, "cases");
-        for (int i = 0; i < o.ncases; i++)
-            for (int k = 0; k < nf; k++) {
-                const lhq_point *p = &pts[i * nf + k];
-                j_obj(&j);
-                j_knum(&j, "n", p->trim.n);
-                j_kstr(&j, "fcs", fnames[k]);
-                j_kstr(&j, "compat", lhq_compat_name(o.compat));
-                j_knum(&j, "alpha_deg", p->trim.alpha / LHQ_DEG);
-                j_kint(&j, "n_states", p->model.nx);
-                j_karr(&j, "modes");
-                for (int q = 0; q < p->modal.nmodes; q++) {
-                    const lhq_mode *md = &p->modal.modes[q];
-                    j_obj(&j);
-                    j_kstr(&j, "name", lhq_mode_name(md->kind));
-                    j_key(&j, "eigenvalue");
-                    j_pair(&j, md->re, md->im);
-                    j_knum(&j, "omega_n", md->omega_n);
-                    j_knum(&j, "zeta", md->zeta);
-                    j_knum(&j, "period_s", md->period);
-                    j_knum(&j, "time_constant_s", md->time_constant);
-                    j_knum(&j, "t_half_s", md->t_half);
-                    j_knum(&j, "t_double_s", md->t_double);
-                    j_knum(&j, "aircraft_participation", md->aircraft_participation);
-                    j_kstr(&j, "dominant_state", p->model.x[md->dominant_state].name);
-                    j_end(&j);
-                }
-                j_end(&j);
-                j_end(&j);
-            }
-        j_end(&j);
-        j_end(&j);
-        if (j_finish(&j))
-            goto out;
-    } else if (!o.plot) {
-        print_table(ac, &o, pts, nf, fnames);
-    }
-    rc = CLI_OK;
-out:
-    free(ac);
-    free(pts);
-    return rc;
+    return cli_verb_main(&modes_verb, argc, argv);
 }
