@@ -10,36 +10,8 @@ static const char *const bode_opts[] = {"--allow-extrapolation", "--n", "--bank"
                                         "--out", "--in", "--w", "--plot", "--csv", "--json",
                                         "--seed-figure", NULL};
 
-/* Appendix F of the seed: Bode plots of the A-7D at 15,000 ft, M 0.6 (docs/figures.md). */
-static const struct {
-    const char *id;
-    double n;
-    const char *fcs, *out, *in;
-} seed_figs[] = {
-    {"F1", 1, "mechanical", "alpha", "delta_ep"}, {"F2", 1, "full", "alpha", "delta_ep"},
-    {"F3", 2, "mechanical", "alpha", "delta_ep"}, {"F4", 2, "full", "alpha", "delta_ep"},
-    {"F5", 3, "mechanical", "alpha", "delta_ep"}, {"F6", 3, "full", "alpha", "delta_ep"},
-    {"F7", 1, "mechanical", "phi", "delta_rp"},   {"F8", 1, "full", "phi", "delta_rp"},
-    {"F9", 1, "mechanical", "beta", "delta_rp"},  {"F10", 1, "full", "beta", "delta_rp"},
-    {"F11", 2, "mechanical", "phi", "delta_rp"},  {"F12", 2, "full", "phi", "delta_rp"},
-    {"F13", 2, "mechanical", "beta", "delta_rp"}, {"F14", 2, "full", "beta", "delta_rp"},
-    {"F15", 3, "mechanical", "phi", "delta_rp"},  {"F16", 3, "full", "phi", "delta_rp"},
-    {"F17", 3, "mechanical", "beta", "delta_rp"}, {"F18", 3, "full", "beta", "delta_rp"},
-    {"F19", 1, "mechanical", "p", "delta_ap"},    {"F20", 1, "full", "p", "delta_ap"},
-    {"F21", 1, "mechanical", "beta", "delta_ap"}, {"F22", 1, "full", "beta", "delta_ap"},
-    {"F23", 2, "mechanical", "p", "delta_ap"},    {"F24", 2, "full", "p", "delta_ap"},
-    {"F25", 2, "mechanical", "beta", "delta_ap"}, {"F26", 2, "full", "beta", "delta_ap"},
-    {"F27", 3, "mechanical", "p", "delta_ap"},    {"F28", 3, "full", "p", "delta_ap"},
-    {"F29", 3, "mechanical", "beta", "delta_ap"}, {"F30", 3, "full", "beta", "delta_ap"},
-    {"F31", 3, "mechanical", "alpha", "delta_ap"}, {"F32", 3, "full", "alpha", "delta_ap"},
-    {"F33", 3, "mechanical", "alpha", "delta_rp"}, {"F34", 3, "full", "alpha", "delta_rp"},
-    {"F35", 3, "mechanical", "q", "delta_ap"},    {"F36", 3, "full", "q", "delta_ap"},
-    {"F37", 3, "mechanical", "q", "delta_rp"},    {"F38", 3, "full", "q", "delta_rp"},
-    {"F39", 3, "mechanical", "beta", "delta_ep"}, {"F40", 3, "full", "beta", "delta_ep"},
-    {"F41", 3, "mechanical", "p", "delta_ep"},    {"F42", 3, "full", "p", "delta_ep"},
-    {"F43", 3, "mechanical", "r", "delta_ep"},    {"F44", 3, "full", "r", "delta_ep"},
-    {"F45", 3, "mechanical", "phi", "delta_ep"},  {"F46", 3, "full", "phi", "delta_ep"},
-};
+/* The figure list of --seed-figure: the seed's Appendix F (docs/figures.md). */
+#define SEED_FIGURES LOADHQ_DATADIR "/riemer1984-figures.yaml"
 
 static const char bode_help[] =
     "usage: loadhq bode FILE --out NAME --in NAME [--n LIST] [--fcs LIST]\n"
@@ -62,31 +34,46 @@ typedef struct {
     double *om, *mag[LHQ_PLOT_MAX_SERIES], *ph[LHQ_PLOT_MAX_SERIES];
     char labels[LHQ_PLOT_MAX_SERIES][64];
     char unit_out[LHQ_NAME_MAX], unit_in[LHQ_NAME_MAX];
+    lhq_figure_case fig;             /* --seed-figure: its case, and the aircraft file */
+    char aircraft[LHQ_PATH_MAX];
 } bode_state;
 
-/* --seed-figure F: the case of the seed's figure replaces --out, --in, --fcs, --n */
+/* --seed-figure F: the case of the figure (SEED_FIGURES) replaces --out, --in,
+ * --fcs and --n; its aircraft file and profile are the defaults */
 static int bode_seed_figure(cli_ctx *c, bode_state *st)
 {
     cli_opts *o = &c->o;
-    size_t k;
-    for (k = 0; k < sizeof seed_figs / sizeof seed_figs[0]; k++)
-        if (strcmp(seed_figs[k].id, o->seed_figure) == 0)
-            break;
-    if (k == sizeof seed_figs / sizeof seed_figs[0])
-        return cli_usage(c, "--seed-figure: '%s' is not one of F1..F46", o->seed_figure);
+    lhq_figure_list *fl = malloc(sizeof *fl);
+    lhq_error e;
+    int rc = CLI_OK;
+    if (!fl)
+        return CLI_EDATA;
+    const lhq_figure_case *f = NULL;
+    if (lhq_figure_list_load(SEED_FIGURES, fl, &e) != LHQ_OK)
+        rc = cli_fail(&e);
+    else if (!(f = lhq_figure_find(fl, o->seed_figure)))
+        rc = cli_usage(c, "--seed-figure: '%s' is not one of %s..%s", o->seed_figure,
+                       fl->nfig ? fl->fig[0].id : "", fl->nfig ? fl->fig[fl->nfig - 1].id : "");
+    if (rc != CLI_OK) {
+        free(fl);
+        return rc;
+    }
+    st->fig = *f;
+    snprintf(st->aircraft, sizeof st->aircraft, "%s", fl->aircraft);
     if (!o->file)
-        o->file = LOADHQ_DATADIR "/a7d.yaml"; /* the seed's figures are of the A-7D */
-    o->out = seed_figs[k].out;
-    o->in = seed_figs[k].in;
-    o->fcs = seed_figs[k].fcs;
+        o->file = st->aircraft;
+    o->out = st->fig.out;
+    o->in = st->fig.in;
+    o->fcs = st->fig.fcs;
     o->cases[0].kind = LHQ_TURN_LOAD_FACTOR;
-    o->cases[0].value = seed_figs[k].n;
+    o->cases[0].value = st->fig.n;
     o->ncases = 1;
-    if (!o->compat_given) {
-        o->compat = LHQ_COMPAT_RIEMER1984;
+    if (!o->compat_given && fl->has_compat) {
+        o->compat = fl->compat;
         o->compat_given = 1;
     }
-    snprintf(st->title_fig, sizeof st->title_fig, "seed Figure %s: ", seed_figs[k].id);
+    snprintf(st->title_fig, sizeof st->title_fig, "seed Figure %s: ", st->fig.id);
+    free(fl);
     return CLI_OK;
 }
 

@@ -11,7 +11,7 @@ static void usage(FILE *fp)
           "Stability and control of aircraft in steady level turns (loaded flight).\n"
           "\n"
           "verbs:\n"
-          "  report     the whole analysis as report/index.html (default: the A-7D)\n"
+          "  report     the whole analysis as report/index.html (default: data/a7d.yaml)\n"
           "  trim       steady level turn trim (Tables 2-2, 2-4)\n"
           "  linearize  coupled 8-state body-axis A and B (Tables 2-6..2-8)\n"
           "  modes      eigenvalues and named modes (Table 3-1)\n"
@@ -36,6 +36,22 @@ static void usage(FILE *fp)
           fp);
 }
 
+/* Every verb: its name as typed and its entry (cmd_VERB, cli.h; most run the
+ * scaffold of verb.h). */
+static const struct {
+    const char *name;
+    int (*main)(int argc, char **argv);
+} verbs[] = {
+    {"trim", cmd_trim},         {"linearize", cmd_linearize},
+    {"modes", cmd_modes},       {"report", cmd_report},
+    {"flighttest", cmd_flighttest}, {"hq", cmd_hq},
+    {"sim", cmd_sim},           {"hqparams", cmd_hqparams},
+    {"bode", cmd_bode},         {"tf", cmd_tf},
+    {"eigvec", cmd_eigvec},     {"gains", cmd_gains},
+    {"nltrim", cmd_nltrim},     {"nllinearize", cmd_nllinearize},
+    {"nlsim", cmd_nlsim},
+};
+
 static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
@@ -51,36 +67,9 @@ static int dispatch(int argc, char **argv)
         printf("loadhq %s\n", LOADHQ_VERSION);
         return CLI_OK;
     }
-    if (strcmp(verb, "trim") == 0)
-        return cmd_trim(argc, argv);
-    if (strcmp(verb, "linearize") == 0)
-        return cmd_linearize(argc, argv);
-    if (strcmp(verb, "modes") == 0)
-        return cmd_modes(argc, argv);
-    if (strcmp(verb, "report") == 0)
-        return cmd_report(argc, argv);
-    if (strcmp(verb, "flighttest") == 0)
-        return cmd_flighttest(argc, argv);
-    if (strcmp(verb, "hq") == 0)
-        return cmd_hq(argc, argv);
-    if (strcmp(verb, "sim") == 0)
-        return cmd_sim(argc, argv);
-    if (strcmp(verb, "hqparams") == 0)
-        return cmd_hqparams(argc, argv);
-    if (strcmp(verb, "bode") == 0)
-        return cmd_bode(argc, argv);
-    if (strcmp(verb, "tf") == 0)
-        return cmd_tf(argc, argv);
-    if (strcmp(verb, "eigvec") == 0)
-        return cmd_eigvec(argc, argv);
-    if (strcmp(verb, "gains") == 0)
-        return cmd_gains(argc, argv);
-    if (strcmp(verb, "nltrim") == 0)
-        return cmd_nltrim(argc, argv);
-    if (strcmp(verb, "nllinearize") == 0)
-        return cmd_nllinearize(argc, argv);
-    if (strcmp(verb, "nlsim") == 0)
-        return cmd_nlsim(argc, argv);
+    for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++)
+        if (strcmp(verb, verbs[i].name) == 0)
+            return verbs[i].main(argc, argv);
     fprintf(stderr, "loadhq: unknown verb '%s'\n", verb);
     usage(stderr);
     return CLI_EUSAGE;

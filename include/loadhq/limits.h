@@ -41,6 +41,7 @@
 
 /* flight-test file */
 #define LHQ_FT_MAX 32              /* equilibrium points, and modal points, of one flight-test file */
+#define LHQ_FIGURES_MAX 64         /* figures of one figure list: the seed's Appendix F has 46 */
 
 /* input time history (sim --input-csv) */
 #define LHQ_CSV_LINE_MAX 4096      /* bytes of one CSV line (with newline and NUL) */

@@ -23,6 +23,7 @@
 #include "loadhq/sim.h"
 #include "loadhq/milspec.h"
 #include "loadhq/flighttest.h"
+#include "loadhq/figurelist.h"
 #include "loadhq/aero.h"
 #include "loadhq/nlmodel.h"
 #include "loadhq/nlfcs.h"
