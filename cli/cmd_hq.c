@@ -18,8 +18,9 @@ static const char hq_help[] =
     "C) n/alpha minimum (3.2.2.1.1, Figures 1-3), phugoid (3.2.1.2), dutch roll zeta,\n"
     "zeta*omega (raised for omega^2|phi/beta| > 20) and omega (3.3.1.1), roll-mode time\n"
     "constant (3.3.1.2), spiral time to double (3.3.1.3), for every Class and Category.\n"
-    "Defaults: Class IV, Category A (the A-7D, seed Chapter V).  Each result names the\n"
-    "bound that decided it and whether that bound is confirmed.\n"
+    "Class and category default to the file's handling_qualities (class, category);\n"
+    "without either, give --class and --category.  Each result names the bound that\n"
+    "decided it and whether that bound is confirmed.\n"
     "  --roll-input M      also fly a step roll command of M (lb of aileron stick force,\n"
     "                      or deg of delta_a for the basic aircraft; the full-\n"
     "                      deflection input, 10 s at dt 0.01) for roll performance\n"
@@ -100,8 +101,6 @@ static int hq_check(cli_ctx *c)
         if (!o->have_magnitude)
             return cli_usage(c, "--roll-model needs --roll-input (the step roll command)");
     }
-    st->cls = LHQ_CLASS_IV;
-    st->cat = LHQ_CAT_A;
     lhq_error e;
     if ((o->cls && lhq_class_parse(o->cls, &st->cls, &e)) ||
         (o->category && lhq_category_parse(o->category, &st->cat, &e)))
@@ -119,7 +118,25 @@ static int hq_check(cli_ctx *c)
             return cli_usage(c, "--speed-range: expected VL, L, M or H (got '%s')",
                              o->speed_range);
     }
-    return hq_check_speed(c, st);
+    return st->have_cls ? hq_check_speed(c, st) : CLI_OK;
+}
+
+/* The class and category not given on the command line: the file's
+ * handling_qualities (read and checked by the aircraft reader), else a usage
+ * error, since the levels mean nothing without them. */
+static int hq_resolve_class(const cli_ctx *c, hq_state *st)
+{
+    const lhq_aircraft *ac = c->ac;
+    lhq_error e;
+    if (!st->have_cls && !ac->hq_class[0])
+        return cli_usage(c, "give --class (%s has no handling_qualities.class)", c->o.file);
+    if (!st->have_cat && !ac->hq_category[0])
+        return cli_usage(c, "give --category (%s has no handling_qualities.category)",
+                         c->o.file);
+    if ((!st->have_cls && lhq_class_parse(ac->hq_class, &st->cls, &e)) ||
+        (!st->have_cat && lhq_category_parse(ac->hq_category, &st->cat, &e)))
+        return cli_fail(&e);
+    return st->have_cls ? CLI_OK : hq_check_speed(c, st);
 }
 
 /* the roll step of --roll-input: time to bank and the roll-rate oscillation ratio */
@@ -307,11 +324,14 @@ static int hq_all(const cli_ctx *c, const hq_state *st, lhq_hq_eval *ev, double 
 static int hq_run(cli_ctx *c)
 {
     hq_state *st = c->state;
+    int rc = hq_resolve_class(c, st);
+    if (rc != CLI_OK)
+        return rc;
     const int nc = c->o.ncases * c->nf;
     lhq_hq_eval *ev = malloc(sizeof *ev * (size_t)nc);
     double *ns = malloc(sizeof *ns * (size_t)nc);
     lhq_cap_chart *chart = calloc(1, sizeof *chart);
-    int rc = CLI_EDATA;
+    rc = CLI_EDATA;
     if (ev && ns && chart) {
         if (c->o.plot && (c->nf > LHQ_PLOT_MAX_SERIES || c->o.ncases > LHQ_PLOT_MAX_CASES))
             rc = cli_usage(c, "--plot: at most %d configurations and %d load factors",

@@ -5,6 +5,10 @@
 name: A-7D (Riemer 1984, 15000 ft, M 0.6)
 units: english               # ft, slug, lb, s; angles in degrees where the key ends in _deg
 
+handling_qualities:          # MIL-F-8785C: the seed rates the A-7D as Class IV, Category A (Chapter V)
+  class: IV
+  category: A
+
 flight_condition:            # Table 2-1
   altitude: 15000            # ft
   mach: 0.6

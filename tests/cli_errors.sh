@@ -42,6 +42,10 @@ expect 1 "needs at least one sample" sim "$a7d" --input pulse --on delta_e --mag
 
 expect 2 "class: 'V' is not" hq "$a7d" --class V
 expect 2 "category: 'D' is not" hq "$a7d" --category D
+# a file without handling_qualities: hq needs --class and --category, never a guess
+expect 2 "give --class (" hq "$dir/data/navion.yaml"
+expect 2 "give --category (" hq "$dir/data/navion.yaml" --class I
+expect 2 "--seed-figure: 'F47' is not one of F1..F46" bode --seed-figure F47
 expect 2 "--ic: 'foo' is not a mode" sim "$a7d" --ic foo:beta=1
 expect 2 "--x0: 'zz' is not a state" sim "$a7d" --x0 zz=1
 expect 2 "--x0: V is in ft/s, not an angle" sim "$a7d" --x0 V_deg=1

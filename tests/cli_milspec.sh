@@ -45,5 +45,11 @@ check "text table shows the Class I row" "\"$bin\" hq \"$a7d\" --n 1 --class I -
 expect 2 "Class III's roll performance has the speed ranges L, M and H" hq "$a7d" --class III --speed-range VL
 expect 2 "class: 'II' is not I, II-C, II-L, III or IV" hq "$a7d" --class II
 
+# the class and category come from the file's handling_qualities; the options win, field by field
+sed -e 's/^  class: IV/  class: III/' -e 's/^  category: A$/  category: C/' "$a7d" >"$tmp/c3.yaml"
+check "the file's class and category are the default" "\"$bin\" hq \"$tmp/c3.yaml\" --json | pyjson \"assert d['class']=='III' and d['category']=='C', d\""
+check "--category wins over the file's" "\"$bin\" hq \"$tmp/c3.yaml\" --category B --json | pyjson \"assert d['class']=='III' and d['category']=='B', d\""
+expect 2 "Class III's roll performance has the speed ranges L, M and H" hq "$tmp/c3.yaml" --speed-range VL
+
 echo "$n checks, $fails failed"
 [ "$fails" -eq 0 ]

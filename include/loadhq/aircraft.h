@@ -83,6 +83,12 @@ typedef struct {
     } limits;
 
     lhq_fcs fcs;             /* flight control system (fcs.present = 0: none) */
+
+    /* handling_qualities (optional, src/model/hq_class_reader.c): the MIL-F-8785C
+     * class (I, II-C, II-L, III, IV) and category (A, B, C) the aircraft is rated
+     * against unless the caller says otherwise; "" when the file gives none */
+    char hq_class[LHQ_NAME_MAX];
+    char hq_category[LHQ_NAME_MAX];
 } lhq_aircraft;
 
 /* Derivatives evaluated at one angle of attack. */

@@ -3,6 +3,7 @@
 #include "loadhq/aircraft.h"
 #include "io/yaml_reader.h"
 #include "model/fcs_reader.h"
+#include "model/hq_class_reader.h"
 #include "loadhq/text.h"
 
 #include <libfyaml.h>
@@ -234,7 +235,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
                                       "derivatives", "surface_limits", "flight_control",
-                                      NULL};
+                                      "handling_qualities", NULL};
     st = lhq_yr_check_keys(r, root, "", top);
     if (st)
         return st;
@@ -266,6 +267,8 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     struct fy_node *notes = lhq_yr_lookup(root, "notes");
     if (notes && !fy_node_is_scalar(notes))
         return lhq_yr_fail(r, LHQ_ETYPE, "notes", "expected a string", notes);
+    if ((st = lhq_hq_class_read(r, root, ac)))
+        return st;
 
     /* flight condition (Table 2-1) */
     struct fy_node *fc;
