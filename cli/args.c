@@ -3,6 +3,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,6 +94,147 @@ static int allowed_opt(const char *const *allowed, const char *name)
     return 0;
 }
 
+/* Options whose value is kept as given (the verb checks it). */
+static const struct {
+    const char *name;
+    size_t off;
+} string_opts[] = {
+    {"--out", offsetof(cli_opts, out)},
+    {"--in", offsetof(cli_opts, in)},
+    {"--w", offsetof(cli_opts, w)},
+    {"--mode", offsetof(cli_opts, mode)},
+    {"--data", offsetof(cli_opts, ftdata)},
+    {"--class", offsetof(cli_opts, cls)},
+    {"--category", offsetof(cli_opts, category)},
+    {"--input", offsetof(cli_opts, input)},
+    {"--on", offsetof(cli_opts, on)},
+    {"--preset", offsetof(cli_opts, preset)},
+    {"--input-csv", offsetof(cli_opts, input_csv)},
+    {"--x0", offsetof(cli_opts, x0)},
+    {"--ic", offsetof(cli_opts, ic)},
+    {"--speed-range", offsetof(cli_opts, speed_range)},
+    {"--lateral", offsetof(cli_opts, lateral)},
+    {"--trim", offsetof(cli_opts, trim_kind)},
+    {"--roll-model", offsetof(cli_opts, roll_model)},
+    {"--unlimit", offsetof(cli_opts, unlimit)},
+    {"--alpha-tables", offsetof(cli_opts, alpha_tables)},
+    {"--seed-figure", offsetof(cli_opts, seed_figure)},
+};
+
+/* Options without a value; returns 1 when `a` is one. */
+static int flag_opt(const char *a, cli_opts *o)
+{
+    if (strcmp(a, "--json") == 0)
+        o->format = "json";
+    else if (strcmp(a, "--csv") == 0)
+        o->format = "csv";
+    else if (strcmp(a, "--overlay-linear") == 0)
+        o->overlay_linear = 1;
+    else if (strcmp(a, "--allow-extrapolation") == 0)
+        o->allow_extrapolation = 1;
+    else
+        return 0;
+    return 1;
+}
+
+/* --magnitude (--roll-input), --period, --dt, --duration */
+static int number_opt(const char *verb, const char *a, const char *v, cli_opts *o)
+{
+    double x;
+    if (parse_double(v, &x)) {
+        cli_error(verb, "%s: '%s' is not a number", a, v);
+        return -1;
+    }
+    /* a time step, a duration or a period is positive whatever the data */
+    if ((a[2] == 'p' || a[2] == 'd') && !(x > 0)) {
+        cli_error(verb, "%s: expected a positive time in s (got '%s')", a, v);
+        return -1;
+    }
+    if (a[2] == 'm' || a[2] == 'r') {
+        o->magnitude = x;
+        o->have_magnitude = 1;
+    } else if (a[2] == 'p') {
+        o->period = x;
+        o->have_period = 1;
+    } else if (a[3] == 't') {
+        o->dt = x;
+    } else {
+        o->duration = x;
+    }
+    return 0;
+}
+
+/* --n, --bank, --turn-rate: the operating points */
+static int cases_opt(const char *verb, const char *a, const char *v, cli_opts *o)
+{
+    if (o->have_cases) {
+        cli_error(verb, "give one of --n, --bank, --turn-rate, once");
+        return -1;
+    }
+    o->have_cases = 1;
+    if (a[2] == 'n')
+        o->n_arg = v;
+    lhq_turn_kind k = a[2] == 'n' ? LHQ_TURN_LOAD_FACTOR
+                      : a[2] == 'b' ? LHQ_TURN_BANK : LHQ_TURN_RATE;
+    return parse_list(verb, a, v, k, k == LHQ_TURN_LOAD_FACTOR ? 1.0 : LHQ_DEG, o);
+}
+
+/* An option checked as it is read */
+static int checked_opt(const char *verb, const char *a, const char *v, cli_opts *o)
+{
+    lhq_error e;
+    if (strcmp(a, "--compat") == 0) {
+        if (lhq_compat_parse(v, &o->compat, &e)) {
+            cli_error(verb, "--compat: %s", e.msg + strlen("compat: "));
+            return -1;
+        }
+        o->compat_given = 1;
+    } else if (strcmp(a, "--format") == 0) {
+        if (strcmp(v, "text") && strcmp(v, "json") && strcmp(v, "csv") && strcmp(v, "m")) {
+            cli_error(verb, "--format: expected text, json, csv or m (got '%s')", v);
+            return -1;
+        }
+        o->format = v;
+    } else if (strcmp(a, "--plot") == 0) {
+        lhq_fig_format f;
+        if (lhq_fig_format_of(v, &f, &e)) { /* a usage error, before any work */
+            cli_error(verb, "--plot: %s", e.msg + strlen("plot: "));
+            return -1;
+        }
+        o->plot = v;
+    } else if (strcmp(a, "--release-at") == 0) {
+        if (parse_double(v, &o->release_at) || !(o->release_at > 0)) {
+            cli_error(verb, "--release-at: expected a positive time in s (got '%s')", v);
+            return -1;
+        }
+    } else {
+        cli_error(verb, "option '%s' is not handled", a);
+        return -1;
+    }
+    return 0;
+}
+
+/* An option with its value v */
+static int value_opt(const char *verb, const char *a, const char *v, cli_opts *o)
+{
+    for (size_t k = 0; k < sizeof string_opts / sizeof string_opts[0]; k++)
+        if (strcmp(a, string_opts[k].name) == 0) {
+            *(const char **)((char *)o + string_opts[k].off) = v;
+            return 0;
+        }
+    if (strcmp(a, "--n") == 0 || strcmp(a, "--bank") == 0 || strcmp(a, "--turn-rate") == 0)
+        return cases_opt(verb, a, v, o);
+    if (strcmp(a, "--fcs") == 0) {
+        o->fcs = v;
+        o->fcs_given = 1;
+        return 0;
+    }
+    if (strcmp(a, "--magnitude") == 0 || strcmp(a, "--roll-input") == 0 ||
+        strcmp(a, "--period") == 0 || strcmp(a, "--dt") == 0 || strcmp(a, "--duration") == 0)
+        return number_opt(verb, a, v, o);
+    return checked_opt(verb, a, v, o);
+}
+
 int cli_parse_options(int argc, char **argv, int first, const char *verb,
                       const char *const *allowed, cli_opts *o)
 {
@@ -119,136 +261,14 @@ int cli_parse_options(int argc, char **argv, int first, const char *verb,
             cli_error(verb, "unknown option '%s' (see loadhq %s --help)", a, verb);
             return -1;
         }
-        if (strcmp(a, "--json") == 0) {
-            o->format = "json";
+        if (flag_opt(a, o))
             continue;
-        }
-        if (strcmp(a, "--csv") == 0) {
-            o->format = "csv";
-            continue;
-        }
-        if (strcmp(a, "--overlay-linear") == 0) {
-            o->overlay_linear = 1;
-            continue;
-        }
-        if (strcmp(a, "--allow-extrapolation") == 0) {
-            o->allow_extrapolation = 1;
-            continue;
-        }
         if (i + 1 >= argc) {
             cli_error(verb, "%s needs a value", a);
             return -1;
         }
-        const char *v = argv[++i];
-        if (strcmp(a, "--n") == 0 || strcmp(a, "--bank") == 0 || strcmp(a, "--turn-rate") == 0) {
-            if (o->have_cases) {
-                cli_error(verb, "give one of --n, --bank, --turn-rate, once");
-                return -1;
-            }
-            o->have_cases = 1;
-            if (a[2] == 'n')
-                o->n_arg = v;
-            lhq_turn_kind k = a[2] == 'n' ? LHQ_TURN_LOAD_FACTOR
-                              : a[2] == 'b' ? LHQ_TURN_BANK : LHQ_TURN_RATE;
-            if (parse_list(verb, a, v, k, k == LHQ_TURN_LOAD_FACTOR ? 1.0 : LHQ_DEG, o))
-                return -1;
-        } else if (strcmp(a, "--compat") == 0) {
-            lhq_error e;
-            if (lhq_compat_parse(v, &o->compat, &e)) {
-                cli_error(verb, "--compat: %s", e.msg + strlen("compat: "));
-                return -1;
-            }
-            o->compat_given = 1;
-        } else if (strcmp(a, "--format") == 0) {
-            if (strcmp(v, "text") && strcmp(v, "json") && strcmp(v, "csv") && strcmp(v, "m")) {
-                cli_error(verb, "--format: expected text, json, csv or m (got '%s')", v);
-                return -1;
-            }
-            o->format = v;
-        } else if (strcmp(a, "--fcs") == 0) {
-            o->fcs = v;
-            o->fcs_given = 1;
-        } else if (strcmp(a, "--out") == 0) {
-            o->out = v;
-        } else if (strcmp(a, "--in") == 0) {
-            o->in = v;
-        } else if (strcmp(a, "--w") == 0) {
-            o->w = v;
-        } else if (strcmp(a, "--plot") == 0) {
-            lhq_error e;
-            lhq_fig_format f;
-            if (lhq_fig_format_of(v, &f, &e)) { /* a usage error, before any work */
-                cli_error(verb, "--plot: %s", e.msg + strlen("plot: "));
-                return -1;
-            }
-            o->plot = v;
-        } else if (strcmp(a, "--mode") == 0) {
-            o->mode = v;
-        } else if (strcmp(a, "--data") == 0) {
-            o->ftdata = v;
-        } else if (strcmp(a, "--class") == 0) {
-            o->cls = v;
-        } else if (strcmp(a, "--category") == 0) {
-            o->category = v;
-        } else if (strcmp(a, "--input") == 0) {
-            o->input = v;
-        } else if (strcmp(a, "--on") == 0) {
-            o->on = v;
-        } else if (strcmp(a, "--preset") == 0) {
-            o->preset = v;
-        } else if (strcmp(a, "--input-csv") == 0) {
-            o->input_csv = v;
-        } else if (strcmp(a, "--x0") == 0) {
-            o->x0 = v;
-        } else if (strcmp(a, "--ic") == 0) {
-            o->ic = v;
-        } else if (strcmp(a, "--speed-range") == 0) {
-            o->speed_range = v;
-        } else if (strcmp(a, "--magnitude") == 0 || strcmp(a, "--roll-input") == 0 ||
-                   strcmp(a, "--period") == 0 ||
-                   strcmp(a, "--dt") == 0 || strcmp(a, "--duration") == 0) {
-            double x;
-            if (parse_double(v, &x)) {
-                cli_error(verb, "%s: '%s' is not a number", a, v);
-                return -1;
-            }
-            /* a time step, a duration or a period is positive whatever the data */
-            if ((a[2] == 'p' || a[2] == 'd') && !(x > 0)) {
-                cli_error(verb, "%s: expected a positive time in s (got '%s')", a, v);
-                return -1;
-            }
-            if (a[2] == 'm' || a[2] == 'r') {
-                o->magnitude = x;
-                o->have_magnitude = 1;
-            } else if (a[2] == 'p') {
-                o->period = x;
-                o->have_period = 1;
-            } else if (a[3] == 't') {
-                o->dt = x;
-            } else {
-                o->duration = x;
-            }
-        } else if (strcmp(a, "--lateral") == 0) {
-            o->lateral = v;
-        } else if (strcmp(a, "--trim") == 0) {
-            o->trim_kind = v;
-        } else if (strcmp(a, "--roll-model") == 0) {
-            o->roll_model = v;
-        } else if (strcmp(a, "--unlimit") == 0) {
-            o->unlimit = v;
-        } else if (strcmp(a, "--alpha-tables") == 0) {
-            o->alpha_tables = v;
-        } else if (strcmp(a, "--release-at") == 0) {
-            if (parse_double(v, &o->release_at) || !(o->release_at > 0)) {
-                cli_error(verb, "--release-at: expected a positive time in s (got '%s')", v);
-                return -1;
-            }
-        } else if (strcmp(a, "--seed-figure") == 0) {
-            o->seed_figure = v;
-        } else {
-            cli_error(verb, "option '%s' is not handled", a);
+        if (value_opt(verb, a, argv[++i], o))
             return -1;
-        }
     }
     return 0;
 }

@@ -12,8 +12,9 @@ static const char ft_help[] =
     "\n"
     "Predicted against measured, with differences: equilibrium alpha, p, q, r in the\n"
     "steady turns, and short-period / dutch-roll omega_n, zeta, T_d, n/alpha, |phi/beta|\n"
-    "at the measured load factor and configuration.  --data defaults to the A-7D's\n"
-    "(seed Tables 4-2, 4-3).  The predictions use the aircraft file's weight.";
+    "at the measured load factor and configuration.  --data defaults to\n"
+    "a7d-flight-test.yaml of the data directory (seed Tables 4-2, 4-3).  The\n"
+    "predictions use the aircraft file's weight.";
 
 typedef struct {
     const char *what;

@@ -16,7 +16,7 @@ static const char gains_help[] =
     "control system alone, the aircraft's signals held at zero, in rad per input unit\n"
     "(rad/lb) and in dB (20 log10).  The seed's Chapter III table lists -dB: the number\n"
     "to add to an output/pilot-force Bode magnitude to get output/surface.  Gains\n"
-    "scheduled against the trim (the A-7D's K_T) are taken at the operating point.\n"
+    "scheduled against the trim (flight_control schedules) are taken at the operating point.\n"
     "A surface an integrator reaches from the input has no finite static gain (null).";
 
 typedef double gainset[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];

@@ -39,8 +39,8 @@ static const char hq_help[] =
 /* --roll-input is the full-deflection command (MIL-F-8785C 3.3.4): finite and
  * non-zero; for the basic aircraft within the aileron travel of surface_limits
  * (90 deg without one); through a control system, whose linear model takes the
- * limiters at their small-signal gain (the seed's 25 lb commands 2.1 times the
- * A-7D's travel), the aileron it commands statically at most 10 times that
+ * limiters at their small-signal gain (the seed's 25 lb commands 2.1 times its
+ * aircraft's travel), the aileron it commands statically at most 10 times that
  * travel.  Beyond, the linear step roll is no answer for any level. */
 static int roll_input_check(const lhq_aircraft *ac, const lhq_point *p, int cfg, int in,
                             double mag, lhq_error *e)
@@ -184,28 +184,25 @@ static void hq_inputs(const lhq_point *p, const lhq_hqparams *h, lhq_hq_inputs *
         in->t_bank[a] = NAN;
 }
 
-/* case i (load factor i / nf, configuration i % nf): its evaluation, and its
- * point of the short-period chart */
+/* case i (load factor i / nf, configuration i % nf): the criteria's inputs,
+ * and its point of the short-period chart */
 static lhq_status hq_case(const cli_ctx *c, const hq_state *st, int i, lhq_point *p,
-                          lhq_hq_eval *ev, lhq_cap_chart *chart, lhq_error *e)
+                          lhq_hq_inputs *in, lhq_cap_chart *chart, lhq_error *e)
 {
     const int nf = c->nf, cfg = c->cfg[i % nf];
     lhq_hqparams h;
-    lhq_hq_inputs in;
     lhq_status s;
     if ((s = lhq_point_run(c->ac, &c->o.cases[i / nf], c->o.compat, cfg, p, e)) != LHQ_OK ||
         (s = lhq_hqparams_compute(c->ac, p, cfg, &h, e)) != LHQ_OK)
         return s;
-    hq_inputs(p, &h, &in);
+    hq_inputs(p, &h, in);
     if (c->o.have_magnitude && h.aileron_in >= 0 &&
-        (s = hq_roll(c, st, i, p, h.aileron_in, &in, e)) != LHQ_OK)
-        return s;
-    if ((s = lhq_hq_evaluate(&in, st->cls, st->cat, ev, e)) != LHQ_OK)
+        (s = hq_roll(c, st, i, p, h.aileron_in, in, e)) != LHQ_OK)
         return s;
     if (c->o.plot) { /* hq_run checked the chart's capacity */
         chart->n[i / nf] = p->trim.n;
         chart->n_alpha[i % nf][i / nf] = h.n_alpha;
-        chart->omega[i % nf][i / nf] = in.sp_omega_n;
+        chart->omega[i % nf][i / nf] = in->sp_omega_n;
     }
     return LHQ_OK;
 }
@@ -296,7 +293,7 @@ static void hq_text(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
 }
 
 /* every case, then the chart or the table */
-static int hq_all(const cli_ctx *c, const hq_state *st, lhq_hq_eval *ev, double *ns,
+static int hq_all(const cli_ctx *c, hq_state *st, lhq_hq_eval *ev, double *ns,
                   lhq_cap_chart *chart)
 {
     lhq_point *p = malloc(sizeof *p);
@@ -304,11 +301,21 @@ static int hq_all(const cli_ctx *c, const hq_state *st, lhq_hq_eval *ev, double 
         return CLI_EDATA;
     lhq_error e;
     lhq_status s = LHQ_OK;
-    for (int i = 0; s == LHQ_OK && i < c->o.ncases * c->nf; i++) {
-        s = hq_case(c, st, i, p, &ev[i], chart, &e);
+    int rc = CLI_OK;
+    for (int i = 0; s == LHQ_OK && rc == CLI_OK && i < c->o.ncases * c->nf; i++) {
+        lhq_hq_inputs in;
+        s = hq_case(c, st, i, p, &in, chart, &e);
         ns[i] = p->trim.n;
+        /* the levels need the class from here: the first point's data errors
+         * (an operating point beyond the envelope) are reported before it */
+        if (s == LHQ_OK && i == 0)
+            rc = hq_resolve_class(c, st);
+        if (s == LHQ_OK && rc == CLI_OK)
+            s = lhq_hq_evaluate(&in, st->cls, st->cat, &ev[i], &e);
     }
     free(p);
+    if (rc != CLI_OK)
+        return rc;
     if (s == LHQ_OK && c->o.plot)
         s = hq_plot(c, st, chart, &e);
     if (s != LHQ_OK)
@@ -324,14 +331,11 @@ static int hq_all(const cli_ctx *c, const hq_state *st, lhq_hq_eval *ev, double 
 static int hq_run(cli_ctx *c)
 {
     hq_state *st = c->state;
-    int rc = hq_resolve_class(c, st);
-    if (rc != CLI_OK)
-        return rc;
     const int nc = c->o.ncases * c->nf;
     lhq_hq_eval *ev = malloc(sizeof *ev * (size_t)nc);
     double *ns = malloc(sizeof *ns * (size_t)nc);
     lhq_cap_chart *chart = calloc(1, sizeof *chart);
-    rc = CLI_EDATA;
+    int rc = CLI_EDATA;
     if (ev && ns && chart) {
         if (c->o.plot && (c->nf > LHQ_PLOT_MAX_SERIES || c->o.ncases > LHQ_PLOT_MAX_CASES))
             rc = cli_usage(c, "--plot: at most %d configurations and %d load factors",
