@@ -40,14 +40,15 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 set(LOADHQ_CORE      src/core/error.c src/core/text.c src/core/units.c src/core/table.c
                      src/core/compat.c)
 set(LOADHQ_IO        src/io/file_io.c src/io/yaml_reader.c)
-set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c)
+set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c
+                     src/model/hq_class_reader.c)
 set(LOADHQ_TRIM      src/trim/trim.c)
 set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
                      src/linear/matrix_exponential.c)
 set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eigenvectors.c
                      src/analysis/transfer_functions.c src/analysis/hq_parameters.c
                      src/analysis/time_response.c src/analysis/input_history.c
-                     src/analysis/flight_test.c)
+                     src/analysis/flight_test.c src/analysis/figure_list.c)
 set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs.c
                      src/nonlinear/nonlinear_sim.c)
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
@@ -102,6 +103,7 @@ endforeach()
 add_executable(loadhq_cli
   cli/main.c
   cli/args.c
+  cli/verb.c
   cli/jsonout.c
   cli/escape.c
   cli/cmd_trim.c

@@ -26,6 +26,14 @@ layer_of() {
 for h in "$root"/include/loadhq/*.h; do
   [ -n "${hdr[loadhq/$(basename "$h")]:-}" ] || fail "include/loadhq/$(basename "$h") has no layer in scripts/layers.txt"
 done
+# every public header exports its declarations (and is C++-safe): libloadhq
+# is built with hidden visibility, so a header without LHQ_BEGIN_DECLS
+# declares functions a program cannot link (include/loadhq/export.h)
+for h in "$root"/include/loadhq/*.h; do
+  case $(basename "$h") in limits.h|loadhq.h|export.h) continue ;; esac
+  grep -q '^LHQ_BEGIN_DECLS' "$h" && grep -q '^LHQ_END_DECLS' "$h" ||
+    fail "include/loadhq/$(basename "$h") lacks LHQ_BEGIN_DECLS ... LHQ_END_DECLS (export.h)"
+done
 for d in "$root"/src/*/; do
   l=$(basename "$d")
   [ -n "${rank[$l]:-}" ] || fail "src/$l/ is not a layer of scripts/layers.txt"

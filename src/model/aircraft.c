@@ -3,6 +3,7 @@
 #include "loadhq/aircraft.h"
 #include "io/yaml_reader.h"
 #include "model/fcs_reader.h"
+#include "model/hq_class_reader.h"
 #include "loadhq/text.h"
 
 #include <libfyaml.h>
@@ -488,7 +489,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
                                       "derivatives", "surface_limits", "flight_control",
-                                      NULL};
+                                      "handling_qualities", NULL};
     struct fy_node *dv;
     if ((st = lhq_yr_check_keys(r, root, "", top)) || (st = read_identity(r, root, ac)) ||
         (st = read_flight_condition(r, root, ac)) || (st = read_mass(r, root, ac)) ||
@@ -496,7 +497,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
         (st = read_reference_trim(r, root, ac)) ||
         (st = lhq_yr_get_section(r, root, "derivatives", REQUIRED, &dv)) ||
         (st = read_derivatives(r, dv, ac)) || (st = read_limits(r, root, ac)) ||
-        (st = read_flight_control(r, root, ac)))
+        (st = read_flight_control(r, root, ac)) || (st = lhq_hq_class_read(r, root, ac)))
         return st;
 
     /* derived quantities of absurd but finite inputs must stay usable */
