@@ -46,9 +46,10 @@ set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
 set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eigenvectors.c
                      src/analysis/transfer_functions.c src/analysis/hq_parameters.c
                      src/analysis/time_response.c src/analysis/input_history.c
-                     src/analysis/flight_test.c)
+                     src/analysis/flight_test.c src/analysis/input_selection.c
+                     src/analysis/roll_response.c)
 set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs.c
-                     src/nonlinear/nonlinear_sim.c)
+                     src/nonlinear/nonlinear_sim.c src/nonlinear/nonlinear_point.c)
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
 add_library(loadhq

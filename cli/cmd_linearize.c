@@ -1,5 +1,6 @@
 /* loadhq linearize — the 8x8 A and 8x3 B of the seed's Tables 2-6..2-8. */
 #include "cli.h"
+#include "loadhq/nlpoint.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -225,23 +226,8 @@ int cmd_linearize(int argc, char **argv)
             goto out;
         }
         lhq_nltrim nt;
-        if (lhq_nltrim_solve(ac, &o.cases[0], LHQ_NLTRIM_COORDINATED, tm, &nt, &e) ||
-            lhq_nltrim_as_trim(ac, &nt, tm, &pt->trim, &e) ||
-            lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e)) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-        pt->trim.compat = o.compat;
-        lhq_accel_rows acc;
-        if (lhq_linearize(ac, &pt->trim, o.compat, &pt->basic, &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-        lhq_accel_rows_at(ac, &pt->trim, &acc);
-        if (cfg[0] == LHQ_FCS_BASIC)
-            pt->model = pt->basic;
-        else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], o.compat, &pt->work,
-                                  &pt->model, &pt->surf, &e) != LHQ_OK) {
+        if (lhq_point_model_nltrim(ac, &o.cases[0], LHQ_NLTRIM_COORDINATED, tm, o.compat, cfg[0],
+                                   LHQ_NLPOINT_ANALYTIC, &nt, pt, &e) != LHQ_OK) {
             fprintf(stderr, "loadhq: %s\n", e.msg);
             goto out;
         }

@@ -3,6 +3,8 @@
  * its numerical linearization, and its time response beside the linear
  * prediction (the seed's recommendation R1). */
 #include "cli.h"
+#include "loadhq/inputs.h"
+#include "loadhq/nlpoint.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -264,21 +266,9 @@ int cmd_nllinearize(int argc, char **argv)
         rc = CLI_EUSAGE;
         goto out;
     }
-    lhq_nl_model m = {ac, tm, 0.0, 0, 0};
-    if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e) ||
-        lhq_nltrim_as_trim(ac, t, tm, &pt->trim, &e) ||
-        lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e) ||
-        lhq_nl_linearize(&m, t, &pt->basic, &e))
+    if (lhq_point_model_nltrim(ac, &o.cases[0], lat, tm, LHQ_COMPAT_NONE, cfg[0],
+                               LHQ_NLPOINT_NUMERICAL, t, pt, &e))
         goto fail;
-    if (cfg[0] == LHQ_FCS_BASIC) {
-        pt->model = pt->basic;
-    } else {
-        lhq_accel_rows acc;
-        if (lhq_nl_accel_rows(&m, t, &acc, &e) ||
-            lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], LHQ_COMPAT_NONE,
-                             &pt->work, &pt->model, &pt->surf, &e))
-            goto fail;
-    }
     cli_print_model(o.format, ac, o.file, "none", fnames[0], &pt->trim, &pt->model,
                     " (numerical, non-linear model)");
     rc = CLI_OK;
@@ -334,22 +324,6 @@ static void col12(double v)
         printf(" %12s", "-");
     else
         printf(" %12.3f", v);
-}
-
-/* The pilot input (or surface, basic) that drives a surface hardest. */
-static int main_input(const lhq_aircraft *ac, const lhq_trim *t, int cfg, int surface)
-{
-    if (cfg == LHQ_FCS_BASIC)
-        return surface;
-    double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
-    lhq_error e;
-    if (lhq_fcs_static_gains(ac, t, cfg, g, &e))
-        return 0;
-    int best = 0;
-    for (int k = 1; k < ac->fcs.ninputs; k++)
-        if (fabs(g[surface][k]) > fabs(g[surface][best]))
-            best = k;
-    return best;
 }
 
 /* ---- nlsim's passes --------------------------------------------------
@@ -451,70 +425,6 @@ static double lin_surface(const lhq_point *pt, const double *xk, const double *u
     return v;
 }
 
-/* One model's roll response, from the trim, accumulated sample by sample.  A
- * roll rate below LHQ_ROLL_NEGLIGIBLE of the peak |p|, |q| or |r| (w_peak;
- * e.g. a pitch doublet: p is rounding noise) is "no roll": the roll time
- * constant and the times to bank are NaN (null in JSON, - in text). */
-typedef struct {
-    double peak_beta, peak_p, pk, w_peak, tau, t_bank[LHQ_N_BANK];
-    double phi_prev, p_prev, t_prev;
-    int tau_done;
-} roll_acc;
-
-static void roll_init(roll_acc *a)
-{
-    memset(a, 0, sizeof *a);
-    a->tau = NAN;
-    for (int b = 0; b < LHQ_N_BANK; b++)
-        a->t_bank[b] = NAN;
-}
-
-/* peak_p over t <= t_end, the others over the run; the time to bank through
- * lhq_bank_angles at the first crossing, interpolated as lhq_roll_metrics */
-static void roll_add(roll_acc *a, int k, double t, double t_end, double dt, double phi,
-                     double p, double beta)
-{
-    a->peak_beta = fmax(a->peak_beta, fabs(beta));
-    if (t <= t_end)
-        a->peak_p = fmax(a->peak_p, fabs(p));
-    a->pk = fmax(a->pk, fabs(p));
-    for (int b = 0; b < LHQ_N_BANK && k > 0; b++) {
-        double target = lhq_bank_angles[b] * LHQ_DEG, f0 = fabs(a->phi_prev), f1 = fabs(phi);
-        if (isnan(a->t_bank[b]) && f1 >= target && f0 < target)
-            a->t_bank[b] = dt * (k - 1 + (target - f0) / (f1 - f0));
-    }
-    a->phi_prev = phi;
-}
-
-/* After the first pass: whether there is a roll time constant to look for. */
-static void roll_settle(roll_acc *a)
-{
-    if (!(a->pk > LHQ_ROLL_NEGLIGIBLE * a->w_peak)) {
-        for (int b = 0; b < LHQ_N_BANK; b++)
-            a->t_bank[b] = NAN;
-        a->tau_done = 1;
-    }
-    if (!(a->peak_p > 0))
-        a->tau_done = 1;
-}
-
-/* Second pass: the roll time constant, where |p| first reaches 63.2 % of
- * peak_p (interpolated), within t <= t_end. */
-static void roll_tau(roll_acc *a, int k, double t, double t_end, double p)
-{
-    if (!a->tau_done && k >= 1) {
-        if (!(t <= t_end)) {
-            a->tau_done = 1;
-        } else if (fabs(p) >= 0.632 * a->peak_p) {
-            double f = (0.632 * a->peak_p - fabs(a->p_prev)) / (fabs(p) - fabs(a->p_prev));
-            a->tau = a->t_prev + f * (t - a->t_prev);
-            a->tau_done = 1;
-        }
-    }
-    a->p_prev = p;
-    a->t_prev = t;
-}
-
 /* The strip chart's curves, decimated to every stride-th sample. */
 typedef struct {
     int stride, npts;
@@ -524,7 +434,7 @@ typedef struct {
 /* What the summary prints, from the first pass (and the second for tau). */
 typedef struct {
     const nl_run *r;
-    roll_acc n, l;               /* non-linear, linear */
+    lhq_roll_acc n, l;               /* non-linear, linear */
     int saturated, over;
     double lin_peak_surf, lin_peak_dr, nl_peak_dr, peak_nl;
     nl_plot *plot;               /* NULL: no figure */
@@ -559,17 +469,15 @@ static int scan_sample(void *arg, int k, const double *r, const double *xk, cons
     const nl_run *run = sm->r;
     const lhq_aircraft *ac = run->ac;
     const double *x0 = run->x0;
-    static const int nlw[3] = {LHQ_NL_P, LHQ_NL_Q, LHQ_NL_R};
-    static const int lw[3] = {LHQ_X_P, LHQ_X_Q, LHQ_X_R};
-    for (int a = 0; a < 3; a++) {
-        sm->n.w_peak = fmax(sm->n.w_peak, fabs(r[LHQ_NLSIM_X0 + nlw[a]] - x0[nlw[a]]));
-        sm->l.w_peak = fmax(sm->l.w_peak, fabs(xk[lw[a]]));
-    }
+    lhq_roll_acc_rates(&sm->n, r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P],
+                       r[LHQ_NLSIM_X0 + LHQ_NL_Q] - x0[LHQ_NL_Q],
+                       r[LHQ_NLSIM_X0 + LHQ_NL_R] - x0[LHQ_NL_R]);
+    lhq_roll_acc_rates(&sm->l, xk[LHQ_X_P], xk[LHQ_X_Q], xk[LHQ_X_R]);
     const double t = r[LHQ_NLSIM_T], dt = run->dt;
-    roll_add(&sm->n, k, t, run->t_end, dt, r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI],
+    lhq_roll_acc_add(&sm->n, k, t, run->t_end, dt, r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI],
              r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P],
              r[LHQ_NLSIM_X0 + LHQ_NL_BETA] - x0[LHQ_NL_BETA]);
-    roll_add(&sm->l, k, t, run->t_end, dt, xk[LHQ_X_PHI], xk[LHQ_X_P], xk[LHQ_X_BETA]);
+    lhq_roll_acc_add(&sm->l, k, t, run->t_end, dt, xk[LHQ_X_PHI], xk[LHQ_X_P], xk[LHQ_X_BETA]);
     int at = 0;
     for (int j = 0; j < 3; j++)
         if (ac->limits.has[j]) {
@@ -598,8 +506,8 @@ static int tau_sample(void *arg, int k, const double *r, const double *xk, const
     (void)uk;
     nl_summary *sm = arg;
     const double t = r[LHQ_NLSIM_T];
-    roll_tau(&sm->n, k, t, sm->r->t_end, r[LHQ_NLSIM_X0 + LHQ_NL_P] - sm->r->x0[LHQ_NL_P]);
-    roll_tau(&sm->l, k, t, sm->r->t_end, xk[LHQ_X_P]);
+    lhq_roll_acc_tau(&sm->n, k, t, sm->r->t_end, r[LHQ_NLSIM_X0 + LHQ_NL_P] - sm->r->x0[LHQ_NL_P]);
+    lhq_roll_acc_tau(&sm->l, k, t, sm->r->t_end, xk[LHQ_X_P]);
     return sm->n.tau_done && sm->l.tau_done;
 }
 
@@ -681,8 +589,8 @@ static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, con
 {
     memset(sm, 0, sizeof *sm);
     sm->r = r;
-    roll_init(&sm->n);
-    roll_init(&sm->l);
+    lhq_roll_acc_init(&sm->n);
+    lhq_roll_acc_init(&sm->l);
     if (o->plot && !(sm->plot = plot_alloc(r->nsteps)))
         return lhq_error_set(e, LHQ_ENOMEM, "out of memory");
     lhq_status s = nl_pass(r, scan_sample, sm, st, e);
@@ -690,8 +598,8 @@ static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, con
         s = lhq_error_set(e, LHQ_EVALUE, "nlsim: internal error: a surface exceeded its travel "
                           "in %d samples", sm->over);
     if (!s) {
-        roll_settle(&sm->n);
-        roll_settle(&sm->l);
+        lhq_roll_acc_settle(&sm->n);
+        lhq_roll_acc_settle(&sm->l);
         if (need_tau && !(sm->n.tau_done && sm->l.tau_done))
             s = nl_pass(r, tau_sample, sm, NULL, e);
     }
@@ -705,7 +613,7 @@ static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, con
 /* the 30, 50 and 90 deg of lhq_bank_angles */
 static const int bank_idx[3] = {0, 2, 4};
 
-static void json_model(jout *j, const roll_acc *a)
+static void json_model(jout *j, const lhq_roll_acc *a)
 {
     j_knum(j, "peak_beta_deg", a->peak_beta / LHQ_DEG);
     j_knum(j, "peak_p_deg_s", a->peak_p / LHQ_DEG);
@@ -759,7 +667,7 @@ static void nl_text(const nl_run *r, const cli_opts *o, double n, const char *fn
     static const char *const snames[3] = {"delta_e", "delta_r", "delta_a"};
     const lhq_aircraft *ac = r->ac;
     const lhq_signal *in = &r->pt->model.u[r->ex.input];
-    const roll_acc *sn = &sm->n, *sl = &sm->l;
+    const lhq_roll_acc *sn = &sm->n, *sl = &sm->l;
     printf("%s — non-linear time response at n = %g g, fcs %s (surfaces within "
            "surface_limits)\n", ac->name, n, fname);
     printf("input: %s on %s, %.4g %s%s; dt %g s, %g s; %d samples at a surface limit, %d "
@@ -962,7 +870,15 @@ int cmd_nlsim(int argc, char **argv)
     }
     lhq_excitation ex = {(lhq_exc_kind)kind, -1, 0.0, 0.0, NULL, 0};
     if (o.preset) {
-        ex.input = main_input(ac, &pt->trim, cfg[0], preset_surface);
+        if (lhq_input_for_surface(ac, &pt->trim, cfg[0], preset_surface, &ex.input, &e))
+            goto fail;
+        if (ex.input < 0) {
+            lhq_error_set(&e, LHQ_EVALUE, "%s: nlsim --preset %s: no input of configuration "
+                          "%s moves %s", ac->source, o.preset, fnames[0],
+                          preset_surface == LHQ_U_DE ? "delta_e" : preset_surface == LHQ_U_DR
+                          ? "delta_r" : "delta_a");
+            goto fail;
+        }
         if (preset_surface == LHQ_U_DE)
             ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 1.0 : 5.0;
         if (preset_surface == LHQ_U_DR)
@@ -991,37 +907,16 @@ int cmd_nlsim(int argc, char **argv)
         ex.period = o.period;
     }
     if (frac > 0) {
-        /* roll into the turn: the aileron sign whose rolling moment has the sign of the
-         * turn (Cl_da at the 1 g alpha, inside every table) */
-        lhq_coeffs cf;
-        if (lhq_aircraft_coeffs(ac, ac->alpha0, &cf, &e))
-            goto fail;
-        if (!ac->limits.has[2]) {
-            lhq_error_set(&e, LHQ_EMISSING, "%s: surface_limits.delta_a_deg: the roll presets "
-                          "need the aileron travel", ac->source);
-            goto fail;
+        /* frac of the aileron travel, rolling into the turn */
+        lhq_status rs = lhq_roll_step_size(ac, &pt->trim, cfg[0], ex.input, t->turn_rate, t->u.da,
+                                           frac, o.have_magnitude ? o.magnitude : NAN,
+                                           &ex.magnitude, &e);
+        if (rs == LHQ_EVALUE) {
+            fprintf(stderr, "loadhq: %s; give --magnitude\n", e.msg);
+            goto out;
         }
-        double dir = (cf.c[LHQ_CLL_DA] < 0 ? -1.0 : 1.0) * (t->turn_rate < 0 ? -1.0 : 1.0);
-        double travel = dir > 0 ? ac->limits.hi[2] : -ac->limits.lo[2];
-        if (basic) {
-            /* a fraction of the travel from neutral, as a step from the trim aileron */
-            ex.magnitude = dir * frac * travel - t->u.da;
-        } else {
-            /* a fraction of the full stick force: --magnitude, or the force whose static
-             * gain through the control system commands the full travel */
-            double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
-            if (lhq_fcs_static_gains(ac, &pt->trim, cfg[0], g, &e))
-                goto fail;
-            double gk = g[LHQ_U_DA][ex.input];
-            if (!(fabs(gk) > 0) || !isfinite(gk)) {
-                lhq_error_set(&e, LHQ_EVALUE, "%s: nlsim: the control system has no finite "
-                              "static gain from %s to delta_a; give --magnitude", ac->source,
-                              ss->u[ex.input].name);
-                goto fail;
-            }
-            double full = o.have_magnitude ? fabs(o.magnitude) : travel / fabs(gk);
-            ex.magnitude = frac * full * dir * (gk > 0 ? 1.0 : -1.0);
-        }
+        if (rs)
+            goto fail;
     }
     nl_run run;
     memset(&run, 0, sizeof run);

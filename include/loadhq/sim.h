@@ -117,4 +117,62 @@ lhq_status lhq_roll_step(const lhq_ss *ss, int input, double magnitude, double d
                          double duration, double t_bank[LHQ_N_BANK], double *p_ratio, lhq_expm_work *w,
                          lhq_error *err);
 
+/* ---- A roll response measured sample by sample (src/analysis/roll_response.c)
+ * without keeping its history: lhq_roll_acc_add (and lhq_roll_acc_rates) at
+ * every sample of a first pass, lhq_roll_acc_settle after it, then
+ * lhq_roll_acc_tau at every sample of a second pass until it returns 1 (the
+ * 63.2 % level needs the peak first).  Angles and rates from the trim, rad,
+ * rad/s.  A roll rate below LHQ_ROLL_NEGLIGIBLE of the peak |p|, |q|, |r|
+ * (e.g. a pitch doublet: p is rounding noise) is "no roll": tau and the
+ * times to bank are NaN. */
+
+/* The roll-mode time constant is the time |p| first reaches this fraction of
+ * its peak: 1 - 1/e to the three figures the seed uses, which for a
+ * first-order roll p_ss (1 - e^(-t/tau)) is tau ln(1/.368) = 1.0005 tau. */
+#define LHQ_ROLL_TAU_LEVEL 0.632
+
+typedef struct {
+    double peak_beta, peak_p, pk, w_peak; /* |beta|, |p| to t_end, |p|, max |p|,|q|,|r| */
+    double tau, t_bank[LHQ_N_BANK];       /* s; NaN: not reached or no roll */
+    double phi_prev, p_prev, t_prev;
+    int tau_done;
+} lhq_roll_acc;
+
+void lhq_roll_acc_init(lhq_roll_acc *a);
+
+/* The angular rates of sample k (for the "no roll" test). */
+void lhq_roll_acc_rates(lhq_roll_acc *a, double p, double q, double r);
+
+/* Sample k at time t (k dt): peaks (|p| only while t <= t_end, e.g. up to the
+ * release of the input) and the first crossing of each of lhq_bank_angles,
+ * interpolated linearly as lhq_roll_metrics. */
+void lhq_roll_acc_add(lhq_roll_acc *a, int k, double t, double t_end, double dt, double phi,
+                      double p, double beta);
+
+/* After the first pass: whether a roll time constant is still to be found. */
+void lhq_roll_acc_settle(lhq_roll_acc *a);
+
+/* Second pass, sample k: tau where |p| first reaches LHQ_ROLL_TAU_LEVEL of
+ * peak_p (interpolated between samples), within t <= t_end.  Returns 1 once
+ * tau is found or cannot be. */
+int lhq_roll_acc_tau(lhq_roll_acc *a, int k, double t, double t_end, double p);
+
+/* The aileron that rolls into a turn of rate turn_rate: *dir = +-1, the sign
+ * of the aileron whose rolling moment (Cl_da at the 1 g alpha, inside every
+ * table) has the sign of the turn, and *travel the aileron travel that way
+ * (surface_limits, rad, positive).  An error when the file gives no aileron
+ * travel. */
+lhq_status lhq_roll_into_turn(const lhq_aircraft *ac, double turn_rate, double *dir,
+                              double *travel, lhq_error *err);
+
+/* The step of a roll preset: frac of the aileron travel into the turn.  The
+ * basic aircraft (config LHQ_FCS_BASIC): dir frac travel from neutral, less
+ * the trim aileron trim_da (a step from the trim), rad.  A control system:
+ * frac of full_force (its unit; NaN: the force whose static gain to the
+ * aileron through the control system commands the full travel) on pilot
+ * input `input`, signed so that it rolls into the turn. */
+lhq_status lhq_roll_step_size(const lhq_aircraft *ac, const lhq_trim *t, int config, int input,
+                              double turn_rate, double trim_da, double frac, double full_force,
+                              double *magnitude, lhq_error *err);
+
 #endif

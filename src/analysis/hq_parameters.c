@@ -1,38 +1,20 @@
 /* loadhq — handling-qualities parameters (see include/loadhq/hqparams.h). */
 #include "loadhq/hqparams.h"
 #include "loadhq/eigvec.h"
+#include "loadhq/inputs.h"
 
 #include <lapacke.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* The model input that drives surface j: the input itself for the basic
- * aircraft; for a control system, the pilot input with the largest static
- * gain to that surface through the control system alone. */
+/* The model input that drives surface j (lhq_input_for_surface, the rule
+ * nlsim's presets use too); -1 when none or the gains cannot be computed. */
 static int input_for(const lhq_aircraft *ac, const lhq_point *p, int config, int j)
 {
-    if (config == LHQ_FCS_BASIC)
-        return j;
-    double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
+    int k;
     lhq_error e;
-    if (lhq_fcs_static_gains(ac, &p->trim, config, g, &e) != LHQ_OK)
-        return -1;
-    /* the input that acts mostly on this surface (the A-7D's aileron force also
-     * moves the rudder through the interconnect, less than it moves the aileron) */
-    int best = -1;
-    double bv = 0.0;
-    for (int k = 0; k < ac->fcs.ninputs; k++) {
-        double sum = 0.0;
-        for (int s = 0; s < LHQ_NU_AIRCRAFT; s++)
-            sum += isfinite(g[s][k]) ? fabs(g[s][k]) : 0.0;
-        double share = sum > 0.0 && isfinite(g[j][k]) ? fabs(g[j][k]) / sum : 0.0;
-        if (share > bv) {
-            bv = share;
-            best = k;
-        }
-    }
-    return best;
+    return lhq_input_for_surface(ac, &p->trim, config, j, &k, &e) == LHQ_OK ? k : -1;
 }
 
 /* NaN means "does not exist" (no real short-period zero...); an infinity, e.g.
