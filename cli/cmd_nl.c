@@ -5,6 +5,7 @@
 #include "cli.h"
 #include "loadhq/inputs.h"
 #include "loadhq/nlpoint.h"
+#include "loadhq/presets.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -732,230 +733,329 @@ static int nl_output(const nl_run *r, const cli_opts *o, double n, const char *f
     return nl_pass(r, row_sample, NULL, NULL, e) ? 1 : 0;
 }
 
-int cmd_nlsim(int argc, char **argv)
-{
+/* The run's context, set up by cmd_nlsim and its steps. */
+typedef struct {
     cli_opts o;
-    if (cli_parse(argc, argv, 2, "nlsim", nlsim_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        nlsim_help();
-        return CLI_OK;
-    }
     lhq_tables_mode tm;
     lhq_nltrim_lateral lat;
-    if (nl_modes("nlsim", &o, &tm, &lat))
+    lhq_aircraft *ac;
+    lhq_nltrim *t;
+    lhq_point *pt;
+    lhq_expm_work *w;
+    lhq_nlfcs *fc;
+    const lhq_preset *pr;       /* --preset: the file's, else NULL */
+    int kind, cfg, basic, sj;   /* lhq_exc_kind; configuration; the surface shown */
+    char fname[LHQ_FCS_NAME];
+    lhq_excitation ex;
+    lhq_error e;
+} nl_ctx;
+
+/* --input step|pulse|doublet with --magnitude and --period, before the file
+ * is read.  Returns CLI_OK or CLI_EUSAGE after the message. */
+static int nl_given_kind(nl_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    if (!o->preset && !o->input) {
+        cli_error("nlsim", "give --preset or --input (see loadhq nlsim --help)");
         return CLI_EUSAGE;
+    }
+    if (o->preset)
+        return CLI_OK;
+    if (strcmp(o->input, "step") == 0)
+        c->kind = LHQ_EXC_STEP;
+    else if (strcmp(o->input, "pulse") == 0)
+        c->kind = LHQ_EXC_PULSE;
+    else if (strcmp(o->input, "doublet") == 0)
+        c->kind = LHQ_EXC_DOUBLET;
+    else {
+        cli_error("nlsim", "--input: '%s' is not step, pulse or doublet", o->input);
+        return CLI_EUSAGE;
+    }
+    if (!o->have_magnitude) {
+        cli_error("nlsim", "--magnitude: give the input's size (deg for a surface, the "
+                  "pilot input's unit, e.g. lb, with a control system)");
+        return CLI_EUSAGE;
+    }
+    if (c->kind != LHQ_EXC_STEP && (!o->have_period || !(o->period > 0))) {
+        cli_error("nlsim", "--period: a %s needs a positive period in s", o->input);
+        return CLI_EUSAGE;
+    }
+    return CLI_OK;
+}
+
+/* The file's nlsim preset --preset NAME.  Returns CLI_OK or CLI_EUSAGE after
+ * the message. */
+static int nl_find_preset(nl_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    c->pr = lhq_preset_find(&c->ac->presets, c->ac->source, LHQ_PRESET_FOR_NLSIM, o->preset,
+                            &c->e);
+    if (!c->pr) {
+        char names[LHQ_PRESETS_MAX * (LHQ_NAME_MAX + 4)];
+        lhq_preset_names(&c->ac->presets, LHQ_PRESET_FOR_NLSIM, names, sizeof names);
+        if (names[0])
+            cli_error("nlsim", "--preset: '%s' is not %s", o->preset, names);
+        else
+            cli_error("nlsim", "--preset: %s", c->e.msg);
+        return CLI_EUSAGE;
+    }
+    if (c->pr->kind == LHQ_PRESET_INITIAL) {
+        cli_error("nlsim", "--preset %s: an initial condition is a sim preset", o->preset);
+        return CLI_EUSAGE;
+    }
+    c->kind = c->pr->kind == LHQ_PRESET_STEP ? LHQ_EXC_STEP
+              : c->pr->kind == LHQ_PRESET_PULSE ? LHQ_EXC_PULSE : LHQ_EXC_DOUBLET;
+    return CLI_OK;
+}
+
+/* --unlimit delta_e,delta_r,delta_a: those surfaces' travel removed.
+ * Returns CLI_OK or CLI_EUSAGE after the message. */
+static int nl_unlimit(nl_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    char ub[LHQ_CLI_LIST_MAX];
+    if (lhq_strlcpy_checked(ub, sizeof ub, o->unlimit, strlen(o->unlimit))) {
+        cli_error("nlsim", "--unlimit: %zu bytes exceed the limit of %d (LHQ_CLI_LIST_MAX)",
+                  strlen(o->unlimit), LHQ_CLI_LIST_MAX - 1);
+        return CLI_EUSAGE;
+    }
+    char *save = NULL;
+    for (char *tok = strtok_r(ub, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        int j = !strcmp(tok, "delta_e") ? 0 : !strcmp(tok, "delta_r") ? 1
+                : !strcmp(tok, "delta_a") ? 2 : -1;
+        if (j < 0) {
+            cli_error("nlsim", "--unlimit: '%s' is not delta_e, delta_r or delta_a", tok);
+            return CLI_EUSAGE;
+        }
+        c->ac->limits.has[j] = 0;
+    }
+    return CLI_OK;
+}
+
+/* A preset's input, size and period into ex.  Returns CLI_OK, -1 with e set
+ * or an exit code after the message. */
+static int nl_preset_input(nl_ctx *c)
+{
+    static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
+    const cli_opts *o = &c->o;
+    const lhq_preset *pr = c->pr;
+    lhq_excitation *ex = &c->ex;
+    if (c->basic || !pr->input[0]) {
+        if (lhq_input_for_surface(c->ac, &c->pt->trim, c->cfg, pr->surface, &ex->input, &c->e))
+            return -1;
+    } else {
+        ex->input = lhq_input_index(&c->pt->model, pr->input);
+    }
+    if (ex->input < 0) {
+        lhq_error_set(&c->e, LHQ_EVALUE, "%s: nlsim --preset %s: no input of configuration %s "
+                      "moves %s", c->ac->source, pr->name, c->fname, surf[pr->surface]);
+        return -1;
+    }
+    if (pr->travel_fraction > 0) {
+        /* a fraction of the aileron travel, rolling into the turn */
+        lhq_status rs = lhq_roll_step_size(c->ac, &c->pt->trim, c->cfg, ex->input,
+                                           c->t->turn_rate, c->t->u.da, pr->travel_fraction,
+                                           o->have_magnitude ? o->magnitude : NAN,
+                                           &ex->magnitude, &c->e);
+        if (rs == LHQ_EVALUE) {
+            fprintf(stderr, "loadhq: %s; give --magnitude\n", c->e.msg);
+            return CLI_EDATA;
+        }
+        return rs ? -1 : CLI_OK;
+    }
+    const double def = c->basic ? pr->surface_magnitude_deg : pr->magnitude;
+    if (!o->have_magnitude && isnan(def)) {
+        cli_error("nlsim", "--preset %s: the file gives no %s; give --magnitude", pr->name,
+                  c->basic ? "surface_magnitude_deg" : "magnitude");
+        return CLI_EUSAGE;
+    }
+    ex->magnitude = o->have_magnitude ? o->magnitude : def;
+    ex->period = o->have_period ? o->period : pr->period;
+    if (!(ex->period > 0) && ex->kind != LHQ_EXC_STEP) {
+        lhq_mode_kind mk = LHQ_MODE_KIND_COUNT;
+        for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
+            if (strcmp(lhq_mode_name((lhq_mode_kind)k), pr->period_mode) == 0)
+                mk = (lhq_mode_kind)k;
+        const lhq_mode *md = mk < LHQ_MODE_KIND_COUNT ? lhq_modes_find(&c->pt->modal, mk) : NULL;
+        if (!md) {
+            fprintf(stderr, "loadhq: %s: --preset %s: no %s mode to take the period from; give "
+                    "--period\n", o->file, pr->name, pr->period_mode);
+            return CLI_EDATA;
+        }
+        ex->period = md->period;
+    }
+    if (c->basic)
+        ex->magnitude *= LHQ_DEG;
+    return CLI_OK;
+}
+
+/* --on INPUT with the sizes given.  Returns CLI_OK or CLI_EUSAGE after the message. */
+static int nl_given_input(nl_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    const lhq_ss *ss = &c->pt->model;
+    const int nu = ss->nu;
+    if (!o->on) {
+        cli_error("nlsim", "--on: give the input (%s)", c->basic ? "delta_e, delta_r, delta_a"
+                  : "a pilot input of the file");
+        return CLI_EUSAGE;
+    }
+    for (int j = 0; j < nu; j++)
+        if (strcmp(ss->u[j].name, o->on) == 0)
+            c->ex.input = j;
+    if (c->ex.input < 0) {
+        cli_error("nlsim", "--on: '%s' is not an input of this model (%s%s%s%s%s)", o->on,
+                  ss->u[0].name, nu > 1 ? ", " : "", nu > 1 ? ss->u[1].name : "",
+                  nu > 2 ? ", " : "", nu > 2 ? ss->u[2].name : "");
+        return CLI_EUSAGE;
+    }
+    c->ex.magnitude = o->magnitude * (c->basic ? LHQ_DEG : 1.0);
+    c->ex.period = o->period;
+    return CLI_OK;
+}
+
+/* Load, check what the run would not use, trim both models.  Returns CLI_OK,
+ * -1 with e set or an exit code after the message. */
+static int nl_setup(nl_ctx *c)
+{
+    cli_opts *o = &c->o;
+    int cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    if (!c->ac || !c->t || !c->pt || !c->w || cli_load(o, c->ac))
+        return CLI_EDATA;
+    if (cli_fcs_list("nlsim", o, c->ac, cfg, fnames, &nf) || nf != 1) {
+        if (nf > 1)
+            cli_error("nlsim", "--fcs: give a single configuration");
+        return CLI_EUSAGE;
+    }
+    c->cfg = cfg[0];
+    memcpy(c->fname, fnames[0], sizeof c->fname);
+    c->basic = c->cfg == LHQ_FCS_BASIC;
+    if (o->preset && nl_find_preset(c))
+        return CLI_EUSAGE;
+    /* an option the run would not use is refused, not ignored: the basic aircraft's
+     * roll presets are a fraction of the aileron travel, and every roll preset is a
+     * step (no period) */
+    const int frac = c->pr && c->pr->travel_fraction > 0;
+    if (frac && ((c->basic && o->have_magnitude) || o->have_period)) {
+        cli_error("nlsim", o->have_period
+                               ? "--period: the roll presets are steps; they take no period"
+                               : "--magnitude: the roll presets of the basic aircraft take a "
+                                 "fraction of the aileron travel (surface_limits); --magnitude "
+                                 "is the full stick force of a control system (--fcs)");
+        return CLI_EUSAGE;
+    }
+    if (o->unlimit && nl_unlimit(c))
+        return CLI_EUSAGE;
+    if (lhq_nltrim_solve(c->ac, &o->cases[0], c->lat, c->tm, c->t, &c->e) ||
+        lhq_nltrim_as_trim(c->ac, c->t, c->tm, &c->pt->trim, &c->e) ||
+        lhq_trim_check_data(c->ac, &c->pt->trim, LHQ_BEYOND_TABLES, &c->e))
+        return -1;
+    /* the linear model (also gives the static gains and input names) */
+    if (lhq_point_run(c->ac, &o->cases[0], LHQ_COMPAT_NONE, c->cfg, c->pt, &c->e))
+        return -1;
+    return CLI_OK;
+}
+
+/* Fly the run and write it.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
+static int nl_fly(nl_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    const lhq_nltrim *t = c->t;
+    const int nsteps = (int)floor(o->duration / o->dt + 0.5);
+    nl_run *run = calloc(1, sizeof *run);
+    if (!run)
+        return CLI_EDATA;
+    run->ac = c->ac;
+    run->pt = c->pt;
+    run->ex = c->ex;
+    run->w = c->w;
+    run->dt = o->dt;
+    run->release_at = o->release_at;
+    run->t_end = o->release_at > 0 ? o->release_at : o->duration;
+    run->trim_u[0] = t->u.de;
+    run->trim_u[1] = t->u.dr;
+    run->trim_u[2] = t->u.da;
+    run->nsteps = nsteps;
+    run->nu = c->pt->model.nu;
+    run->basic = c->basic;
+    run->sj = c->pr ? c->pr->surface : c->basic ? c->ex.input : LHQ_U_DA;
+    run->s.model = (lhq_nl_model){c->ac, c->tm, t->alpha, 0, 0};
+    run->s.u0 = t->u;
+    run->s.input = nl_input;
+    run->s.input_ctx = run;
+    run->s.dt = o->dt;
+    run->s.nsteps = nsteps;
+    run->s.fcs = c->fc;
+    lhq_nltrim_state(c->ac, t, run->x0);
+    int orc = nl_output(run, o, t->n, c->fname, &c->e);
+    free(run);
+    return orc > 0 ? -1 : orc < 0 ? CLI_EDATA : CLI_OK;
+}
+
+/* Everything after the options.  Returns an exit code; -1: e is to be printed. */
+static int nl_main(nl_ctx *c)
+{
+    int rc = nl_setup(c);
+    if (rc)
+        return rc;
+    if (!c->basic) {
+        const lhq_nl_model m = {c->ac, c->tm, c->t->alpha, 0, 0};
+        c->fc = malloc(sizeof *c->fc);
+        if (!c->fc)
+            return CLI_EDATA;
+        if (lhq_nlfcs_init(&m, c->t, c->cfg, c->fc, &c->e))
+            return -1;
+    }
+    c->ex = (lhq_excitation){(lhq_exc_kind)c->kind, -1, 0.0, 0.0, NULL, 0};
+    rc = c->pr ? nl_preset_input(c) : nl_given_input(c);
+    return rc ? rc : nl_fly(c);
+}
+
+int cmd_nlsim(int argc, char **argv)
+{
+    nl_ctx *c = calloc(1, sizeof *c);
+    if (!c)
+        return CLI_EDATA;
+    cli_opts *o = &c->o;
+    int rc = CLI_EUSAGE;
+    if (cli_parse(argc, argv, 2, "nlsim", nlsim_opts, o))
+        goto done;
+    rc = CLI_OK;
+    if (o->help) {
+        nlsim_help();
+        goto done;
+    }
+    rc = CLI_EUSAGE;
+    if (nl_modes("nlsim", o, &c->tm, &c->lat))
+        goto done;
     int dt_given = 0;
     for (int i = 2; i < argc; i++)
         if (strcmp(argv[i], "--dt") == 0)
             dt_given = 1;
     if (!dt_given)
-        o.dt = 0.01;
-    if (o.ncases != 1) {
+        o->dt = 0.01;
+    if (o->ncases != 1) {
         cli_error("nlsim", "give a single operating point");
-        return CLI_EUSAGE;
+        goto done;
     }
-    if (cli_check_steps("nlsim", &o))
-        return CLI_EUSAGE;
-    int kind = LHQ_EXC_NONE;
-    double frac = 0.0;
-    int preset_surface = -1;
-    if (o.preset) {
-        if (strcmp(o.preset, "roll-quarter") == 0)
-            frac = 0.25;
-        else if (strcmp(o.preset, "roll-half") == 0)
-            frac = 0.5;
-        else if (strcmp(o.preset, "roll-full") == 0)
-            frac = 1.0;
-        else if (strcmp(o.preset, "pitch-doublet") == 0)
-            kind = LHQ_EXC_DOUBLET, preset_surface = LHQ_U_DE;
-        else if (strcmp(o.preset, "rudder-doublet") == 0)
-            kind = LHQ_EXC_DOUBLET, preset_surface = LHQ_U_DR;
-        else {
-            cli_error("nlsim", "--preset: '%s' is not roll-quarter, roll-half, roll-full, "
-                      "pitch-doublet or rudder-doublet", o.preset);
-            return CLI_EUSAGE;
-        }
-        if (frac > 0)
-            kind = LHQ_EXC_STEP, preset_surface = LHQ_U_DA;
-    } else if (o.input) {
-        if (strcmp(o.input, "step") == 0)
-            kind = LHQ_EXC_STEP;
-        else if (strcmp(o.input, "pulse") == 0)
-            kind = LHQ_EXC_PULSE;
-        else if (strcmp(o.input, "doublet") == 0)
-            kind = LHQ_EXC_DOUBLET;
-        else {
-            cli_error("nlsim", "--input: '%s' is not step, pulse or doublet", o.input);
-            return CLI_EUSAGE;
-        }
-        if (!o.have_magnitude) {
-            cli_error("nlsim", "--magnitude: give the input's size (deg for a surface, the "
-                      "pilot input's unit, e.g. lb, with a control system)");
-            return CLI_EUSAGE;
-        }
-        if (kind != LHQ_EXC_STEP && (!o.have_period || !(o.period > 0))) {
-            cli_error("nlsim", "--period: a %s needs a positive period in s", o.input);
-            return CLI_EUSAGE;
-        }
-    } else {
-        cli_error("nlsim", "give --preset or --input (see loadhq nlsim --help)");
-        return CLI_EUSAGE;
+    if (cli_check_steps("nlsim", o) || nl_given_kind(c))
+        goto done;
+    c->ac = malloc(sizeof *c->ac);
+    c->t = malloc(sizeof *c->t);
+    c->pt = malloc(sizeof *c->pt);
+    c->w = malloc(sizeof *c->w);
+    rc = nl_main(c);
+    if (rc < 0) {
+        fprintf(stderr, "loadhq: %s\n", c->e.msg);
+        rc = CLI_EDATA;
     }
-    const int nsteps = (int)floor(o.duration / o.dt + 0.5);
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_nltrim *t = malloc(sizeof *t);
-    lhq_point *pt = malloc(sizeof *pt);
-    lhq_expm_work *w = malloc(sizeof *w);
-    lhq_nlfcs *fc = NULL;
-    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    lhq_error e;
-    if (!ac || !t || !pt || !w || cli_load(&o, ac))
-        goto out;
-    if (cli_fcs_list("nlsim", &o, ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("nlsim", "--fcs: give a single configuration");
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    const int basic = cfg[0] == LHQ_FCS_BASIC;
-    /* an option the run would not use is refused, not ignored: the basic aircraft's
-     * roll presets are a fraction of the aileron travel, and every roll preset is a
-     * step (no period) */
-    if (frac > 0 && ((basic && o.have_magnitude) || o.have_period)) {
-        cli_error("nlsim", o.have_period
-                               ? "--period: the roll presets are steps; they take no period"
-                               : "--magnitude: the roll presets of the basic aircraft take a "
-                                 "fraction of the aileron travel (surface_limits); --magnitude "
-                                 "is the full stick force of a control system (--fcs)");
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (o.unlimit) {
-        char ub[LHQ_CLI_LIST_MAX];
-        if (lhq_strlcpy_checked(ub, sizeof ub, o.unlimit, strlen(o.unlimit))) {
-            cli_error("nlsim", "--unlimit: %zu bytes exceed the limit of %d (LHQ_CLI_LIST_MAX)",
-                      strlen(o.unlimit), LHQ_CLI_LIST_MAX - 1);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        for (char *tok = strtok(ub, ","); tok; tok = strtok(NULL, ",")) {
-            int j = !strcmp(tok, "delta_e") ? 0 : !strcmp(tok, "delta_r") ? 1
-                    : !strcmp(tok, "delta_a") ? 2 : -1;
-            if (j < 0) {
-                cli_error("nlsim", "--unlimit: '%s' is not delta_e, delta_r or delta_a", tok);
-                rc = CLI_EUSAGE;
-                goto out;
-            }
-            ac->limits.has[j] = 0;
-        }
-    }
-    if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e) ||
-        lhq_nltrim_as_trim(ac, t, tm, &pt->trim, &e) ||
-        lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e))
-        goto fail;
-    /* the linear model (also gives the static gains and input names) */
-    if (lhq_point_run(ac, &o.cases[0], LHQ_COMPAT_NONE, cfg[0], pt, &e))
-        goto fail;
-    const lhq_ss *ss = &pt->model;
-    const int nu = ss->nu;
-    lhq_nl_model m = {ac, tm, t->alpha, 0, 0};
-    if (!basic) {
-        fc = malloc(sizeof *fc);
-        if (!fc)
-            goto out;
-        if (lhq_nlfcs_init(&m, t, cfg[0], fc, &e))
-            goto fail;
-    }
-    lhq_excitation ex = {(lhq_exc_kind)kind, -1, 0.0, 0.0, NULL, 0};
-    if (o.preset) {
-        if (lhq_input_for_surface(ac, &pt->trim, cfg[0], preset_surface, &ex.input, &e))
-            goto fail;
-        if (ex.input < 0) {
-            lhq_error_set(&e, LHQ_EVALUE, "%s: nlsim --preset %s: no input of configuration "
-                          "%s moves %s", ac->source, o.preset, fnames[0],
-                          preset_surface == LHQ_U_DE ? "delta_e" : preset_surface == LHQ_U_DR
-                          ? "delta_r" : "delta_a");
-            goto fail;
-        }
-        if (preset_surface == LHQ_U_DE)
-            ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 1.0 : 5.0;
-        if (preset_surface == LHQ_U_DR)
-            ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 2.0 : 20.0;
-        ex.period = o.have_period ? o.period : 2.5;
-        if (basic)
-            ex.magnitude *= LHQ_DEG;
-    } else {
-        if (!o.on) {
-            cli_error("nlsim", "--on: give the input (%s)", basic ? "delta_e, delta_r, delta_a"
-                      : "a pilot input of the file");
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        for (int j = 0; j < nu; j++)
-            if (strcmp(ss->u[j].name, o.on) == 0)
-                ex.input = j;
-        if (ex.input < 0) {
-            cli_error("nlsim", "--on: '%s' is not an input of this model (%s%s%s%s%s)", o.on,
-                      ss->u[0].name, nu > 1 ? ", " : "", nu > 1 ? ss->u[1].name : "",
-                      nu > 2 ? ", " : "", nu > 2 ? ss->u[2].name : "");
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        ex.magnitude = o.magnitude * (basic ? LHQ_DEG : 1.0);
-        ex.period = o.period;
-    }
-    if (frac > 0) {
-        /* frac of the aileron travel, rolling into the turn */
-        lhq_status rs = lhq_roll_step_size(ac, &pt->trim, cfg[0], ex.input, t->turn_rate, t->u.da,
-                                           frac, o.have_magnitude ? o.magnitude : NAN,
-                                           &ex.magnitude, &e);
-        if (rs == LHQ_EVALUE) {
-            fprintf(stderr, "loadhq: %s; give --magnitude\n", e.msg);
-            goto out;
-        }
-        if (rs)
-            goto fail;
-    }
-    nl_run run;
-    memset(&run, 0, sizeof run);
-    run.ac = ac;
-    run.pt = pt;
-    run.ex = ex;
-    run.w = w;
-    run.dt = o.dt;
-    run.release_at = o.release_at;
-    run.t_end = o.release_at > 0 ? o.release_at : o.duration;
-    run.trim_u[0] = t->u.de;
-    run.trim_u[1] = t->u.dr;
-    run.trim_u[2] = t->u.da;
-    run.nsteps = nsteps;
-    run.nu = nu;
-    run.basic = basic;
-    run.sj = preset_surface >= 0 ? preset_surface : basic ? ex.input : LHQ_U_DA;
-    run.s.model = m;
-    run.s.u0 = t->u;
-    run.s.input = nl_input;
-    run.s.input_ctx = &run;
-    run.s.dt = o.dt;
-    run.s.nsteps = nsteps;
-    run.s.fcs = fc;
-    lhq_nltrim_state(ac, t, run.x0);
-    int orc = nl_output(&run, &o, t->n, fnames[0], &e);
-    if (orc > 0)
-        goto fail;
-    if (orc < 0)
-        goto out;
-    rc = CLI_OK;
-    goto out;
-fail:
-    fprintf(stderr, "loadhq: %s\n", e.msg);
-out:
-    free(ac);
-    free(t);
-    free(pt);
-    free(w);
-    free(fc);
+    free(c->ac);
+    free(c->t);
+    free(c->pt);
+    free(c->w);
+    free(c->fc);
+done:
+    free(c);
     return rc;
 }

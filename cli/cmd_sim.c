@@ -1,5 +1,7 @@
 /* loadhq sim — linear time response (eqs D66-D68) to the seed's inputs. */
 #include "cli.h"
+#include "loadhq/inputs.h"
+#include "loadhq/presets.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -257,18 +259,23 @@ static int sample_plot(void *arg, int k, const double *y)
 
 /* The input is given one way: --preset, --input-csv, or --input/--on/--magnitude/--period
  * (--magnitude and --period also size a preset).  An option the chosen way would not read
- * is a usage error rather than ignored.  Returns 0, or -1 after the message. */
-static int sim_exclusive(const cli_opts *o)
+ * is a usage error rather than ignored.  pr: the preset once the file is read (NULL
+ * before: the checks that need its kind wait for it).  Returns 0, or -1 after the
+ * message. */
+static int sim_exclusive(const cli_opts *o, const lhq_preset *pr)
 {
     const char *bad = NULL, *with = NULL;
     if (o->preset) {
-        const int uses_period = strcmp(o->preset, "pitch-doublet") == 0 ||
-                                strcmp(o->preset, "rudder-doublet") == 0;
         with = "--preset";
-        bad = o->input_csv ? "--input-csv" : o->input ? "--input" : o->on ? "--on"
-              : o->have_period && !uses_period ? "--period"
-              : strcmp(o->preset, "bank-20") == 0 && (o->x0 || o->ic) ? (o->x0 ? "--x0" : "--ic")
-              : NULL;
+        bad = o->input_csv ? "--input-csv" : o->input ? "--input" : o->on ? "--on" : NULL;
+        if (!bad && pr) {
+            const int uses_period = pr->kind == LHQ_PRESET_PULSE || pr->kind == LHQ_PRESET_DOUBLET;
+            bad = o->have_period && !uses_period ? "--period"
+                  : pr->kind == LHQ_PRESET_INITIAL && (o->x0 || o->ic) ? (o->x0 ? "--x0" : "--ic")
+                  : NULL;
+        }
+    } else if (pr) {
+        return 0;
     } else if (o->input_csv) {
         with = "--input-csv";
         bad = o->input ? "--input" : o->on ? "--on" : o->have_magnitude ? "--magnitude"
@@ -287,282 +294,436 @@ static int sim_exclusive(const cli_opts *o)
     return -1;
 }
 
-int cmd_sim(int argc, char **argv)
+/* The file's sim preset --preset NAME; NULL after the message. */
+static const lhq_preset *sim_find_preset(const lhq_aircraft *ac, const cli_opts *o)
 {
+    lhq_error e;
+    const lhq_preset *pr = lhq_preset_find(&ac->presets, ac->source, LHQ_PRESET_FOR_SIM,
+                                           o->preset, &e);
+    if (!pr) {
+        char names[LHQ_PRESETS_MAX * (LHQ_NAME_MAX + 4)];
+        lhq_preset_names(&ac->presets, LHQ_PRESET_FOR_SIM, names, sizeof names);
+        if (names[0])
+            cli_error("sim", "--preset: expected %s (got '%s')", names, o->preset);
+        else
+            cli_error("sim", "--preset: %s", e.msg);
+    }
+    return pr;
+}
+
+/* The mode named `name` (lhq_mode_name), -1 when no kind has that name. */
+static int mode_kind(const char *name)
+{
+    for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
+        if (strcmp(lhq_mode_name((lhq_mode_kind)k), name) == 0)
+            return k;
+    return -1;
+}
+
+/* "dutch_roll" as "dutch-roll" for a message. */
+static void mode_words(const char *name, char *buf, size_t len)
+{
+    snprintf(buf, len, "%s", name);
+    for (char *c = buf; *c; c++)
+        if (*c == '_')
+            *c = '-';
+}
+
+/* The configuration sim flies while a preset's input is in: the file's
+ * flight_control.simulate_as of configuration cfg when that input opens one
+ * of cfg's switches (open_while: the linear model cannot open it mid-run);
+ * -1: cfg throughout. */
+static int sim_stand_in(const lhq_aircraft *ac, const lhq_ss *ss, int cfg, int input)
+{
+    const lhq_fcs *f = &ac->fcs;
+    if (cfg < 0 || input < 0 || !f->simulate_as[cfg])
+        return -1;
+    for (int i = 0; i < f->nswitches; i++)
+        if (f->open_while[i].active && (f->configs[cfg].switches & (1u << i)) &&
+            strcmp(f->inputs[f->open_while[i].input].name, ss->u[input].name) == 0)
+            return f->simulate_as[cfg] - 1;
+    return -1;
+}
+
+/* The spiral-like initial condition of a preset: the mode's eigenvector's real
+ * part scaled so that the state has the value.  Returns CLI_OK or the exit code
+ * after the message. */
+static int sim_preset_initial(const cli_opts *o, const lhq_point *p, const lhq_preset *pr,
+                              double *x0)
+{
+    const lhq_ss *ss = &p->model;
+    const int mk = mode_kind(pr->mode), si = state_index(ss, pr->state, strlen(pr->state));
+    if (mk < 0 || si < 0) {
+        fprintf(stderr, "loadhq: %s: presets.%s: '%s' is not a %s\n", o->file, pr->name,
+                mk < 0 ? pr->mode : pr->state, mk < 0 ? "mode" : "state of the model");
+        return CLI_EDATA;
+    }
+    const lhq_mode *md = lhq_modes_find(&p->modal, (lhq_mode_kind)mk);
+    lhq_eigvec ev;
+    lhq_error e;
+    if (!md || lhq_eigvec_of(ss, &p->modal, md, &ev, &e) != LHQ_OK) {
+        fprintf(stderr, "loadhq: %s: no %s mode to start from\n", o->file, pr->mode);
+        return CLI_EDATA;
+    }
+    const double scale = strncmp(ss->x[si].unit, "rad", 3) == 0 ? LHQ_DEG : 1.0;
+    const double value = (o->have_magnitude ? o->magnitude : pr->value_deg) * scale;
+    const int n = ss->nx, j = md->index;
+    const double ref = p->modal.vr[j * n + si];
+    if (ref == 0.0) {
+        if (si == LHQ_X_PHI)
+            fprintf(stderr, "loadhq: %s: the %s does not move the bank angle\n", o->file,
+                    pr->mode);
+        else
+            fprintf(stderr, "loadhq: %s: the %s does not move %s\n", o->file, pr->mode,
+                    ss->x[si].name);
+        return CLI_EDATA;
+    }
+    for (int i = 0; i < n; i++)
+        x0[i] = p->modal.vr[j * n + i] / ref * value;
+    return CLI_OK;
+}
+
+/* The run's context, set up by cmd_sim and its steps. */
+typedef struct {
     cli_opts o;
-    if (cli_parse(argc, argv, 2, "sim", sim_opts, &o))
+    lhq_aircraft *ac;
+    lhq_point *p, *p2;
+    lhq_expm_work *w;
+    double *utab;
+    lhq_output *outs;
+    int cfg;
+    char fname[LHQ_FCS_NAME];
+    lhq_excitation ex;
+    double x0[LHQ_MAX_X];
+    int second;                 /* the configuration after the input (-1: none) */
+    lhq_error e;
+} sim_ctx;
+
+/* --preset: ex (or x0) from the file's preset; with the configuration's
+ * stand-in (sim_stand_in), p becomes that model and second the configuration
+ * after the input.  Returns CLI_OK, CLI_EDATA with e set (rc -1) or an exit code
+ * after the message. */
+static int sim_preset(sim_ctx *c, const lhq_preset *pr)
+{
+    static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
+    const cli_opts *o = &c->o;
+    const int basic = c->cfg == LHQ_FCS_BASIC;
+    if (pr->kind == LHQ_PRESET_INITIAL)
+        return sim_preset_initial(o, c->p, pr, c->x0);
+    if (pr->travel_fraction > 0) {
+        cli_error("sim", "--preset %s: a step of a fraction of the travel is an nlsim preset",
+                  pr->name);
         return CLI_EUSAGE;
-    if (o.help) {
-        sim_help();
+    }
+    lhq_excitation *ex = &c->ex;
+    ex->kind = pr->kind == LHQ_PRESET_STEP ? LHQ_EXC_STEP
+               : pr->kind == LHQ_PRESET_PULSE ? LHQ_EXC_PULSE : LHQ_EXC_DOUBLET;
+    if (ex->kind != LHQ_EXC_STEP) {
+        ex->period = o->have_period ? o->period : pr->period;
+        if (!o->have_period && !(pr->period > 0)) {
+            const int mk = mode_kind(pr->period_mode);
+            const lhq_mode *md = mk < 0 ? NULL : lhq_modes_find(&c->p->modal, (lhq_mode_kind)mk);
+            char words[LHQ_NAME_MAX];
+            mode_words(pr->period_mode, words, sizeof words);
+            if (!md) {
+                fprintf(stderr, "loadhq: %s: --preset %s: no %s mode at n = %g to take the period "
+                        "from; give --period\n", o->file, pr->name, words, c->p->trim.n);
+                return CLI_EDATA;
+            }
+            ex->period = md->period;
+        }
+    }
+    const double def = basic ? pr->surface_magnitude_deg : pr->magnitude;
+    if (!o->have_magnitude && isnan(def)) {
+        cli_error("sim", "--preset %s: the file gives no %s; give --magnitude", pr->name,
+                  basic ? "surface_magnitude_deg" : "magnitude");
+        return CLI_EUSAGE;
+    }
+    ex->magnitude = o->have_magnitude ? o->magnitude : def;
+    const char *pin = basic || !pr->input[0] ? surf[pr->surface] : pr->input;
+    if (!basic && !pr->input[0]) {
+        if (lhq_input_for_surface(c->ac, &c->p->trim, c->cfg, pr->surface, &ex->input, &c->e))
+            return -1;
+    } else {
+        ex->input = lhq_input_index(&c->p->model, pin);
+    }
+    if (ex->input < 0) {
+        cli_error("sim", "--preset %s: the model has no input %s", pr->name, pin);
+        return CLI_EUSAGE;
+    }
+    const int stand_in = sim_stand_in(c->ac, &c->p->model, c->cfg, ex->input);
+    if (stand_in >= 0) {
+        c->second = c->cfg; /* the switch closes again after the input */
+        if (lhq_point_run(c->ac, &o->cases[0], o->compat, stand_in, c->p, &c->e) != LHQ_OK)
+            return -1;
+    }
+    return CLI_OK;
+}
+
+/* --input/--on/--magnitude/--period or --input-csv.  Returns CLI_OK or an exit
+ * code after the message. */
+static int sim_given_input(sim_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    lhq_excitation *ex = &c->ex;
+    if (o->input_csv) {
+        if (o->input) {
+            cli_error("sim", "give --input or --input-csv, not both");
+            return CLI_EUSAGE;
+        }
+        ex->kind = LHQ_EXC_TABLE;
         return CLI_OK;
     }
-    if (sim_exclusive(&o))
+    if (!o->input && (o->x0 || o->ic))
+        return CLI_OK;
+    if (!o->input || !o->on || !o->have_magnitude) {
+        cli_error("sim", "give --input, --on and --magnitude, --input-csv, --x0, --ic or "
+                  "--preset");
         return CLI_EUSAGE;
-    if (o.ncases != 1) {
-        cli_error("sim", "give a single operating point");
+    }
+    static const char *const kinds[] = {"none", "step", "pulse", "doublet", "impulse"};
+    int k;
+    for (k = 1; k < 5; k++)
+        if (strcmp(o->input, kinds[k]) == 0)
+            break;
+    if (k == 5) {
+        cli_error("sim", "--input: expected step, pulse, doublet or impulse (got '%s')",
+                  o->input);
         return CLI_EUSAGE;
     }
-    if (cli_check_steps("sim", &o))
+    ex->kind = (lhq_exc_kind)k;
+    if ((ex->kind == LHQ_EXC_PULSE || ex->kind == LHQ_EXC_DOUBLET) && !o->have_period) {
+        cli_error("sim", "--input %s needs --period", o->input);
         return CLI_EUSAGE;
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_point *p = malloc(sizeof *p), *p2 = NULL;
-    lhq_expm_work *w = malloc(sizeof *w);
-    double *utab = NULL;
-    lhq_output *outs = NULL;
-    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    lhq_error e;
-    if (!ac || !p || !w || cli_load(&o, ac))
-        goto out;
-    if (cli_fcs_list("sim", &o, ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("sim", "--fcs: give a single configuration");
-        rc = CLI_EUSAGE;
-        goto out;
     }
-    if (lhq_point_run(ac, &o.cases[0], o.compat, cfg[0], p, &e) != LHQ_OK)
-        goto fail;
-    const lhq_ss *ss = &p->model;
-    const int basic = cfg[0] == LHQ_FCS_BASIC;
-    lhq_excitation ex = {LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
-    double x0[LHQ_MAX_X] = {0};
-    int second = -1; /* rudder-doublet: configuration after the input */
-    if (o.preset) {
-        const char *pin = NULL;
-        if (strcmp(o.preset, "pitch-doublet") == 0) {
-            const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
-            ex.kind = LHQ_EXC_DOUBLET;
-            if (!o.have_period && !sp) {
-                fprintf(stderr, "loadhq: %s: --preset pitch-doublet: no short-period mode at "
-                        "n = %g to take the period from; give --period\n", o.file, p->trim.n);
-                goto out;
-            }
-            ex.period = o.have_period ? o.period : sp->period;
-            ex.magnitude = o.have_magnitude ? o.magnitude : 5.0;
-            pin = basic ? "delta_e" : "delta_ep";
-        } else if (strcmp(o.preset, "rudder-doublet") == 0) {
-            const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
-            ex.kind = LHQ_EXC_DOUBLET;
-            if (!o.have_period && !dr) {
-                fprintf(stderr, "loadhq: %s: --preset rudder-doublet: no dutch-roll mode at "
-                        "n = %g to take the period from; give --period\n", o.file, p->trim.n);
-                goto out;
-            }
-            ex.period = o.have_period ? o.period : dr->period;
-            ex.magnitude = o.have_magnitude ? o.magnitude : 20.0;
-            pin = basic ? "delta_r" : "delta_rp";
-            int noay = lhq_point_config(ac, "cas-no-ay");
-            if (!basic && strcmp(fnames[0], "full") == 0 && noay >= 0) {
-                second = cfg[0]; /* the a_y loop closes again after the pedal input */
-                if (lhq_point_run(ac, &o.cases[0], o.compat, noay, p, &e) != LHQ_OK)
-                    goto fail;
-            }
-        } else if (strcmp(o.preset, "step-aileron") == 0) {
-            ex.kind = LHQ_EXC_STEP;
-            ex.magnitude = o.have_magnitude ? o.magnitude : 10.0;
-            pin = basic ? "delta_a" : "delta_ap";
-        } else if (strcmp(o.preset, "bank-20") == 0) {
-            const lhq_mode *sm = lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL);
-            lhq_eigvec ev;
-            if (!sm || lhq_eigvec_of(ss, &p->modal, sm, &ev, &e) != LHQ_OK) {
-                fprintf(stderr, "loadhq: %s: no spiral mode to start from\n", o.file);
-                goto out;
-            }
-            double bank = (o.have_magnitude ? o.magnitude : 20.0) * LHQ_DEG;
-            const int n = ss->nx, j = sm->index;
-            double ref = p->modal.vr[j * n + LHQ_X_PHI];
-            if (ref == 0.0) {
-                fprintf(stderr, "loadhq: %s: the spiral does not move the bank angle\n", o.file);
-                goto out;
-            }
-            for (int i = 0; i < n; i++)
-                x0[i] = p->modal.vr[j * n + i] / ref * bank;
-        } else {
-            cli_error("sim", "--preset: expected pitch-doublet, rudder-doublet, bank-20 or "
-                      "step-aileron (got '%s')", o.preset);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        if (pin && (ex.input = pilot_or_surface(&p->model, pin)) < 0) {
-            cli_error("sim", "--preset %s: the model has no input %s", o.preset, pin);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-    } else if (o.input_csv) {
-        if (o.input) {
-            cli_error("sim", "give --input or --input-csv, not both");
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        ex.kind = LHQ_EXC_TABLE;
-    } else if (o.input || (!o.x0 && !o.ic)) {
-        if (!o.input || !o.on || !o.have_magnitude) {
-            cli_error("sim", "give --input, --on and --magnitude, --input-csv, --x0, --ic or "
-                      "--preset");
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        static const char *const kinds[] = {"none", "step", "pulse", "doublet", "impulse"};
-        int k;
-        for (k = 1; k < 5; k++)
-            if (strcmp(o.input, kinds[k]) == 0)
-                break;
-        if (k == 5) {
-            cli_error("sim", "--input: expected step, pulse, doublet or impulse (got '%s')",
-                      o.input);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        ex.kind = (lhq_exc_kind)k;
-        if ((ex.kind == LHQ_EXC_PULSE || ex.kind == LHQ_EXC_DOUBLET) && !o.have_period) {
-            cli_error("sim", "--input %s needs --period", o.input);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        ex.period = o.period;
-        ex.input = pilot_or_surface(ss, o.on);
-        if (ex.input < 0) {
-            cli_error("sim", "--on: '%s' is not an input of the %s model", o.on, fnames[0]);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        ex.magnitude = o.magnitude;
+    ex->period = o->period;
+    ex->input = pilot_or_surface(&c->p->model, o->on);
+    if (ex->input < 0) {
+        cli_error("sim", "--on: '%s' is not an input of the %s model", o->on, c->fname);
+        return CLI_EUSAGE;
     }
-    if (o.x0 && parse_x0(ss, o.x0, x0)) {
-        rc = CLI_EUSAGE;
-        goto out;
-    }
-    if (o.ic && (rc = parse_ic(ss, &p->modal, o.ic, x0, o.file)) != CLI_OK)
-        goto out;
-    rc = CLI_EDATA;
-    /* surfaces of the basic aircraft in degrees, pilot inputs in their declared unit */
-    if (ex.input >= 0)
-        ex.magnitude *= lhq_input_user_scale(&p->model, ex.input);
+    ex->magnitude = o->magnitude;
+    return CLI_OK;
+}
 
-    /* outputs: every state, then n_z, a_y and the surfaces */
-    const int n = p->model.nx, nsteps = (int)floor(o.duration / o.dt + 1e-9);
-    static const char *const extra[5] = {"n_z", "a_y", "delta_e", "delta_r", "delta_a"};
-    static const char *const extra_col[5] = {"n_z_g", "a_y_ft_s2", "delta_e_rad", "delta_r_rad",
-                                             "delta_a_rad"};
-    const int nout = n + 5;
-    outs = calloc((size_t)nout * 2, sizeof *outs); /* phase 1, phase 2 */
-    if (!outs)
-        goto out;
+/* outputs: every state, then n_z, a_y and the surfaces */
+static const char *const extra[5] = {"n_z", "a_y", "delta_e", "delta_r", "delta_a"};
+static const char *const extra_col[5] = {"n_z_g", "a_y_ft_s2", "delta_e_rad", "delta_r_rad",
+                                         "delta_a_rad"};
+
+/* The output rows of point p into outs (nout of them). */
+static lhq_status sim_output_rows(const lhq_aircraft *ac, const lhq_point *p, lhq_output *outs,
+                                  int nout, lhq_error *e)
+{
+    const int n = p->model.nx;
     for (int i = 0; i < nout; i++) {
-        const char *name = i < n ? p->model.x[i].name : extra[i - n];
-        if (lhq_output_row(ac, p, name, &outs[i], &e) != LHQ_OK) {
-            goto fail;
-        }
+        lhq_status st = lhq_output_row(ac, p, i < n ? p->model.x[i].name : extra[i - n],
+                                       &outs[i], e);
+        if (st)
+            return st;
     }
-    if (ex.kind == LHQ_EXC_TABLE) {
-        utab = malloc(sizeof(double) * (size_t)(nsteps + 1) * (size_t)(p->model.nu));
-        if (!utab) {
-            goto out;
-        }
-        if (lhq_input_csv(o.input_csv, &p->model, o.dt, nsteps, utab, &e) != LHQ_OK) {
-            goto fail;
-        }
-        ex.table = utab;
-        ex.ntable = nsteps + 1;
+    return LHQ_OK;
+}
+
+/* The strip chart of the run.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
+static int sim_plot_write(sim_ctx *c, const sim_run *run, int nsteps)
+{
+    const cli_opts *o = &c->o;
+    const int n = c->p->model.nx;
+    /* the aircraft states and n_z, angles and rates in degrees for reading */
+    const int np = LHQ_NX_AIRCRAFT + 1;
+    sim_plot sp = {n, 1 + (nsteps - 1) / (SIM_PLOT_MAX - 1), 0, NULL, NULL};
+    sp.npts = nsteps / sp.stride + 1;
+    sp.t = malloc(sizeof(double) * (size_t)sp.npts);
+    sp.cols = malloc(sizeof(double) * (size_t)sp.npts * np);
+    if (!sp.t || !sp.cols) {
+        free(sp.t);
+        free(sp.cols);
+        return CLI_EDATA;
+    }
+    lhq_status sst;
+    sim_pass(run, sample_plot, &sp, &sst, &c->e);
+    const char *names[LHQ_NX_AIRCRAFT + 1], *units[LHQ_NX_AIRCRAFT + 1];
+    const double *ptr[LHQ_NX_AIRCRAFT + 1];
+    static const char *const du[LHQ_NX_AIRCRAFT] = {"ft/s", "deg", "deg/s", "deg", "deg",
+                                                    "deg/s", "deg/s", "deg"};
+    for (int j = 0; j < np; j++) {
+        names[j] = j < LHQ_NX_AIRCRAFT ? c->p->model.x[j].name : "n_z";
+        units[j] = j < LHQ_NX_AIRCRAFT ? du[j] : "g";
+        ptr[j] = sp.cols + (size_t)j * sp.npts;
+    }
+    for (int k = 0; k < sp.npts; k++)
+        sp.t[k] = (double)k * sp.stride * o->dt;
+    char title[200];
+    snprintf(title, sizeof title, "%.*s, n = %g g, fcs %s: %s", LHQ_UTF8_ARG(c->ac->name, 60),
+             c->p->trim.n, c->fname, o->preset ? o->preset : o->input);
+    lhq_utf8_clip(title);
+    lhq_status pst = lhq_plot_strip(o->plot, title, np, names, units, sp.npts, sp.t, ptr, &c->e);
+    free(sp.t);
+    free(sp.cols);
+    return pst ? -1 : CLI_OK;
+}
+
+/* The rows as JSON or CSV.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
+static int sim_rows_write(sim_ctx *c, const sim_run *run, int nout)
+{
+    const cli_opts *o = &c->o;
+    const int n = c->p->model.nx;
+    sim_out so = {NULL, nout, o->dt};
+    lhq_status sst;
+    if (strcmp(o->format, "json") == 0) {
+        jout j;
+        j_start(&j, stdout);
+        j_obj(&j);
+        j_kstr(&j, "aircraft", c->ac->name);
+        j_knum(&j, "n", c->p->trim.n);
+        j_kstr(&j, "fcs", c->fname);
+        j_kstr(&j, "compat", lhq_compat_name(o->compat));
+        j_knum(&j, "dt_s", o->dt);
+        j_karr(&j, "columns");
+        j_str(&j, "t_s");
+        for (int i = 0; i < nout; i++)
+            j_str(&j, i < n ? c->p->model.x[i].name : extra_col[i - n]);
+        j_end(&j);
+        j_karr(&j, "rows");
+        so.j = &j;
+        if (sim_pass(run, sample_json, &so, &sst, &c->e))
+            return CLI_EDATA;
+        j_end(&j);
+        j_end(&j);
+        return j_finish(&j) ? CLI_EDATA : CLI_OK;
+    }
+    printf("t_s");
+    for (int i = 0; i < nout; i++) {
+        putchar(',');
+        esc_csv(stdout, i < n ? c->p->model.x[i].name : extra_col[i - n]);
+    }
+    putchar('\n');
+    return sim_pass(run, sample_csv, &so, &sst, &c->e) ? CLI_EDATA : CLI_OK;
+}
+
+/* Build the run (outputs, input table, the second phase), check that it
+ * completes, then write it.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
+static int sim_fly(sim_ctx *c)
+{
+    const cli_opts *o = &c->o;
+    lhq_point *p = c->p;
+    const int n = p->model.nx, nsteps = (int)floor(o->duration / o->dt + 1e-9);
+    const int nout = n + 5;
+    c->outs = calloc((size_t)nout * 2, sizeof *c->outs); /* phase 1, phase 2 */
+    if (!c->outs)
+        return CLI_EDATA;
+    if (sim_output_rows(c->ac, p, c->outs, nout, &c->e))
+        return -1;
+    lhq_excitation *ex = &c->ex;
+    if (ex->kind == LHQ_EXC_TABLE) {
+        c->utab = malloc(sizeof(double) * (size_t)(nsteps + 1) * (size_t)(p->model.nu));
+        if (!c->utab)
+            return CLI_EDATA;
+        if (lhq_input_csv(o->input_csv, &p->model, o->dt, nsteps, c->utab, &c->e) != LHQ_OK)
+            return -1;
+        ex->table = c->utab;
+        ex->ntable = nsteps + 1;
     }
     int k1 = nsteps;
-    if (second >= 0) /* first phase: while the pedal is in */
-        k1 = 2 * lhq_exc_samples(ex.period, o.dt) < nsteps ? 2 * lhq_exc_samples(ex.period, o.dt)
-                                                           : nsteps;
-    sim_run run = {&p->model, NULL, outs, outs + nout, nout, k1, nsteps, &ex, x0, o.dt, w};
-    if (second >= 0 && k1 < nsteps) {
-        p2 = malloc(sizeof *p2);
-        if (!p2 || lhq_point_run(ac, &o.cases[0], o.compat, second, p2, &e) != LHQ_OK)
-            goto fail;
-        for (int i = 0; i < nout; i++) {
-            const char *name = i < n ? p2->model.x[i].name : extra[i - n];
-            if (lhq_output_row(ac, p2, name, &outs[nout + i], &e) != LHQ_OK)
-                goto fail;
-        }
-        run.ss2 = &p2->model;
+    if (c->second >= 0) /* first phase: while the input is in */
+        k1 = 2 * lhq_exc_samples(ex->period, o->dt) < nsteps ? 2 * lhq_exc_samples(ex->period, o->dt)
+                                                            : nsteps;
+    sim_run run = {&p->model, NULL, c->outs, c->outs + nout, nout, k1, nsteps, ex, c->x0, o->dt,
+                   c->w};
+    if (c->second >= 0 && k1 < nsteps) {
+        c->p2 = malloc(sizeof *c->p2);
+        if (!c->p2 || lhq_point_run(c->ac, &o->cases[0], o->compat, c->second, c->p2, &c->e) ||
+            sim_output_rows(c->ac, c->p2, c->outs + nout, nout, &c->e))
+            return -1;
+        run.ss2 = &c->p2->model;
     }
     /* a first pass prints nothing: an error (an overflowing response) leaves
      * stdout empty; the second prints each sample as it is produced */
     lhq_status sst;
-    sim_pass(&run, NULL, NULL, &sst, &e);
+    sim_pass(&run, NULL, NULL, &sst, &c->e);
     if (sst)
-        goto fail;
-    sim_out so = {NULL, nout, o.dt};
-    if (o.plot) {
-        /* the aircraft states and n_z, angles and rates in degrees for reading */
-        const int np = LHQ_NX_AIRCRAFT + 1;
-        sim_plot sp = {n, 1 + (nsteps - 1) / (SIM_PLOT_MAX - 1), 0, NULL, NULL};
-        sp.npts = nsteps / sp.stride + 1;
-        sp.t = malloc(sizeof(double) * (size_t)sp.npts);
-        sp.cols = malloc(sizeof(double) * (size_t)sp.npts * np);
-        if (!sp.t || !sp.cols) {
-            free(sp.t);
-            free(sp.cols);
-            goto out;
-        }
-        sim_pass(&run, sample_plot, &sp, &sst, &e);
-        const char *names[LHQ_NX_AIRCRAFT + 1], *units[LHQ_NX_AIRCRAFT + 1];
-        const double *ptr[LHQ_NX_AIRCRAFT + 1];
-        static const char *const du[LHQ_NX_AIRCRAFT] = {"ft/s", "deg", "deg/s", "deg", "deg",
-                                                        "deg/s", "deg/s", "deg"};
-        for (int j = 0; j < np; j++) {
-            names[j] = j < LHQ_NX_AIRCRAFT ? p->model.x[j].name : "n_z";
-            units[j] = j < LHQ_NX_AIRCRAFT ? du[j] : "g";
-            ptr[j] = sp.cols + (size_t)j * sp.npts;
-        }
-        for (int k = 0; k < sp.npts; k++)
-            sp.t[k] = (double)k * sp.stride * o.dt;
-        char title[200];
-        snprintf(title, sizeof title, "%.*s, n = %g g, fcs %s: %s", LHQ_UTF8_ARG(ac->name, 60),
-                 p->trim.n, fnames[0], o.preset ? o.preset : o.input);
-        lhq_utf8_clip(title);
-        lhq_status pst = lhq_plot_strip(o.plot, title, np, names, units, sp.npts, sp.t, ptr, &e);
-        free(sp.t);
-        free(sp.cols);
-        if (pst)
-            goto fail;
-    } else if (strcmp(o.format, "json") == 0) {
-        jout j;
-        j_start(&j, stdout);
-        j_obj(&j);
-        j_kstr(&j, "aircraft", ac->name);
-        j_knum(&j, "n", p->trim.n);
-        j_kstr(&j, "fcs", fnames[0]);
-        j_kstr(&j, "compat", lhq_compat_name(o.compat));
-        j_knum(&j, "dt_s", o.dt);
-        j_karr(&j, "columns");
-        j_str(&j, "t_s");
-        for (int i = 0; i < nout; i++)
-            j_str(&j, i < n ? p->model.x[i].name : extra_col[i - n]);
-        j_end(&j);
-        j_karr(&j, "rows");
-        so.j = &j;
-        if (sim_pass(&run, sample_json, &so, &sst, &e))
-            goto out;
-        j_end(&j);
-        j_end(&j);
-        if (j_finish(&j))
-            goto out;
-    } else {
-        printf("t_s");
-        for (int i = 0; i < nout; i++) {
-            putchar(',');
-            esc_csv(stdout, i < n ? p->model.x[i].name : extra_col[i - n]);
-        }
-        putchar('\n');
-        if (sim_pass(&run, sample_csv, &so, &sst, &e))
-            goto out;
+        return -1;
+    if (o->plot)
+        return sim_plot_write(c, &run, nsteps);
+    return sim_rows_write(c, &run, nout);
+}
+
+/* Load, choose the input, fly.  Returns an exit code; -1: e is to be printed. */
+static int sim_main(sim_ctx *c)
+{
+    cli_opts *o = &c->o;
+    int cfg[CLI_MAX_FCS], nf = 0;
+    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
+    if (!c->ac || !c->p || !c->w || cli_load(o, c->ac))
+        return CLI_EDATA;
+    const lhq_preset *pr = o->preset ? sim_find_preset(c->ac, o) : NULL;
+    if (o->preset && !pr)
+        return CLI_EUSAGE;
+    if (pr && sim_exclusive(o, pr))
+        return CLI_EUSAGE;
+    if (cli_fcs_list("sim", o, c->ac, cfg, fnames, &nf) || nf != 1) {
+        if (nf > 1)
+            cli_error("sim", "--fcs: give a single configuration");
+        return CLI_EUSAGE;
     }
+    c->cfg = cfg[0];
+    memcpy(c->fname, fnames[0], sizeof c->fname);
+    if (lhq_point_run(c->ac, &o->cases[0], o->compat, c->cfg, c->p, &c->e) != LHQ_OK)
+        return -1;
+    int rc = pr ? sim_preset(c, pr) : sim_given_input(c);
+    if (rc)
+        return rc;
+    const lhq_ss *ss = &c->p->model;
+    if (o->x0 && parse_x0(ss, o->x0, c->x0))
+        return CLI_EUSAGE;
+    if (o->ic && (rc = parse_ic(ss, &c->p->modal, o->ic, c->x0, o->file)) != CLI_OK)
+        return rc;
+    /* surfaces of the basic aircraft in degrees, pilot inputs in their declared unit */
+    if (c->ex.input >= 0)
+        c->ex.magnitude *= lhq_input_user_scale(ss, c->ex.input);
+    return sim_fly(c);
+}
+
+int cmd_sim(int argc, char **argv)
+{
+    sim_ctx *c = calloc(1, sizeof *c);
+    if (!c)
+        return CLI_EDATA;
+    int rc = CLI_EUSAGE;
+    if (cli_parse(argc, argv, 2, "sim", sim_opts, &c->o))
+        goto done;
     rc = CLI_OK;
-    goto out;
-fail:
-    fprintf(stderr, "loadhq: %s\n", e.msg);
-out:
-    free(ac);
-    free(p);
-    free(p2);
-    free(w);
-    free(outs);
-    free(utab);
+    if (c->o.help) {
+        sim_help();
+        goto done;
+    }
+    rc = CLI_EUSAGE;
+    if (sim_exclusive(&c->o, NULL))
+        goto done;
+    if (c->o.ncases != 1) {
+        cli_error("sim", "give a single operating point");
+        goto done;
+    }
+    if (cli_check_steps("sim", &c->o))
+        goto done;
+    c->ac = malloc(sizeof *c->ac);
+    c->p = malloc(sizeof *c->p);
+    c->w = malloc(sizeof *c->w);
+    c->ex = (lhq_excitation){LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
+    c->second = -1;
+    rc = sim_main(c);
+    if (rc < 0) {
+        fprintf(stderr, "loadhq: %s\n", c->e.msg);
+        rc = CLI_EDATA;
+    }
+    free(c->ac);
+    free(c->p);
+    free(c->p2);
+    free(c->w);
+    free(c->outs);
+    free(c->utab);
+done:
+    free(c);
     return rc;
 }

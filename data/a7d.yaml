@@ -112,6 +112,8 @@ flight_control:
     yaw-stab: [yaw_stab, ay_feedback]     # 3: yaw stabilization only, with a_y feedback
     yaw-stab-no-ay: [yaw_stab]            # 4: yaw stabilization only, without a_y
     mechanical: []                        # 5: mechanical paths only
+  simulate_as:               # the linear model cannot open the a_y switch mid-run: sim flies
+    full: cas-no-ay          # a preset on the pedal as cas-no-ay while it is in (Table 3-7)
   schedules:
     K_T:                     # eq C11: UHT trim constant, rad per in of cable, .05 at 4 deg
       by: n                  # TEU to .1 at 8 deg TEU; the seed used .05, .075, .1 at 1, 2, 3 g
@@ -156,3 +158,24 @@ flight_control:
     - {name: delta_r, type: sum,
        in: {delta_rp: 0.001, delta_a: {gain: 0.2, when: yaw_stab}, delta_r3: 1,
             delta_r8: 1, delta_r6: 0.003}}
+
+presets:                     # the inputs of --preset: sim, the seed's Table 3-7; nlsim, Table 4-1
+  # sim: magnitude in the pilot input's unit (lb) with a control system, surface_magnitude_deg
+  # for the basic aircraft; period: a mode's damped period (or period_s)
+  - {name: pitch-doublet, for: sim, kind: doublet, surface: delta_e, input: delta_ep,
+     magnitude: 5, surface_magnitude_deg: 5, period: short_period}
+  - {name: rudder-doublet, for: sim, kind: doublet, surface: delta_r, input: delta_rp,
+     magnitude: 20, surface_magnitude_deg: 20, period: dutch_roll}
+  - {name: bank-20, for: sim, kind: initial, mode: spiral, state: phi, value_deg: 20}
+  - {name: step-aileron, for: sim, kind: step, surface: delta_a, input: delta_ap,
+     magnitude: 10, surface_magnitude_deg: 10}
+  # nlsim: the pilot input is the one that drives the surface (lhq_input_for_surface); the
+  # rolls are steps of a fraction of the aileron travel, into the turn; doublets of a fixed
+  # 2.5 s, not the mode's
+  - {name: roll-quarter, for: nlsim, kind: step, surface: delta_a, travel_fraction: 0.25}
+  - {name: roll-half, for: nlsim, kind: step, surface: delta_a, travel_fraction: 0.5}
+  - {name: roll-full, for: nlsim, kind: step, surface: delta_a, travel_fraction: 1}
+  - {name: pitch-doublet, for: nlsim, kind: doublet, surface: delta_e, magnitude: 5,
+     surface_magnitude_deg: 1, period_s: 2.5}
+  - {name: rudder-doublet, for: nlsim, kind: doublet, surface: delta_r, magnitude: 20,
+     surface_magnitude_deg: 2, period_s: 2.5}

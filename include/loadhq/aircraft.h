@@ -16,6 +16,7 @@
 #include "loadhq/compat.h"
 #include "loadhq/units.h"
 #include "loadhq/fcs.h"
+#include "loadhq/presets.h"
 
 /* Stability-axis non-dimensional derivatives, per rad; p and r derivatives
  * per (p b / 2V), (r b / 2V); q and alpha-dot per (q c / 2V); "_V" per (V/Ve). */
@@ -83,6 +84,9 @@ typedef struct {
     } limits;
 
     lhq_fcs fcs;             /* flight control system (fcs.present = 0: none) */
+
+    /* added for issue 10 item 5 (fields of other changes may follow) */
+    lhq_presets presets;     /* the optional presets: section (sim, nlsim --preset) */
 } lhq_aircraft;
 
 /* Derivatives evaluated at one angle of attack. */

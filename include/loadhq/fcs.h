@@ -111,6 +111,11 @@ typedef struct {
     lhq_fcs_schedule schedules[LHQ_FCS_MAX_SCHEDULES];
     lhq_fcs_sensor sensors[LHQ_FCS_MAX_SENSORS];
     lhq_fcs_block blocks[LHQ_FCS_MAX_BLOCKS];
+
+    /* added for issue 10 item 5: flight_control.simulate_as (src/model/presets_reader.c),
+     * 1 + the configuration the linear time response flies while a preset's input opens a
+     * switch of configuration i (open_while); 0: configuration i itself */
+    int simulate_as[LHQ_FCS_MAX_CONFIGS];
 } lhq_fcs;
 
 /* Index of a configuration by name, or -1.  "basic" is never in the list:

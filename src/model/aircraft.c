@@ -3,6 +3,7 @@
 #include "loadhq/aircraft.h"
 #include "io/yaml_reader.h"
 #include "model/fcs_reader.h"
+#include "model/presets_reader.h"
 #include "loadhq/text.h"
 
 #include <libfyaml.h>
@@ -233,7 +234,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
 
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
-                                      "derivatives", "surface_limits", "flight_control",
+                                      "derivatives", "surface_limits", "flight_control", "presets",
                                       NULL};
     st = lhq_yr_check_keys(r, root, "", top);
     if (st)
@@ -453,7 +454,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     struct fy_node *fcs;
     if ((st = lhq_yr_get_section(r, root, "flight_control", OPTIONAL, &fcs)))
         return st;
-    if ((st = lhq_fcs_read(r, fcs, &ac->fcs)))
+    if ((st = lhq_fcs_read(r, fcs, &ac->fcs)) || (st = lhq_presets_read(r, root, ac)))
         return st;
     /* a sensor on the aircraft, within the bound of the n_z@X outputs (tf.h) */
     for (int i = 0; i < ac->fcs.nsensors; i++) {

@@ -535,7 +535,7 @@ lhq_status lhq_fcs_read(rd *r, struct fy_node *sec, lhq_fcs *f)
         return LHQ_OK;
     f->present = 1;
     static const char *const keys[] = {"notes", "inputs", "switches", "configurations",
-                                       "schedules", "sensors", "blocks", NULL};
+                                       "schedules", "sensors", "blocks", "simulate_as", NULL};
     lhq_status st = lhq_yr_check_keys(r, sec, "flight_control", keys);
     if (st)
         return st;

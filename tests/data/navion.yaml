@@ -56,3 +56,8 @@ surface_limits:
   delta_e_deg: [-25, 15]
   delta_r_deg: [-25, 25]
   delta_a_deg: [-20, 20]
+
+presets:                     # nlsim's rolls (a fraction of the aileron travel, into the turn)
+  - {name: roll-quarter, for: nlsim, kind: step, surface: delta_a, travel_fraction: 0.25}
+  - {name: roll-half, for: nlsim, kind: step, surface: delta_a, travel_fraction: 0.5}
+  - {name: roll-full, for: nlsim, kind: step, surface: delta_a, travel_fraction: 1}
