@@ -225,6 +225,7 @@ int cli_parse_options(int argc, char **argv, int first, const char *verb,
                 o->have_period = 1;
             } else if (a[3] == 't') {
                 o->dt = x;
+                o->have_dt = 1;
             } else {
                 o->duration = x;
             }

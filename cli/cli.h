@@ -29,6 +29,7 @@ typedef struct {
     const char *input_csv, *x0, *ic; /* sim: input history file, initial state, mode IC */
     double magnitude, period, dt, duration;
     int have_magnitude, have_period;
+    int have_dt;                /* --dt given (nlsim defaults to 0.01 s) */
     const char *cls, *category; /* hq: MIL-F-8785C class and flight-phase category */
     const char *ftdata;         /* flighttest: the flight-test data file */
     const char *n_arg;          /* --n as given */

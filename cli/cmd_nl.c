@@ -2,7 +2,7 @@
  * (docs/nonlinear-model.md): its steady-turn trim beside the linear trim,
  * its numerical linearization, and its time response beside the linear
  * prediction (the seed's recommendation R1). */
-#include "cli.h"
+#include "verb.h"
 #include "loadhq/inputs.h"
 #include "loadhq/nlpoint.h"
 #include "loadhq/presets.h"
@@ -60,162 +60,193 @@ static void lin_values(const lhq_trim *l, double b[10])
 static const char *const nltrim_opts[] = {"--allow-extrapolation", "--n", "--bank", "--turn-rate", "--json", "--csv",
                                           "--format", "--lateral", "--alpha-tables", NULL};
 
-static void nltrim_help(void)
-{
-    puts("usage: loadhq nltrim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
-         "                     [--lateral coordinated|zero-aileron]\n"
-         "                     [--alpha-tables clamp|file|extrapolate] [--json | --csv]\n"
-         "\n"
-         "Steady level turn of the non-linear model (gsl_multiroot): alpha, beta,\n"
-         "delta_e, delta_a, delta_r, thrust and phi such that every rate of the\n"
-         "12-state model is zero, beside the linear trim of `loadhq trim`.\n"
-         "  --lateral      coordinated: zero lateral acceleration (default);\n"
-         "                 zero-aileron: no roll control input\n"
-         "  --alpha-tables beyond a derivative table: hold the end value (clamp, default),\n"
-         "                 as the file says (file), or extend the end segment\n"
-         "Angles in deg, rates in deg/s, thrust in lb.");
-}
+static const char nltrim_help[] =
+    "usage: loadhq nltrim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
+    "                     [--lateral coordinated|zero-aileron]\n"
+    "                     [--alpha-tables clamp|file|extrapolate] [--json | --csv]\n"
+    "\n"
+    "Steady level turn of the non-linear model (gsl_multiroot): alpha, beta,\n"
+    "delta_e, delta_a, delta_r, thrust and phi such that every rate of the\n"
+    "12-state model is zero, beside the linear trim of `loadhq trim`.\n"
+    "  --lateral      coordinated: zero lateral acceleration (default);\n"
+    "                 zero-aileron: no roll control input\n"
+    "  --alpha-tables beyond a derivative table: hold the end value (clamp, default),\n"
+    "                 as the file says (file), or extend the end segment\n"
+    "Angles in deg, rates in deg/s, thrust in lb.";
 
-int cmd_nltrim(int argc, char **argv)
-{
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "nltrim", nltrim_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        nltrim_help();
-        return CLI_OK;
-    }
+/* What nltrim and nllinearize keep between check and run (c->state). */
+typedef struct {
     lhq_tables_mode tm;
     lhq_nltrim_lateral lat;
-    if (nl_modes("nltrim", &o, &tm, &lat))
+} nl_modes_state;
+
+static int nltrim_check(cli_ctx *c)
+{
+    nl_modes_state *s = c->state;
+    if (nl_modes(c->verb->name, &c->o, &s->tm, &s->lat))
         return CLI_EUSAGE;
-    if (strcmp(o.format, "m") == 0) {
-        cli_error("nltrim", "--format m is for linearize only");
-        return CLI_EUSAGE;
-    }
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_nltrim *nt = malloc(sizeof *nt * (size_t)o.ncases);
-    lhq_trim *lt = malloc(sizeof *lt * (size_t)o.ncases);
-    lhq_trim *nb = malloc(sizeof *nb * (size_t)o.ncases); /* the non-linear trims' data flags */
-    int rc = CLI_EDATA;
-    if (!ac || !nt || !lt || !nb || cli_load(&o, ac))
-        goto out;
-    for (int i = 0; i < o.ncases; i++) {
-        lhq_error e;
-        lhq_trim at;
-        if (lhq_nltrim_solve(ac, &o.cases[i], lat, tm, &nt[i], &e) != LHQ_OK ||
-            lhq_trim_solve(ac, &o.cases[i], LHQ_COMPAT_NONE, &lt[i], &e) != LHQ_OK ||
-            lhq_nltrim_as_trim(ac, &nt[i], tm, &at, &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-        nb[i] = at;
-    }
-    static const char *const keys[] = {"alpha_deg", "beta_deg", "theta_deg", "phi_deg",
-                                       "p_deg_s", "q_deg_s", "r_deg_s", "delta_e_deg",
-                                       "delta_r_deg", "delta_a_deg"};
-    if (strcmp(o.format, "json") == 0) {
-        jout j;
-        j_start(&j, stdout);
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format m is for linearize only");
+    return CLI_OK;
+}
+
+static const char *const nltrim_keys[10] = {"alpha_deg", "beta_deg", "theta_deg", "phi_deg",
+                                            "p_deg_s", "q_deg_s", "r_deg_s", "delta_e_deg",
+                                            "delta_r_deg", "delta_a_deg"};
+
+/* The trims as JSON; non-zero when stdout failed. */
+static int nltrim_json(const cli_ctx *c, lhq_nltrim_lateral lat, const lhq_nltrim *nt,
+                       const lhq_trim *lt, const lhq_trim *nb)
+{
+    jout j;
+    j_start(&j, stdout);
+    j_obj(&j);
+    j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "lateral", lat == LHQ_NLTRIM_COORDINATED ? "coordinated" : "zero-aileron");
+    j_karr(&j, "cases");
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_nltrim *t = &nt[i];
+        const lhq_trim *l = &lt[i];
+        double a[10], b[10];
+        nl_values(t, a);
+        lin_values(l, b);
         j_obj(&j);
-        j_kstr(&j, "aircraft", ac->name);
-        j_kstr(&j, "file", o.file);
-        j_kstr(&j, "lateral", lat == LHQ_NLTRIM_COORDINATED ? "coordinated" : "zero-aileron");
-        j_karr(&j, "cases");
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_nltrim *t = &nt[i];
-            const lhq_trim *l = &lt[i];
-            double a[10], b[10];
-            nl_values(t, a);
-            lin_values(l, b);
-            j_obj(&j);
-            j_knum(&j, "n", t->n);
-            j_knum(&j, "turn_rate_deg_s", d(t->turn_rate));
-            for (int k = 0; k < 10; k++)
-                j_knum(&j, keys[k], d(a[k]));
-            j_knum(&j, "thrust_lb", t->u.thrust);
-            j_knum(&j, "a_y_ft_s2", cli_nz(t->a_y));
-            j_knum(&j, "n_z_g", t->n_z);
-            j_kint(&j, "iterations", t->iterations);
-            j_karr(&j, "residuals");
-            for (int k = 0; k < LHQ_NLTRIM_NU; k++)
-                j_num(&j, t->residual[k]);
-            j_end(&j);
-            cli_beyond_json(&j, "beyond_data", nb[i].beyond);
-            j_kobj(&j, "linear");
-            for (int k = 0; k < 10; k++)
-                j_knum(&j, keys[k], d(b[k]));
-            cli_beyond_json(&j, "beyond_data", l->beyond);
-            j_end(&j);
-            j_end(&j);
-        }
+        j_knum(&j, "n", t->n);
+        j_knum(&j, "turn_rate_deg_s", d(t->turn_rate));
+        for (int k = 0; k < 10; k++)
+            j_knum(&j, nltrim_keys[k], d(a[k]));
+        j_knum(&j, "thrust_lb", t->u.thrust);
+        j_knum(&j, "a_y_ft_s2", cli_nz(t->a_y));
+        j_knum(&j, "n_z_g", t->n_z);
+        j_kint(&j, "iterations", t->iterations);
+        j_karr(&j, "residuals");
+        for (int k = 0; k < LHQ_NLTRIM_NU; k++)
+            j_num(&j, t->residual[k]);
+        j_end(&j);
+        cli_beyond_json(&j, "beyond_data", nb[i].beyond);
+        j_kobj(&j, "linear");
+        for (int k = 0; k < 10; k++)
+            j_knum(&j, nltrim_keys[k], d(b[k]));
+        cli_beyond_json(&j, "beyond_data", l->beyond);
         j_end(&j);
         j_end(&j);
-        if (j_finish(&j))
-            goto out;
-    } else if (strcmp(o.format, "csv") == 0) {
-        printf("n,turn_rate_deg_s");
+    }
+    j_end(&j);
+    j_end(&j);
+    return j_finish(&j);
+}
+
+static void nltrim_csv(const cli_ctx *c, const lhq_nltrim *nt, const lhq_trim *lt)
+{
+    printf("n,turn_rate_deg_s");
+    for (int k = 0; k < 10; k++)
+        printf(",%s", nltrim_keys[k]);
+    printf(",thrust_lb,a_y_ft_s2,n_z_g,iterations");
+    for (int k = 0; k < 10; k++)
+        printf(",linear_%s", nltrim_keys[k]);
+    putchar('\n');
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_nltrim *t = &nt[i];
+        double a[10], b[10];
+        nl_values(t, a);
+        lin_values(&lt[i], b);
+        printf("%.10g,%.10g", t->n, d(t->turn_rate));
         for (int k = 0; k < 10; k++)
-            printf(",%s", keys[k]);
-        printf(",thrust_lb,a_y_ft_s2,n_z_g,iterations");
+            printf(",%.10g", d(a[k]));
+        printf(",%.10g,%.10g,%.10g,%d", t->u.thrust, cli_nz(t->a_y), t->n_z, t->iterations);
         for (int k = 0; k < 10; k++)
-            printf(",linear_%s", keys[k]);
+            printf(",%.10g", d(b[k]));
         putchar('\n');
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_nltrim *t = &nt[i];
-            const lhq_trim *l = &lt[i];
-            double a[10], b[10];
-            nl_values(t, a);
-            lin_values(l, b);
-            printf("%.10g,%.10g", t->n, d(t->turn_rate));
-            for (int k = 0; k < 10; k++)
-                printf(",%.10g", d(a[k]));
-            printf(",%.10g,%.10g,%.10g,%d", t->u.thrust, cli_nz(t->a_y), t->n_z, t->iterations);
-            for (int k = 0; k < 10; k++)
-                printf(",%.10g", d(b[k]));
-            putchar('\n');
+    }
+}
+
+static void nltrim_text(const cli_ctx *c, const nl_modes_state *s, const lhq_nltrim *nt,
+                        const lhq_trim *lt, const lhq_trim *nb)
+{
+    const lhq_aircraft *ac = c->ac;
+    printf("%s — non-linear steady level turn trim (%s; alpha tables: %s)\n", ac->name,
+           s->lat == LHQ_NLTRIM_COORDINATED ? "coordinated, a_y = 0" : "zero aileron",
+           s->tm == LHQ_TABLES_CLAMP ? "clamp" : s->tm == LHQ_TABLES_FILE ? "file" : "extrapolate");
+    static const char *const lab[] = {"alpha (deg)", "beta (deg)", "theta (deg)",
+                                      "phi, body (deg)", "p (deg/s)", "q (deg/s)",
+                                      "r (deg/s)", "delta_e (deg)", "delta_r (deg)",
+                                      "delta_a (deg)"};
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_nltrim *t = &nt[i];
+        const lhq_trim *l = &lt[i];
+        double a[10], b[10];
+        nl_values(t, a);
+        lin_values(l, b);
+        printf("\nn = %g g, turn rate %.3f deg/s, thrust %.1f lb, n_z %.4f g, %d iterations\n",
+               t->n, d(t->turn_rate), t->u.thrust, t->n_z, t->iterations);
+        printf("  %-18s %12s %12s %12s\n", "quantity", "non-linear", "linear", "difference");
+        for (int k = 0; k < 10; k++)
+            printf("  %-18s %12.4f %12.4f %12.4f\n", lab[k], d(a[k]), d(b[k]),
+                   cli_nz(d(a[k]) - d(b[k])));
+        char what[LHQ_ERRMSG_MAX];
+        if (nb[i].beyond) {
+            lhq_trim_beyond_text(ac, &nb[i], nb[i].beyond, what, sizeof what);
+            printf("  BEYOND THE DATA (non-linear trim): %s\n", what);
         }
+        if (l->beyond) {
+            lhq_trim_beyond_text(ac, l, l->beyond, what, sizeof what);
+            printf("  BEYOND THE DATA (linear trim): %s\n", what);
+        }
+    }
+    puts("\nThe linear trim (eqs D23-D55) balances lift against n W without thrust; the\n"
+         "non-linear one carries the thrust and its effect on the trim sideslip\n"
+         "(docs/nonlinear-model.md).");
+}
+
+static int nltrim_run(cli_ctx *c)
+{
+    const nl_modes_state *s = c->state;
+    const cli_opts *o = &c->o;
+    lhq_nltrim *nt = malloc(sizeof *nt * (size_t)o->ncases);
+    lhq_trim *lt = malloc(sizeof *lt * (size_t)o->ncases);
+    lhq_trim *nb = malloc(sizeof *nb * (size_t)o->ncases); /* the non-linear trims' data flags */
+    int rc = CLI_EDATA;
+    if (!nt || !lt || !nb)
+        goto out;
+    for (int i = 0; i < o->ncases; i++) {
+        lhq_error e;
+        if (lhq_nltrim_solve(c->ac, &o->cases[i], s->lat, s->tm, &nt[i], &e) != LHQ_OK ||
+            lhq_trim_solve(c->ac, &o->cases[i], LHQ_COMPAT_NONE, &lt[i], &e) != LHQ_OK ||
+            lhq_nltrim_as_trim(c->ac, &nt[i], s->tm, &nb[i], &e) != LHQ_OK) {
+            rc = cli_fail(&e);
+            goto out;
+        }
+    }
+    if (cli_format_is(c, "json")) {
+        if (nltrim_json(c, s->lat, nt, lt, nb))
+            goto out;
+    } else if (cli_format_is(c, "csv")) {
+        nltrim_csv(c, nt, lt);
     } else {
-        printf("%s — non-linear steady level turn trim (%s; alpha tables: %s)\n", ac->name,
-               lat == LHQ_NLTRIM_COORDINATED ? "coordinated, a_y = 0" : "zero aileron",
-               tm == LHQ_TABLES_CLAMP ? "clamp" : tm == LHQ_TABLES_FILE ? "file" : "extrapolate");
-        static const char *const lab[] = {"alpha (deg)", "beta (deg)", "theta (deg)",
-                                          "phi, body (deg)", "p (deg/s)", "q (deg/s)",
-                                          "r (deg/s)", "delta_e (deg)", "delta_r (deg)",
-                                          "delta_a (deg)"};
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_nltrim *t = &nt[i];
-            const lhq_trim *l = &lt[i];
-            double a[10], b[10];
-            nl_values(t, a);
-            lin_values(l, b);
-            printf("\nn = %g g, turn rate %.3f deg/s, thrust %.1f lb, n_z %.4f g, %d iterations\n",
-                   t->n, d(t->turn_rate), t->u.thrust, t->n_z, t->iterations);
-            printf("  %-18s %12s %12s %12s\n", "quantity", "non-linear", "linear", "difference");
-            for (int k = 0; k < 10; k++)
-                printf("  %-18s %12.4f %12.4f %12.4f\n", lab[k], d(a[k]), d(b[k]),
-                       cli_nz(d(a[k]) - d(b[k])));
-            char what[LHQ_ERRMSG_MAX];
-            if (nb[i].beyond) {
-                lhq_trim_beyond_text(ac, &nb[i], nb[i].beyond, what, sizeof what);
-                printf("  BEYOND THE DATA (non-linear trim): %s\n", what);
-            }
-            if (l->beyond) {
-                lhq_trim_beyond_text(ac, l, l->beyond, what, sizeof what);
-                printf("  BEYOND THE DATA (linear trim): %s\n", what);
-            }
-        }
-        puts("\nThe linear trim (eqs D23-D55) balances lift against n W without thrust; the\n"
-             "non-linear one carries the thrust and its effect on the trim sideslip\n"
-             "(docs/nonlinear-model.md).");
+        nltrim_text(c, s, nt, lt, nb);
     }
     rc = CLI_OK;
 out:
-    free(ac);
     free(nt);
     free(lt);
     free(nb);
     return rc;
+}
+
+static const cli_verb nltrim_verb = {
+    .name = "nltrim",
+    .help = nltrim_help,
+    .options = nltrim_opts,
+    .flags = CLI_VERB_AIRCRAFT,
+    .state_size = sizeof(nl_modes_state),
+    .check = nltrim_check,
+    .run = nltrim_run,
+};
+
+int cmd_nltrim(int argc, char **argv)
+{
+    return cli_verb_main(&nltrim_verb, argc, argv);
 }
 
 /* ---- nllinearize ------------------------------------------------------ */
@@ -223,64 +254,68 @@ out:
 static const char *const nllin_opts[] = {"--allow-extrapolation", "--n", "--bank", "--turn-rate", "--format", "--json",
                                          "--csv", "--fcs", "--lateral", "--alpha-tables", NULL};
 
-static void nllin_help(void)
+static const char nllin_help[] =
+    "usage: loadhq nllinearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
+    "                          [--lateral coordinated|zero-aileron]\n"
+    "                          [--alpha-tables clamp|file|extrapolate]\n"
+    "                          [--format text|json|csv|m]\n"
+    "\n"
+    "A and B of the non-linear model at its trim by central differences, in the state\n"
+    "and input order of `loadhq linearize` (V, alpha, q, theta, beta, p, r, phi;\n"
+    "delta_e, delta_r, delta_a).  With --fcs the linear part of the flight control\n"
+    "system is closed around it as in linearize.";
+
+static int nllin_check(cli_ctx *c)
 {
-    puts("usage: loadhq nllinearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
-         "                          [--lateral coordinated|zero-aileron]\n"
-         "                          [--alpha-tables clamp|file|extrapolate]\n"
-         "                          [--format text|json|csv|m]\n"
-         "\n"
-         "A and B of the non-linear model at its trim by central differences, in the state\n"
-         "and input order of `loadhq linearize` (V, alpha, q, theta, beta, p, r, phi;\n"
-         "delta_e, delta_r, delta_a).  With --fcs the linear part of the flight control\n"
-         "system is closed around it as in linearize.");
+    nl_modes_state *s = c->state;
+    if (nl_modes(c->verb->name, &c->o, &s->tm, &s->lat))
+        return CLI_EUSAGE;
+    if (c->o.ncases != 1)
+        return cli_usage(c, "give a single operating point (got %d)", c->o.ncases);
+    return CLI_OK;
 }
 
-int cmd_nllinearize(int argc, char **argv)
+static int nllin_run(cli_ctx *c)
 {
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "nllinearize", nllin_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        nllin_help();
-        return CLI_OK;
-    }
-    lhq_tables_mode tm;
-    lhq_nltrim_lateral lat;
-    if (nl_modes("nllinearize", &o, &tm, &lat))
-        return CLI_EUSAGE;
-    if (o.ncases != 1) {
-        cli_error("nllinearize", "give a single operating point (got %d)", o.ncases);
+    const nl_modes_state *s = c->state;
+    if (c->nf != 1) {
+        if (c->nf > 1)
+            cli_usage(c, "--fcs: give a single configuration (got %d)", c->nf);
         return CLI_EUSAGE;
     }
-    lhq_aircraft *ac = malloc(sizeof *ac);
     lhq_point *pt = malloc(sizeof *pt);
     lhq_nltrim *t = malloc(sizeof *t);
-    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
     lhq_error e;
-    if (!ac || !pt || !t || cli_load(&o, ac))
+    int rc = CLI_EDATA;
+    if (!pt || !t)
         goto out;
-    if (cli_fcs_list("nllinearize", &o, ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("nllinearize", "--fcs: give a single configuration (got %d)", nf);
-        rc = CLI_EUSAGE;
+    if (lhq_point_model_nltrim(c->ac, &c->o.cases[0], s->lat, s->tm, LHQ_COMPAT_NONE, c->cfg[0],
+                               LHQ_NLPOINT_NUMERICAL, t, pt, &e)) {
+        rc = cli_fail(&e);
         goto out;
     }
-    if (lhq_point_model_nltrim(ac, &o.cases[0], lat, tm, LHQ_COMPAT_NONE, cfg[0],
-                               LHQ_NLPOINT_NUMERICAL, t, pt, &e))
-        goto fail;
-    cli_print_model(o.format, ac, o.file, "none", fnames[0], &pt->trim, &pt->model,
+    cli_print_model(c->o.format, c->ac, c->o.file, "none", c->fnames[0], &pt->trim, &pt->model,
                     " (numerical, non-linear model)");
     rc = CLI_OK;
-    goto out;
-fail:
-    fprintf(stderr, "loadhq: %s\n", e.msg);
 out:
-    free(ac);
     free(pt);
     free(t);
     return rc;
+}
+
+static const cli_verb nllin_verb = {
+    .name = "nllinearize",
+    .help = nllin_help,
+    .options = nllin_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .state_size = sizeof(nl_modes_state),
+    .check = nllin_check,
+    .run = nllin_run,
+};
+
+int cmd_nllinearize(int argc, char **argv)
+{
+    return cli_verb_main(&nllin_verb, argc, argv);
 }
 
 /* ---- nlsim ------------------------------------------------------------- */
@@ -291,34 +326,32 @@ static const char *const nlsim_opts[] = {"--allow-extrapolation", "--n", "--bank
                                          "--plot", "--overlay-linear", "--preset", "--lateral",
                                          "--alpha-tables", "--unlimit", NULL};
 
-static void nlsim_help(void)
-{
-    puts("usage: loadhq nlsim FILE [--n N] [--fcs NAME]\n"
-         "        (--preset NAME | --input step|pulse|doublet --on INPUT\n"
-         "         --magnitude M [--period S])\n"
-         "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
-         "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
-         "        [--unlimit delta_e,delta_r,delta_a]\n"
-         "\n"
-         "Time response of the non-linear model from its trim (GSL rk8pd under error\n"
-         "control, restarted at every input change), surfaces saturated at the file's\n"
-         "surface_limits.  The input is held over each --dt (default 0.01 s) and ends at\n"
-         "--release-at (an abrupt roll termination).  --preset NAME: an input of the file's\n"
-         "presets section (for: nlsim; docs/data-format.md) on the pilot input that drives\n"
-         "its surface; data/a7d.yaml has the seed's Table 4-1 test matrix: roll-quarter,\n"
-         "roll-half, roll-full (a step of 1/4, 1/2, all of the aileron travel, rolling into\n"
-         "the turn), pitch-doublet, rudder-doublet (a fixed period of 2.5 s, not the mode's,\n"
-         "unless --period).\n"
-         "The summary gives the peak sideslip, the roll-mode time constant fitted to the\n"
-         "initial roll rate (63 % of its peak), the time to bank through 30, 50 and 90 deg,\n"
-         "and the same from the linear model.  --overlay-linear draws the linear prediction\n"
-         "dashed on the figure.  With --fcs NAME the control system flies in the loop with\n"
-         "its limiters, feel spring and a_y switch, the inputs are the pilot's (lb), and the\n"
-         "roll presets take a fraction of --magnitude (the full-deflection stick force) or,\n"
-         "without it, of the force whose static gain commands the full aileron travel.\n"
-         "--unlimit removes the travel of the named surfaces (e.g. the rudder the control\n"
-         "system would command without its 6 deg stop).");
-}
+static const char nlsim_help[] =
+    "usage: loadhq nlsim FILE [--n N] [--fcs NAME]\n"
+    "        (--preset NAME | --input step|pulse|doublet --on INPUT\n"
+    "         --magnitude M [--period S])\n"
+    "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
+    "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
+    "        [--unlimit delta_e,delta_r,delta_a]\n"
+    "\n"
+    "Time response of the non-linear model from its trim (GSL rk8pd under error\n"
+    "control, restarted at every input change), surfaces saturated at the file's\n"
+    "surface_limits.  The input is held over each --dt (default 0.01 s) and ends at\n"
+    "--release-at (an abrupt roll termination).  --preset NAME: an input of the file's\n"
+    "presets section (for: nlsim; docs/data-format.md) on the pilot input that drives\n"
+    "its surface; data/a7d.yaml has the seed's Table 4-1 test matrix: roll-quarter,\n"
+    "roll-half, roll-full (a step of 1/4, 1/2, all of the aileron travel, rolling into\n"
+    "the turn), pitch-doublet, rudder-doublet (a fixed period of 2.5 s, not the mode's,\n"
+    "unless --period).\n"
+    "The summary gives the peak sideslip, the roll-mode time constant fitted to the\n"
+    "initial roll rate (63 % of its peak), the time to bank through 30, 50 and 90 deg,\n"
+    "and the same from the linear model.  --overlay-linear draws the linear prediction\n"
+    "dashed on the figure.  With --fcs NAME the control system flies in the loop with\n"
+    "its limiters, feel spring and a_y switch, the inputs are the pilot's (lb), and the\n"
+    "roll presets take a fraction of --magnitude (the full-deflection stick force) or,\n"
+    "without it, of the force whose static gain commands the full aileron travel.\n"
+    "--unlimit removes the travel of the named surfaces (e.g. the rudder the control\n"
+    "system would command without its 6 deg stop).";
 
 /* "%12.3f", or "-" for a quantity that does not exist */
 static void col12(double v)
@@ -737,7 +770,7 @@ static int nl_output(const nl_run *r, const cli_opts *o, double n, const char *f
 
 /* The run's context, set up by cmd_nlsim and its steps. */
 typedef struct {
-    cli_opts o;
+    const cli_opts *o;
     lhq_tables_mode tm;
     lhq_nltrim_lateral lat;
     lhq_aircraft *ac;
@@ -756,7 +789,7 @@ typedef struct {
  * is read.  Returns CLI_OK or CLI_EUSAGE after the message. */
 static int nl_given_kind(nl_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     if (!o->preset && !o->input) {
         cli_error("nlsim", "give --preset or --input (see loadhq nlsim --help)");
         return CLI_EUSAGE;
@@ -789,7 +822,7 @@ static int nl_given_kind(nl_ctx *c)
  * the message. */
 static int nl_find_preset(nl_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     c->pr = lhq_preset_find(&c->ac->presets, c->ac->source, LHQ_PRESET_FOR_NLSIM, o->preset,
                             &c->e);
     if (!c->pr) {
@@ -814,7 +847,7 @@ static int nl_find_preset(nl_ctx *c)
  * Returns CLI_OK or CLI_EUSAGE after the message. */
 static int nl_unlimit(nl_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     char ub[LHQ_CLI_LIST_MAX];
     if (lhq_strlcpy_checked(ub, sizeof ub, o->unlimit, strlen(o->unlimit))) {
         cli_error("nlsim", "--unlimit: %zu bytes exceed the limit of %d (LHQ_CLI_LIST_MAX)",
@@ -839,7 +872,7 @@ static int nl_unlimit(nl_ctx *c)
 static int nl_preset_input(nl_ctx *c)
 {
     static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     const lhq_preset *pr = c->pr;
     lhq_excitation *ex = &c->ex;
     if (c->basic || !pr->input[0]) {
@@ -894,7 +927,7 @@ static int nl_preset_input(nl_ctx *c)
 /* --on INPUT with the sizes given.  Returns CLI_OK or CLI_EUSAGE after the message. */
 static int nl_given_input(nl_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     const lhq_ss *ss = &c->pt->model;
     const int nu = ss->nu;
     if (!o->on) {
@@ -916,22 +949,20 @@ static int nl_given_input(nl_ctx *c)
     return CLI_OK;
 }
 
-/* Load, check what the run would not use, trim both models.  Returns CLI_OK,
+/* Check what the run would not use, trim both models.  Returns CLI_OK,
  * -1 with e set or an exit code after the message. */
-static int nl_setup(nl_ctx *c)
+static int nl_setup(cli_ctx *cc, nl_ctx *c)
 {
-    cli_opts *o = &c->o;
-    int cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    if (!c->ac || !c->t || !c->pt || !c->w || cli_load(o, c->ac))
+    const cli_opts *o = c->o;
+    if (!c->t || !c->pt || !c->w)
         return CLI_EDATA;
-    if (cli_fcs_list("nlsim", o, c->ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("nlsim", "--fcs: give a single configuration");
+    if (cc->nf != 1) {
+        if (cc->nf > 1)
+            cli_usage(cc, "--fcs: give a single configuration");
         return CLI_EUSAGE;
     }
-    c->cfg = cfg[0];
-    memcpy(c->fname, fnames[0], sizeof c->fname);
+    c->cfg = cc->cfg[0];
+    memcpy(c->fname, cc->fnames[0], sizeof c->fname);
     c->basic = c->cfg == LHQ_FCS_BASIC;
     if (o->preset && nl_find_preset(c))
         return CLI_EUSAGE;
@@ -962,7 +993,7 @@ static int nl_setup(nl_ctx *c)
 /* Fly the run and write it.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
 static int nl_fly(nl_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     const lhq_nltrim *t = c->t;
     const int nsteps = (int)floor(o->duration / o->dt + 0.5);
     nl_run *run = calloc(1, sizeof *run);
@@ -996,9 +1027,9 @@ static int nl_fly(nl_ctx *c)
 }
 
 /* Everything after the options.  Returns an exit code; -1: e is to be printed. */
-static int nl_main(nl_ctx *c)
+static int nl_main(cli_ctx *cc, nl_ctx *c)
 {
-    int rc = nl_setup(c);
+    int rc = nl_setup(cc, c);
     if (rc)
         return rc;
     if (!c->basic) {
@@ -1014,50 +1045,50 @@ static int nl_main(nl_ctx *c)
     return rc ? rc : nl_fly(c);
 }
 
-int cmd_nlsim(int argc, char **argv)
+/* Usage checks that need no aircraft; nlsim's step defaults to 0.01 s. */
+static int nlsim_check(cli_ctx *cc)
 {
-    nl_ctx *c = calloc(1, sizeof *c);
-    if (!c)
-        return CLI_EDATA;
-    cli_opts *o = &c->o;
-    int rc = CLI_EUSAGE;
-    if (cli_parse(argc, argv, 2, "nlsim", nlsim_opts, o))
-        goto done;
-    rc = CLI_OK;
-    if (o->help) {
-        nlsim_help();
-        goto done;
-    }
-    rc = CLI_EUSAGE;
-    if (nl_modes("nlsim", o, &c->tm, &c->lat))
-        goto done;
-    int dt_given = 0;
-    for (int i = 2; i < argc; i++)
-        if (strcmp(argv[i], "--dt") == 0)
-            dt_given = 1;
-    if (!dt_given)
-        o->dt = 0.01;
-    if (o->ncases != 1) {
-        cli_error("nlsim", "give a single operating point");
-        goto done;
-    }
-    if (cli_check_steps("nlsim", o) || nl_given_kind(c))
-        goto done;
-    c->ac = malloc(sizeof *c->ac);
+    nl_ctx *c = cc->state;
+    c->o = &cc->o;
+    if (nl_modes("nlsim", &cc->o, &c->tm, &c->lat))
+        return CLI_EUSAGE;
+    if (!cc->o.have_dt)
+        cc->o.dt = 0.01;
+    if (cc->o.ncases != 1)
+        return cli_usage(cc, "give a single operating point");
+    if (cli_check_steps("nlsim", &cc->o) || nl_given_kind(c))
+        return CLI_EUSAGE;
+    return CLI_OK;
+}
+
+static int nlsim_run(cli_ctx *cc)
+{
+    nl_ctx *c = cc->state;
+    c->ac = cc->ac;
     c->t = malloc(sizeof *c->t);
     c->pt = malloc(sizeof *c->pt);
     c->w = malloc(sizeof *c->w);
-    rc = nl_main(c);
-    if (rc < 0) {
-        fprintf(stderr, "loadhq: %s\n", c->e.msg);
-        rc = CLI_EDATA;
-    }
-    free(c->ac);
+    int rc = nl_main(cc, c);
+    if (rc < 0)
+        rc = cli_fail(&c->e);
     free(c->t);
     free(c->pt);
     free(c->w);
     free(c->fc);
-done:
-    free(c);
     return rc;
+}
+
+static const cli_verb nlsim_verb = {
+    .name = "nlsim",
+    .help = nlsim_help,
+    .options = nlsim_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .state_size = sizeof(nl_ctx),
+    .check = nlsim_check,
+    .run = nlsim_run,
+};
+
+int cmd_nlsim(int argc, char **argv)
+{
+    return cli_verb_main(&nlsim_verb, argc, argv);
 }

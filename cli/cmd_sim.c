@@ -1,5 +1,5 @@
 /* loadhq sim — linear time response (eqs D66-D68) to the seed's inputs. */
-#include "cli.h"
+#include "verb.h"
 #include "loadhq/inputs.h"
 #include "loadhq/presets.h"
 
@@ -13,39 +13,37 @@ static const char *const sim_opts[] = {"--allow-extrapolation", "--n", "--bank",
                                        "--duration", "--preset", "--csv", "--json", "--plot",
                                        "--input-csv", "--x0", "--ic", NULL};
 
-static void sim_help(void)
-{
-    puts("usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json]\n"
-         "         --input step|pulse|doublet|impulse --on INPUT --magnitude M [--period P]\n"
-         "         | --preset NAME [--magnitude M] [--period P]\n"
-         "         | --input-csv HISTORY.csv\n"
-         "         [--x0 STATE=VALUE,...] [--ic MODE:STATE=VALUE] [--dt T] [--duration D]\n"
-         "\n"
-         "Time response by exact zero-order hold (one matrix exponential of [[A B][0 0]] T;\n"
-         "inputs held over each step).  M in the input's unit: deg for the surfaces\n"
-         "delta_e, delta_r, delta_a of the basic aircraft; a pilot input of the\n"
-         "flight_control section in its declared unit (lb, or rad if declared rad).  A pulse is\n"
-         "floor(P/2T) samples at +M, a doublet as many at +M then at -M (the seed's\n"
-         "program).  Defaults: dt 0.1 s (the seed's), duration 20 s.\n"
-         "--preset NAME: an input of the file's presets section (for: sim;\n"
-         "docs/data-format.md): a step, pulse or doublet on a surface's input, sized in its\n"
-         "unit (--magnitude overrides), of a fixed period or a mode's (--period overrides;\n"
-         "without that mode an error), or an initial condition on a mode's eigenvector\n"
-         "(--magnitude: the state's value, deg).  A preset on a pilot input that opens a\n"
-         "switch (open_while) flies the configuration's flight_control.simulate_as while\n"
-         "the input is in, the configuration after it.  data/a7d.yaml: the seed's Table 3-7,\n"
-         "pitch-doublet, rudder-doublet, bank-20, step-aileron.\n"
-         "--input-csv: header t_s then input names (each in M's unit above), time\n"
-         "increasing; sampled at kT by linear interpolation, zero before the first row,\n"
-         "the last value after it.\n"
-         "Initial state: --x0 alpha=0.02,phi_deg=10 (the state's unit, or degrees with\n"
-         "_deg); --ic dutch_roll:beta_deg=5 starts on the real part of a mode's\n"
-         "eigenvector scaled so that state has that value (Figures G24-G31).  Either\n"
-         "alone gives the free response.\n"
-         "CSV: t_s, every state (rad, rad/s, ft/s), n_z_g, a_y_ft_s2, delta_e_rad,\n"
-         "delta_r_rad, delta_a_rad.  --plot FILE draws a strip chart (V, alpha, q, theta,\n"
-         "beta, p, r, phi, n_z; angles in deg) instead of printing the table.");
-}
+static const char sim_help[] =
+    "usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json]\n"
+    "         --input step|pulse|doublet|impulse --on INPUT --magnitude M [--period P]\n"
+    "         | --preset NAME [--magnitude M] [--period P]\n"
+    "         | --input-csv HISTORY.csv\n"
+    "         [--x0 STATE=VALUE,...] [--ic MODE:STATE=VALUE] [--dt T] [--duration D]\n"
+    "\n"
+    "Time response by exact zero-order hold (one matrix exponential of [[A B][0 0]] T;\n"
+    "inputs held over each step).  M in the input's unit: deg for the surfaces\n"
+    "delta_e, delta_r, delta_a of the basic aircraft; a pilot input of the\n"
+    "flight_control section in its declared unit (lb, or rad if declared rad).  A pulse is\n"
+    "floor(P/2T) samples at +M, a doublet as many at +M then at -M (the seed's\n"
+    "program).  Defaults: dt 0.1 s (the seed's), duration 20 s.\n"
+    "--preset NAME: an input of the file's presets section (for: sim;\n"
+    "docs/data-format.md): a step, pulse or doublet on a surface's input, sized in its\n"
+    "unit (--magnitude overrides), of a fixed period or a mode's (--period overrides;\n"
+    "without that mode an error), or an initial condition on a mode's eigenvector\n"
+    "(--magnitude: the state's value, deg).  A preset on a pilot input that opens a\n"
+    "switch (open_while) flies the configuration's flight_control.simulate_as while\n"
+    "the input is in, the configuration after it.  data/a7d.yaml: the seed's Table 3-7,\n"
+    "pitch-doublet, rudder-doublet, bank-20, step-aileron.\n"
+    "--input-csv: header t_s then input names (each in M's unit above), time\n"
+    "increasing; sampled at kT by linear interpolation, zero before the first row,\n"
+    "the last value after it.\n"
+    "Initial state: --x0 alpha=0.02,phi_deg=10 (the state's unit, or degrees with\n"
+    "_deg); --ic dutch_roll:beta_deg=5 starts on the real part of a mode's\n"
+    "eigenvector scaled so that state has that value (Figures G24-G31).  Either\n"
+    "alone gives the free response.\n"
+    "CSV: t_s, every state (rad, rad/s, ft/s), n_z_g, a_y_ft_s2, delta_e_rad,\n"
+    "delta_r_rad, delta_a_rad.  --plot FILE draws a strip chart (V, alpha, q, theta,\n"
+    "beta, p, r, phi, n_z; angles in deg) instead of printing the table.";
 
 static int pilot_or_surface(const lhq_ss *ss, const char *name)
 {
@@ -387,8 +385,8 @@ static int sim_preset_initial(const cli_opts *o, const lhq_point *p, const lhq_p
 
 /* The run's context, set up by cmd_sim and its steps. */
 typedef struct {
-    cli_opts o;
-    lhq_aircraft *ac;
+    const cli_opts *o;
+    const lhq_aircraft *ac;
     lhq_point *p, *p2;
     lhq_expm_work *w;
     double *utab;
@@ -408,7 +406,7 @@ typedef struct {
 static int sim_preset(sim_ctx *c, const lhq_preset *pr)
 {
     static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     const int basic = c->cfg == LHQ_FCS_BASIC;
     if (pr->kind == LHQ_PRESET_INITIAL)
         return sim_preset_initial(o, c->p, pr, c->x0);
@@ -466,7 +464,7 @@ static int sim_preset(sim_ctx *c, const lhq_preset *pr)
  * code after the message. */
 static int sim_given_input(sim_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     lhq_excitation *ex = &c->ex;
     if (o->input_csv) {
         if (o->input) {
@@ -530,7 +528,7 @@ static lhq_status sim_output_rows(const lhq_aircraft *ac, const lhq_point *p, lh
 /* The strip chart of the run.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
 static int sim_plot_write(sim_ctx *c, const sim_run *run, int nsteps)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     const int n = c->p->model.nx;
     /* the aircraft states and n_z, angles and rates in degrees for reading */
     const int np = LHQ_NX_AIRCRAFT + 1;
@@ -569,7 +567,7 @@ static int sim_plot_write(sim_ctx *c, const sim_run *run, int nsteps)
 /* The rows as JSON or CSV.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
 static int sim_rows_write(sim_ctx *c, const sim_run *run, int nout)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     const int n = c->p->model.nx;
     sim_out so = {NULL, nout, o->dt};
     lhq_status sst;
@@ -608,7 +606,7 @@ static int sim_rows_write(sim_ctx *c, const sim_run *run, int nout)
  * completes, then write it.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
 static int sim_fly(sim_ctx *c)
 {
-    const cli_opts *o = &c->o;
+    const cli_opts *o = c->o;
     lhq_point *p = c->p;
     const int n = p->model.nx, nsteps = (int)floor(o->duration / o->dt + 1e-9);
     const int nout = n + 5;
@@ -651,26 +649,34 @@ static int sim_fly(sim_ctx *c)
     return sim_rows_write(c, &run, nout);
 }
 
-/* Load, choose the input, fly.  Returns an exit code; -1: e is to be printed. */
-static int sim_main(sim_ctx *c)
+/* Usage checks that need no aircraft. */
+static int sim_check(cli_ctx *cc)
 {
-    cli_opts *o = &c->o;
-    int cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    if (!c->ac || !c->p || !c->w || cli_load(o, c->ac))
-        return CLI_EDATA;
+    if (sim_exclusive(&cc->o, NULL))
+        return CLI_EUSAGE;
+    if (cc->o.ncases != 1)
+        return cli_usage(cc, "give a single operating point");
+    if (cli_check_steps("sim", &cc->o))
+        return CLI_EUSAGE;
+    return CLI_OK;
+}
+
+/* Choose the input, fly.  Returns an exit code; -1: e is to be printed. */
+static int sim_main(cli_ctx *cc, sim_ctx *c)
+{
+    const cli_opts *o = c->o;
     const lhq_preset *pr = o->preset ? sim_find_preset(c->ac, o) : NULL;
     if (o->preset && !pr)
         return CLI_EUSAGE;
     if (pr && sim_exclusive(o, pr))
         return CLI_EUSAGE;
-    if (cli_fcs_list("sim", o, c->ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("sim", "--fcs: give a single configuration");
+    if (cc->nf != 1) {
+        if (cc->nf > 1)
+            cli_usage(cc, "--fcs: give a single configuration");
         return CLI_EUSAGE;
     }
-    c->cfg = cfg[0];
-    memcpy(c->fname, fnames[0], sizeof c->fname);
+    c->cfg = cc->cfg[0];
+    memcpy(c->fname, cc->fnames[0], sizeof c->fname);
     if (lhq_point_run(c->ac, &o->cases[0], o->compat, c->cfg, c->p, &c->e) != LHQ_OK)
         return -1;
     int rc = pr ? sim_preset(c, pr) : sim_given_input(c);
@@ -687,45 +693,37 @@ static int sim_main(sim_ctx *c)
     return sim_fly(c);
 }
 
-int cmd_sim(int argc, char **argv)
+static int sim_run_verb(cli_ctx *cc)
 {
-    sim_ctx *c = calloc(1, sizeof *c);
-    if (!c)
-        return CLI_EDATA;
-    int rc = CLI_EUSAGE;
-    if (cli_parse(argc, argv, 2, "sim", sim_opts, &c->o))
-        goto done;
-    rc = CLI_OK;
-    if (c->o.help) {
-        sim_help();
-        goto done;
-    }
-    rc = CLI_EUSAGE;
-    if (sim_exclusive(&c->o, NULL))
-        goto done;
-    if (c->o.ncases != 1) {
-        cli_error("sim", "give a single operating point");
-        goto done;
-    }
-    if (cli_check_steps("sim", &c->o))
-        goto done;
-    c->ac = malloc(sizeof *c->ac);
+    sim_ctx *c = cc->state;
+    c->o = &cc->o;
+    c->ac = cc->ac;
     c->p = malloc(sizeof *c->p);
     c->w = malloc(sizeof *c->w);
     c->ex = (lhq_excitation){LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
     c->second = -1;
-    rc = sim_main(c);
-    if (rc < 0) {
-        fprintf(stderr, "loadhq: %s\n", c->e.msg);
-        rc = CLI_EDATA;
-    }
-    free(c->ac);
+    int rc = c->p && c->w ? sim_main(cc, c) : CLI_EDATA;
+    if (rc < 0)
+        rc = cli_fail(&c->e);
     free(c->p);
     free(c->p2);
     free(c->w);
     free(c->outs);
     free(c->utab);
-done:
-    free(c);
     return rc;
+}
+
+static const cli_verb sim_verb = {
+    .name = "sim",
+    .help = sim_help,
+    .options = sim_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .state_size = sizeof(sim_ctx),
+    .check = sim_check,
+    .run = sim_run_verb,
+};
+
+int cmd_sim(int argc, char **argv)
+{
+    return cli_verb_main(&sim_verb, argc, argv);
 }
