@@ -70,3 +70,6 @@ foreach(t ${lhq_tests})
     set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "PATH=${lhq_pybin}:$ENV{PATH}")
   endif()
 endforeach()
+add_test(NAME cli_presets
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_presets.sh $<TARGET_FILE:loadhq_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
