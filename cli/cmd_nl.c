@@ -823,9 +823,8 @@ static int nl_given_kind(nl_ctx *c)
 static int nl_find_preset(nl_ctx *c)
 {
     const cli_opts *o = c->o;
-    c->pr = lhq_preset_find(&c->ac->presets, c->ac->source, LHQ_PRESET_FOR_NLSIM, o->preset,
-                            &c->e);
-    if (!c->pr) {
+    if (lhq_preset_find(&c->ac->presets, c->ac->source, LHQ_PRESET_FOR_NLSIM, o->preset,
+                        &c->pr, &c->e)) {
         char names[LHQ_PRESETS_MAX * (LHQ_NAME_MAX + 4)];
         lhq_preset_names(&c->ac->presets, LHQ_PRESET_FOR_NLSIM, names, sizeof names);
         if (names[0])

@@ -298,9 +298,8 @@ static int sim_exclusive(const cli_opts *o, const lhq_preset *pr)
 static const lhq_preset *sim_find_preset(const lhq_aircraft *ac, const cli_opts *o)
 {
     lhq_error e;
-    const lhq_preset *pr = lhq_preset_find(&ac->presets, ac->source, LHQ_PRESET_FOR_SIM,
-                                           o->preset, &e);
-    if (!pr) {
+    const lhq_preset *pr;
+    if (lhq_preset_find(&ac->presets, ac->source, LHQ_PRESET_FOR_SIM, o->preset, &pr, &e)) {
         char names[LHQ_PRESETS_MAX * (LHQ_NAME_MAX + 4)];
         lhq_preset_names(&ac->presets, LHQ_PRESET_FOR_SIM, names, sizeof names);
         if (names[0])

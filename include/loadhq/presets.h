@@ -46,10 +46,11 @@ typedef struct {
     lhq_preset p[LHQ_PRESETS_MAX];
 } lhq_presets;
 
-/* The preset `name` for `verb`; NULL with err set ("FILE: presets: ..."),
- * naming the presets there are or saying the file has none. */
-const lhq_preset *lhq_preset_find(const lhq_presets *ps, const char *source, lhq_preset_for verb,
-                                  const char *name, lhq_error *err);
+/* The preset `name` for `verb` into *out; else *out NULL and err set
+ * ("FILE: presets: ...", source naming the file), naming the presets there
+ * are (LHQ_EVALUE) or saying the file has none (LHQ_EMISSING). */
+lhq_status lhq_preset_find(const lhq_presets *ps, const char *source, lhq_preset_for verb,
+                           const char *name, const lhq_preset **out, lhq_error *err);
 
 /* The names of verb's presets as "a, b, c or d" into buf (empty: none). */
 void lhq_preset_names(const lhq_presets *ps, lhq_preset_for verb, char *buf, size_t len);

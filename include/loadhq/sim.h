@@ -170,7 +170,9 @@ lhq_status lhq_roll_into_turn(const lhq_aircraft *ac, double turn_rate, double *
  * the trim aileron trim_da (a step from the trim), rad.  A control system:
  * frac of full_force (its unit; NaN: the force whose static gain to the
  * aileron through the control system commands the full travel) on pilot
- * input `input`, signed so that it rolls into the turn. */
+ * input `input`, signed so that it rolls into the turn.  LHQ_EVALUE when
+ * the control system has no finite static gain from that input to the
+ * aileron (the sign needs it even with full_force given). */
 lhq_status lhq_roll_step_size(const lhq_aircraft *ac, const lhq_trim *t, int config, int input,
                               double turn_rate, double trim_da, double frac, double full_force,
                               double *magnitude, lhq_error *err);

@@ -188,19 +188,20 @@ void lhq_preset_names(const lhq_presets *ps, lhq_preset_for verb, char *buf, siz
     }
 }
 
-const lhq_preset *lhq_preset_find(const lhq_presets *ps, const char *source, lhq_preset_for verb,
-                                  const char *name, lhq_error *err)
+lhq_status lhq_preset_find(const lhq_presets *ps, const char *source, lhq_preset_for verb,
+                           const char *name, const lhq_preset **out, lhq_error *err)
 {
+    *out = NULL;
     for (int i = 0; i < ps->n; i++)
-        if (ps->p[i].verb == verb && strcmp(ps->p[i].name, name) == 0)
-            return &ps->p[i];
+        if (ps->p[i].verb == verb && strcmp(ps->p[i].name, name) == 0) {
+            *out = &ps->p[i];
+            return LHQ_OK;
+        }
     char names[LHQ_PRESETS_MAX * (LHQ_NAME_MAX + 4)];
     lhq_preset_names(ps, verb, names, sizeof names);
     if (!names[0])
-        lhq_error_set(err, LHQ_EMISSING, "%s: presets: the file defines no %s presets ('%s' "
-                      "asked for)", source, verb_name[verb], name);
-    else
-        lhq_error_set(err, LHQ_EVALUE, "%s: presets: '%s' is not a %s preset (%s)", source,
-                      name, verb_name[verb], names);
-    return NULL;
+        return lhq_error_set(err, LHQ_EMISSING, "%s: presets: the file defines no %s presets "
+                             "('%s' asked for)", source, verb_name[verb], name);
+    return lhq_error_set(err, LHQ_EVALUE, "%s: presets: '%s' is not a %s preset (%s)", source,
+                         name, verb_name[verb], names);
 }
