@@ -18,8 +18,9 @@ static const char hq_help[] =
     "C) n/alpha minimum (3.2.2.1.1, Figures 1-3), phugoid (3.2.1.2), dutch roll zeta,\n"
     "zeta*omega (raised for omega^2|phi/beta| > 20) and omega (3.3.1.1), roll-mode time\n"
     "constant (3.3.1.2), spiral time to double (3.3.1.3), for every Class and Category.\n"
-    "Defaults: Class IV, Category A (the A-7D, seed Chapter V).  Each result names the\n"
-    "bound that decided it and whether that bound is confirmed.\n"
+    "Class and category default to the file's handling_qualities (class, category);\n"
+    "without either, give --class and --category.  Each result names the bound that\n"
+    "decided it and whether that bound is confirmed.\n"
     "  --roll-input M      also fly a step roll command of M (lb of aileron stick force,\n"
     "                      or deg of delta_a for the basic aircraft; the full-\n"
     "                      deflection input, 10 s at dt 0.01) for roll performance\n"
@@ -38,8 +39,8 @@ static const char hq_help[] =
 /* --roll-input is the full-deflection command (MIL-F-8785C 3.3.4): finite and
  * non-zero; for the basic aircraft within the aileron travel of surface_limits
  * (90 deg without one); through a control system, whose linear model takes the
- * limiters at their small-signal gain (the seed's 25 lb commands 2.1 times the
- * A-7D's travel), the aileron it commands statically at most 10 times that
+ * limiters at their small-signal gain (the seed's 25 lb commands 2.1 times its
+ * aircraft's travel), the aileron it commands statically at most 10 times that
  * travel.  Beyond, the linear step roll is no answer for any level. */
 static int roll_input_check(const lhq_aircraft *ac, const lhq_point *p, int cfg, int in,
                             double mag, lhq_error *e)
@@ -100,8 +101,6 @@ static int hq_check(cli_ctx *c)
         if (!o->have_magnitude)
             return cli_usage(c, "--roll-model needs --roll-input (the step roll command)");
     }
-    st->cls = LHQ_CLASS_IV;
-    st->cat = LHQ_CAT_A;
     lhq_error e;
     if ((o->cls && lhq_class_parse(o->cls, &st->cls, &e)) ||
         (o->category && lhq_category_parse(o->category, &st->cat, &e)))
@@ -119,7 +118,25 @@ static int hq_check(cli_ctx *c)
             return cli_usage(c, "--speed-range: expected VL, L, M or H (got '%s')",
                              o->speed_range);
     }
-    return hq_check_speed(c, st);
+    return st->have_cls ? hq_check_speed(c, st) : CLI_OK;
+}
+
+/* The class and category not given on the command line: the file's
+ * handling_qualities (read and checked by the aircraft reader), else a usage
+ * error, since the levels mean nothing without them. */
+static int hq_resolve_class(const cli_ctx *c, hq_state *st)
+{
+    const lhq_aircraft *ac = c->ac;
+    lhq_error e;
+    if (!st->have_cls && !ac->hq_class[0])
+        return cli_usage(c, "give --class (%s has no handling_qualities.class)", c->o.file);
+    if (!st->have_cat && !ac->hq_category[0])
+        return cli_usage(c, "give --category (%s has no handling_qualities.category)",
+                         c->o.file);
+    if ((!st->have_cls && lhq_class_parse(ac->hq_class, &st->cls, &e)) ||
+        (!st->have_cat && lhq_category_parse(ac->hq_category, &st->cat, &e)))
+        return cli_fail(&e);
+    return st->have_cls ? CLI_OK : hq_check_speed(c, st);
 }
 
 /* the roll step of --roll-input: time to bank and the roll-rate oscillation ratio */
@@ -167,28 +184,25 @@ static void hq_inputs(const lhq_point *p, const lhq_hqparams *h, lhq_hq_inputs *
         in->t_bank[a] = NAN;
 }
 
-/* case i (load factor i / nf, configuration i % nf): its evaluation, and its
- * point of the short-period chart */
+/* case i (load factor i / nf, configuration i % nf): the criteria's inputs,
+ * and its point of the short-period chart */
 static lhq_status hq_case(const cli_ctx *c, const hq_state *st, int i, lhq_point *p,
-                          lhq_hq_eval *ev, lhq_cap_chart *chart, lhq_error *e)
+                          lhq_hq_inputs *in, lhq_cap_chart *chart, lhq_error *e)
 {
     const int nf = c->nf, cfg = c->cfg[i % nf];
     lhq_hqparams h;
-    lhq_hq_inputs in;
     lhq_status s;
     if ((s = lhq_point_run(c->ac, &c->o.cases[i / nf], c->o.compat, cfg, p, e)) != LHQ_OK ||
         (s = lhq_hqparams_compute(c->ac, p, cfg, &h, e)) != LHQ_OK)
         return s;
-    hq_inputs(p, &h, &in);
+    hq_inputs(p, &h, in);
     if (c->o.have_magnitude && h.aileron_in >= 0 &&
-        (s = hq_roll(c, st, i, p, h.aileron_in, &in, e)) != LHQ_OK)
-        return s;
-    if ((s = lhq_hq_evaluate(&in, st->cls, st->cat, ev, e)) != LHQ_OK)
+        (s = hq_roll(c, st, i, p, h.aileron_in, in, e)) != LHQ_OK)
         return s;
     if (c->o.plot) { /* hq_run checked the chart's capacity */
         chart->n[i / nf] = p->trim.n;
         chart->n_alpha[i % nf][i / nf] = h.n_alpha;
-        chart->omega[i % nf][i / nf] = in.sp_omega_n;
+        chart->omega[i % nf][i / nf] = in->sp_omega_n;
     }
     return LHQ_OK;
 }
@@ -279,7 +293,7 @@ static void hq_text(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
 }
 
 /* every case, then the chart or the table */
-static int hq_all(const cli_ctx *c, const hq_state *st, lhq_hq_eval *ev, double *ns,
+static int hq_all(const cli_ctx *c, hq_state *st, lhq_hq_eval *ev, double *ns,
                   lhq_cap_chart *chart)
 {
     lhq_point *p = malloc(sizeof *p);
@@ -287,11 +301,21 @@ static int hq_all(const cli_ctx *c, const hq_state *st, lhq_hq_eval *ev, double 
         return CLI_EDATA;
     lhq_error e;
     lhq_status s = LHQ_OK;
-    for (int i = 0; s == LHQ_OK && i < c->o.ncases * c->nf; i++) {
-        s = hq_case(c, st, i, p, &ev[i], chart, &e);
+    int rc = CLI_OK;
+    for (int i = 0; s == LHQ_OK && rc == CLI_OK && i < c->o.ncases * c->nf; i++) {
+        lhq_hq_inputs in;
+        s = hq_case(c, st, i, p, &in, chart, &e);
         ns[i] = p->trim.n;
+        /* the levels need the class from here: the first point's data errors
+         * (an operating point beyond the envelope) are reported before it */
+        if (s == LHQ_OK && i == 0)
+            rc = hq_resolve_class(c, st);
+        if (s == LHQ_OK && rc == CLI_OK)
+            s = lhq_hq_evaluate(&in, st->cls, st->cat, &ev[i], &e);
     }
     free(p);
+    if (rc != CLI_OK)
+        return rc;
     if (s == LHQ_OK && c->o.plot)
         s = hq_plot(c, st, chart, &e);
     if (s != LHQ_OK)

@@ -85,6 +85,12 @@ typedef struct {
 
     lhq_fcs fcs;             /* flight control system (fcs.present = 0: none) */
 
+    /* handling_qualities (optional, src/model/hq_class_reader.c): the MIL-F-8785C
+     * class (I, II-C, II-L, III, IV) and category (A, B, C) the aircraft is rated
+     * against unless the caller says otherwise; "" when the file gives none */
+    char hq_class[LHQ_NAME_MAX];
+    char hq_category[LHQ_NAME_MAX];
+
     /* added for issue 10 item 5 (fields of other changes may follow) */
     lhq_presets presets;     /* the optional presets: section (sim, nlsim --preset) */
 } lhq_aircraft;
