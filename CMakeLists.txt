@@ -41,16 +41,17 @@ set(LOADHQ_CORE      src/core/error.c src/core/text.c src/core/units.c src/core/
                      src/core/compat.c)
 set(LOADHQ_IO        src/io/file_io.c src/io/yaml_reader.c)
 set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c
-                     src/model/hq_class_reader.c)
+                     src/model/hq_class_reader.c src/model/presets_reader.c)
 set(LOADHQ_TRIM      src/trim/trim.c)
 set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
                      src/linear/matrix_exponential.c)
 set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eigenvectors.c
                      src/analysis/transfer_functions.c src/analysis/hq_parameters.c
                      src/analysis/time_response.c src/analysis/input_history.c
-                     src/analysis/flight_test.c src/analysis/figure_list.c)
+                     src/analysis/flight_test.c src/analysis/figure_list.c
+                     src/analysis/input_selection.c src/analysis/roll_response.c)
 set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs.c
-                     src/nonlinear/nonlinear_sim.c)
+                     src/nonlinear/nonlinear_sim.c src/nonlinear/nonlinear_point.c)
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
 # libloadhq is compiled once (position-independent, symbols hidden unless a

@@ -159,6 +159,7 @@ static int number_opt(const char *verb, const char *a, const char *v, cli_opts *
         o->have_period = 1;
     } else if (a[3] == 't') {
         o->dt = x;
+        o->have_dt = 1;
     } else {
         o->duration = x;
     }

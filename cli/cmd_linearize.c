@@ -1,5 +1,6 @@
 /* loadhq linearize — the 8x8 A and 8x3 B of the seed's Tables 2-6..2-8. */
 #include "verb.h"
+#include "loadhq/nlpoint.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -216,20 +217,8 @@ static int lin_at_nltrim(cli_ctx *c, lhq_point *pt)
     if (o->alpha_tables && lhq_tables_mode_parse(o->alpha_tables, &tm, &e))
         return cli_usage(c, "--alpha-tables: %s", e.msg);
     lhq_nltrim nt;
-    if (lhq_nltrim_solve(ac, &o->cases[0], LHQ_NLTRIM_COORDINATED, tm, &nt, &e) ||
-        lhq_nltrim_as_trim(ac, &nt, tm, &pt->trim, &e) ||
-        lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e))
-        return cli_fail(&e);
-    pt->trim.compat = o->compat;
-    lhq_accel_rows acc;
-    lhq_point_work ws;
-    if (lhq_linearize(ac, &pt->trim, o->compat, &pt->basic, &e) != LHQ_OK)
-        return cli_fail(&e);
-    lhq_accel_rows_at(ac, &pt->trim, &acc);
-    if (c->cfg[0] == LHQ_FCS_BASIC)
-        pt->model = pt->basic;
-    else if (lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, c->cfg[0], o->compat, &ws.fcs,
-                              &pt->model, &pt->surf, &e) != LHQ_OK)
+    if (lhq_point_model_nltrim(ac, &o->cases[0], LHQ_NLTRIM_COORDINATED, tm, o->compat,
+                               c->cfg[0], LHQ_NLPOINT_ANALYTIC, &nt, pt, &e) != LHQ_OK)
         return cli_fail(&e);
     return CLI_OK;
 }

@@ -2,7 +2,10 @@
  * (docs/nonlinear-model.md): its steady-turn trim beside the linear trim,
  * its numerical linearization, and its time response beside the linear
  * prediction (the seed's recommendation R1). */
-#include "cli.h"
+#include "verb.h"
+#include "loadhq/inputs.h"
+#include "loadhq/nlpoint.h"
+#include "loadhq/presets.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -57,162 +60,193 @@ static void lin_values(const lhq_trim *l, double b[10])
 static const char *const nltrim_opts[] = {"--allow-extrapolation", "--n", "--bank", "--turn-rate", "--json", "--csv",
                                           "--format", "--lateral", "--alpha-tables", NULL};
 
-static void nltrim_help(void)
-{
-    puts("usage: loadhq nltrim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
-         "                     [--lateral coordinated|zero-aileron]\n"
-         "                     [--alpha-tables clamp|file|extrapolate] [--json | --csv]\n"
-         "\n"
-         "Steady level turn of the non-linear model (gsl_multiroot): alpha, beta,\n"
-         "delta_e, delta_a, delta_r, thrust and phi such that every rate of the\n"
-         "12-state model is zero, beside the linear trim of `loadhq trim`.\n"
-         "  --lateral      coordinated: zero lateral acceleration (default);\n"
-         "                 zero-aileron: no roll control, as flown in the mechanical mode\n"
-         "  --alpha-tables beyond a derivative table: hold the end value (clamp, default),\n"
-         "                 as the file says (file), or extend the end segment\n"
-         "Angles in deg, rates in deg/s, thrust in lb.");
-}
+static const char nltrim_help[] =
+    "usage: loadhq nltrim FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
+    "                     [--lateral coordinated|zero-aileron]\n"
+    "                     [--alpha-tables clamp|file|extrapolate] [--json | --csv]\n"
+    "\n"
+    "Steady level turn of the non-linear model (gsl_multiroot): alpha, beta,\n"
+    "delta_e, delta_a, delta_r, thrust and phi such that every rate of the\n"
+    "12-state model is zero, beside the linear trim of `loadhq trim`.\n"
+    "  --lateral      coordinated: zero lateral acceleration (default);\n"
+    "                 zero-aileron: no roll control input\n"
+    "  --alpha-tables beyond a derivative table: hold the end value (clamp, default),\n"
+    "                 as the file says (file), or extend the end segment\n"
+    "Angles in deg, rates in deg/s, thrust in lb.";
 
-int cmd_nltrim(int argc, char **argv)
-{
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "nltrim", nltrim_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        nltrim_help();
-        return CLI_OK;
-    }
+/* What nltrim and nllinearize keep between check and run (c->state). */
+typedef struct {
     lhq_tables_mode tm;
     lhq_nltrim_lateral lat;
-    if (nl_modes("nltrim", &o, &tm, &lat))
+} nl_modes_state;
+
+static int nltrim_check(cli_ctx *c)
+{
+    nl_modes_state *s = c->state;
+    if (nl_modes(c->verb->name, &c->o, &s->tm, &s->lat))
         return CLI_EUSAGE;
-    if (strcmp(o.format, "m") == 0) {
-        cli_error("nltrim", "--format m is for linearize only");
-        return CLI_EUSAGE;
-    }
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_nltrim *nt = malloc(sizeof *nt * (size_t)o.ncases);
-    lhq_trim *lt = malloc(sizeof *lt * (size_t)o.ncases);
-    lhq_trim *nb = malloc(sizeof *nb * (size_t)o.ncases); /* the non-linear trims' data flags */
-    int rc = CLI_EDATA;
-    if (!ac || !nt || !lt || !nb || cli_load(&o, ac))
-        goto out;
-    for (int i = 0; i < o.ncases; i++) {
-        lhq_error e;
-        lhq_trim at;
-        if (lhq_nltrim_solve(ac, &o.cases[i], lat, tm, &nt[i], &e) != LHQ_OK ||
-            lhq_trim_solve(ac, &o.cases[i], LHQ_COMPAT_NONE, &lt[i], &e) != LHQ_OK ||
-            lhq_nltrim_as_trim(ac, &nt[i], tm, &at, &e) != LHQ_OK) {
-            fprintf(stderr, "loadhq: %s\n", e.msg);
-            goto out;
-        }
-        nb[i] = at;
-    }
-    static const char *const keys[] = {"alpha_deg", "beta_deg", "theta_deg", "phi_deg",
-                                       "p_deg_s", "q_deg_s", "r_deg_s", "delta_e_deg",
-                                       "delta_r_deg", "delta_a_deg"};
-    if (strcmp(o.format, "json") == 0) {
-        jout j;
-        j_start(&j, stdout);
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format m is for linearize only");
+    return CLI_OK;
+}
+
+static const char *const nltrim_keys[10] = {"alpha_deg", "beta_deg", "theta_deg", "phi_deg",
+                                            "p_deg_s", "q_deg_s", "r_deg_s", "delta_e_deg",
+                                            "delta_r_deg", "delta_a_deg"};
+
+/* The trims as JSON; non-zero when stdout failed. */
+static int nltrim_json(const cli_ctx *c, lhq_nltrim_lateral lat, const lhq_nltrim *nt,
+                       const lhq_trim *lt, const lhq_trim *nb)
+{
+    jout j;
+    j_start(&j, stdout);
+    j_obj(&j);
+    j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "lateral", lat == LHQ_NLTRIM_COORDINATED ? "coordinated" : "zero-aileron");
+    j_karr(&j, "cases");
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_nltrim *t = &nt[i];
+        const lhq_trim *l = &lt[i];
+        double a[10], b[10];
+        nl_values(t, a);
+        lin_values(l, b);
         j_obj(&j);
-        j_kstr(&j, "aircraft", ac->name);
-        j_kstr(&j, "file", o.file);
-        j_kstr(&j, "lateral", lat == LHQ_NLTRIM_COORDINATED ? "coordinated" : "zero-aileron");
-        j_karr(&j, "cases");
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_nltrim *t = &nt[i];
-            const lhq_trim *l = &lt[i];
-            double a[10], b[10];
-            nl_values(t, a);
-            lin_values(l, b);
-            j_obj(&j);
-            j_knum(&j, "n", t->n);
-            j_knum(&j, "turn_rate_deg_s", d(t->turn_rate));
-            for (int k = 0; k < 10; k++)
-                j_knum(&j, keys[k], d(a[k]));
-            j_knum(&j, "thrust_lb", t->u.thrust);
-            j_knum(&j, "a_y_ft_s2", cli_nz(t->a_y));
-            j_knum(&j, "n_z_g", t->n_z);
-            j_kint(&j, "iterations", t->iterations);
-            j_karr(&j, "residuals");
-            for (int k = 0; k < LHQ_NLTRIM_NU; k++)
-                j_num(&j, t->residual[k]);
-            j_end(&j);
-            cli_beyond_json(&j, "beyond_data", nb[i].beyond);
-            j_kobj(&j, "linear");
-            for (int k = 0; k < 10; k++)
-                j_knum(&j, keys[k], d(b[k]));
-            cli_beyond_json(&j, "beyond_data", l->beyond);
-            j_end(&j);
-            j_end(&j);
-        }
+        j_knum(&j, "n", t->n);
+        j_knum(&j, "turn_rate_deg_s", d(t->turn_rate));
+        for (int k = 0; k < 10; k++)
+            j_knum(&j, nltrim_keys[k], d(a[k]));
+        j_knum(&j, "thrust_lb", t->u.thrust);
+        j_knum(&j, "a_y_ft_s2", cli_nz(t->a_y));
+        j_knum(&j, "n_z_g", t->n_z);
+        j_kint(&j, "iterations", t->iterations);
+        j_karr(&j, "residuals");
+        for (int k = 0; k < LHQ_NLTRIM_NU; k++)
+            j_num(&j, t->residual[k]);
+        j_end(&j);
+        cli_beyond_json(&j, "beyond_data", nb[i].beyond);
+        j_kobj(&j, "linear");
+        for (int k = 0; k < 10; k++)
+            j_knum(&j, nltrim_keys[k], d(b[k]));
+        cli_beyond_json(&j, "beyond_data", l->beyond);
         j_end(&j);
         j_end(&j);
-        if (j_finish(&j))
-            goto out;
-    } else if (strcmp(o.format, "csv") == 0) {
-        printf("n,turn_rate_deg_s");
+    }
+    j_end(&j);
+    j_end(&j);
+    return j_finish(&j);
+}
+
+static void nltrim_csv(const cli_ctx *c, const lhq_nltrim *nt, const lhq_trim *lt)
+{
+    printf("n,turn_rate_deg_s");
+    for (int k = 0; k < 10; k++)
+        printf(",%s", nltrim_keys[k]);
+    printf(",thrust_lb,a_y_ft_s2,n_z_g,iterations");
+    for (int k = 0; k < 10; k++)
+        printf(",linear_%s", nltrim_keys[k]);
+    putchar('\n');
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_nltrim *t = &nt[i];
+        double a[10], b[10];
+        nl_values(t, a);
+        lin_values(&lt[i], b);
+        printf("%.10g,%.10g", t->n, d(t->turn_rate));
         for (int k = 0; k < 10; k++)
-            printf(",%s", keys[k]);
-        printf(",thrust_lb,a_y_ft_s2,n_z_g,iterations");
+            printf(",%.10g", d(a[k]));
+        printf(",%.10g,%.10g,%.10g,%d", t->u.thrust, cli_nz(t->a_y), t->n_z, t->iterations);
         for (int k = 0; k < 10; k++)
-            printf(",linear_%s", keys[k]);
+            printf(",%.10g", d(b[k]));
         putchar('\n');
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_nltrim *t = &nt[i];
-            const lhq_trim *l = &lt[i];
-            double a[10], b[10];
-            nl_values(t, a);
-            lin_values(l, b);
-            printf("%.10g,%.10g", t->n, d(t->turn_rate));
-            for (int k = 0; k < 10; k++)
-                printf(",%.10g", d(a[k]));
-            printf(",%.10g,%.10g,%.10g,%d", t->u.thrust, cli_nz(t->a_y), t->n_z, t->iterations);
-            for (int k = 0; k < 10; k++)
-                printf(",%.10g", d(b[k]));
-            putchar('\n');
+    }
+}
+
+static void nltrim_text(const cli_ctx *c, const nl_modes_state *s, const lhq_nltrim *nt,
+                        const lhq_trim *lt, const lhq_trim *nb)
+{
+    const lhq_aircraft *ac = c->ac;
+    printf("%s — non-linear steady level turn trim (%s; alpha tables: %s)\n", ac->name,
+           s->lat == LHQ_NLTRIM_COORDINATED ? "coordinated, a_y = 0" : "zero aileron",
+           s->tm == LHQ_TABLES_CLAMP ? "clamp" : s->tm == LHQ_TABLES_FILE ? "file" : "extrapolate");
+    static const char *const lab[] = {"alpha (deg)", "beta (deg)", "theta (deg)",
+                                      "phi, body (deg)", "p (deg/s)", "q (deg/s)",
+                                      "r (deg/s)", "delta_e (deg)", "delta_r (deg)",
+                                      "delta_a (deg)"};
+    for (int i = 0; i < c->o.ncases; i++) {
+        const lhq_nltrim *t = &nt[i];
+        const lhq_trim *l = &lt[i];
+        double a[10], b[10];
+        nl_values(t, a);
+        lin_values(l, b);
+        printf("\nn = %g g, turn rate %.3f deg/s, thrust %.1f lb, n_z %.4f g, %d iterations\n",
+               t->n, d(t->turn_rate), t->u.thrust, t->n_z, t->iterations);
+        printf("  %-18s %12s %12s %12s\n", "quantity", "non-linear", "linear", "difference");
+        for (int k = 0; k < 10; k++)
+            printf("  %-18s %12.4f %12.4f %12.4f\n", lab[k], d(a[k]), d(b[k]),
+                   cli_nz(d(a[k]) - d(b[k])));
+        char what[LHQ_ERRMSG_MAX];
+        if (nb[i].beyond) {
+            lhq_trim_beyond_text(ac, &nb[i], nb[i].beyond, what, sizeof what);
+            printf("  BEYOND THE DATA (non-linear trim): %s\n", what);
         }
+        if (l->beyond) {
+            lhq_trim_beyond_text(ac, l, l->beyond, what, sizeof what);
+            printf("  BEYOND THE DATA (linear trim): %s\n", what);
+        }
+    }
+    puts("\nThe linear trim (eqs D23-D55) balances lift against n W without thrust; the\n"
+         "non-linear one carries the thrust and its effect on the trim sideslip\n"
+         "(docs/nonlinear-model.md).");
+}
+
+static int nltrim_run(cli_ctx *c)
+{
+    const nl_modes_state *s = c->state;
+    const cli_opts *o = &c->o;
+    lhq_nltrim *nt = malloc(sizeof *nt * (size_t)o->ncases);
+    lhq_trim *lt = malloc(sizeof *lt * (size_t)o->ncases);
+    lhq_trim *nb = malloc(sizeof *nb * (size_t)o->ncases); /* the non-linear trims' data flags */
+    int rc = CLI_EDATA;
+    if (!nt || !lt || !nb)
+        goto out;
+    for (int i = 0; i < o->ncases; i++) {
+        lhq_error e;
+        if (lhq_nltrim_solve(c->ac, &o->cases[i], s->lat, s->tm, &nt[i], &e) != LHQ_OK ||
+            lhq_trim_solve(c->ac, &o->cases[i], LHQ_COMPAT_NONE, &lt[i], &e) != LHQ_OK ||
+            lhq_nltrim_as_trim(c->ac, &nt[i], s->tm, &nb[i], &e) != LHQ_OK) {
+            rc = cli_fail(&e);
+            goto out;
+        }
+    }
+    if (cli_format_is(c, "json")) {
+        if (nltrim_json(c, s->lat, nt, lt, nb))
+            goto out;
+    } else if (cli_format_is(c, "csv")) {
+        nltrim_csv(c, nt, lt);
     } else {
-        printf("%s — non-linear steady level turn trim (%s; alpha tables: %s)\n", ac->name,
-               lat == LHQ_NLTRIM_COORDINATED ? "coordinated, a_y = 0" : "zero aileron",
-               tm == LHQ_TABLES_CLAMP ? "clamp" : tm == LHQ_TABLES_FILE ? "file" : "extrapolate");
-        static const char *const lab[] = {"alpha (deg)", "beta (deg)", "theta (deg)",
-                                          "phi, body (deg)", "p (deg/s)", "q (deg/s)",
-                                          "r (deg/s)", "delta_e (deg)", "delta_r (deg)",
-                                          "delta_a (deg)"};
-        for (int i = 0; i < o.ncases; i++) {
-            const lhq_nltrim *t = &nt[i];
-            const lhq_trim *l = &lt[i];
-            double a[10], b[10];
-            nl_values(t, a);
-            lin_values(l, b);
-            printf("\nn = %g g, turn rate %.3f deg/s, thrust %.1f lb, n_z %.4f g, %d iterations\n",
-                   t->n, d(t->turn_rate), t->u.thrust, t->n_z, t->iterations);
-            printf("  %-18s %12s %12s %12s\n", "quantity", "non-linear", "linear", "difference");
-            for (int k = 0; k < 10; k++)
-                printf("  %-18s %12.4f %12.4f %12.4f\n", lab[k], d(a[k]), d(b[k]),
-                       cli_nz(d(a[k]) - d(b[k])));
-            char what[LHQ_ERRMSG_MAX];
-            if (nb[i].beyond) {
-                lhq_trim_beyond_text(ac, &nb[i], nb[i].beyond, what, sizeof what);
-                printf("  BEYOND THE DATA (non-linear trim): %s\n", what);
-            }
-            if (l->beyond) {
-                lhq_trim_beyond_text(ac, l, l->beyond, what, sizeof what);
-                printf("  BEYOND THE DATA (linear trim): %s\n", what);
-            }
-        }
-        puts("\nThe linear trim (eqs D23-D55) balances lift against n W without thrust; the\n"
-             "non-linear one carries the thrust and its effect on the trim sideslip\n"
-             "(docs/nonlinear-model.md).");
+        nltrim_text(c, s, nt, lt, nb);
     }
     rc = CLI_OK;
 out:
-    free(ac);
     free(nt);
     free(lt);
     free(nb);
     return rc;
+}
+
+static const cli_verb nltrim_verb = {
+    .name = "nltrim",
+    .help = nltrim_help,
+    .options = nltrim_opts,
+    .flags = CLI_VERB_AIRCRAFT,
+    .state_size = sizeof(nl_modes_state),
+    .check = nltrim_check,
+    .run = nltrim_run,
+};
+
+int cmd_nltrim(int argc, char **argv)
+{
+    return cli_verb_main(&nltrim_verb, argc, argv);
 }
 
 /* ---- nllinearize ------------------------------------------------------ */
@@ -220,77 +254,68 @@ out:
 static const char *const nllin_opts[] = {"--allow-extrapolation", "--n", "--bank", "--turn-rate", "--format", "--json",
                                          "--csv", "--fcs", "--lateral", "--alpha-tables", NULL};
 
-static void nllin_help(void)
+static const char nllin_help[] =
+    "usage: loadhq nllinearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
+    "                          [--lateral coordinated|zero-aileron]\n"
+    "                          [--alpha-tables clamp|file|extrapolate]\n"
+    "                          [--format text|json|csv|m]\n"
+    "\n"
+    "A and B of the non-linear model at its trim by central differences, in the state\n"
+    "and input order of `loadhq linearize` (V, alpha, q, theta, beta, p, r, phi;\n"
+    "delta_e, delta_r, delta_a).  With --fcs the linear part of the flight control\n"
+    "system is closed around it as in linearize.";
+
+static int nllin_check(cli_ctx *c)
 {
-    puts("usage: loadhq nllinearize FILE [--n N | --bank DEG | --turn-rate DEG_S] [--fcs NAME]\n"
-         "                          [--lateral coordinated|zero-aileron]\n"
-         "                          [--alpha-tables clamp|file|extrapolate]\n"
-         "                          [--format text|json|csv|m]\n"
-         "\n"
-         "A and B of the non-linear model at its trim by central differences, in the state\n"
-         "and input order of `loadhq linearize` (V, alpha, q, theta, beta, p, r, phi;\n"
-         "delta_e, delta_r, delta_a).  With --fcs the linear part of the flight control\n"
-         "system is closed around it as in linearize.");
+    nl_modes_state *s = c->state;
+    if (nl_modes(c->verb->name, &c->o, &s->tm, &s->lat))
+        return CLI_EUSAGE;
+    if (c->o.ncases != 1)
+        return cli_usage(c, "give a single operating point (got %d)", c->o.ncases);
+    return CLI_OK;
 }
 
-int cmd_nllinearize(int argc, char **argv)
+static int nllin_run(cli_ctx *c)
 {
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "nllinearize", nllin_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        nllin_help();
-        return CLI_OK;
-    }
-    lhq_tables_mode tm;
-    lhq_nltrim_lateral lat;
-    if (nl_modes("nllinearize", &o, &tm, &lat))
-        return CLI_EUSAGE;
-    if (o.ncases != 1) {
-        cli_error("nllinearize", "give a single operating point (got %d)", o.ncases);
+    const nl_modes_state *s = c->state;
+    if (c->nf != 1) {
+        if (c->nf > 1)
+            cli_usage(c, "--fcs: give a single configuration (got %d)", c->nf);
         return CLI_EUSAGE;
     }
-    lhq_aircraft *ac = malloc(sizeof *ac);
     lhq_point *pt = malloc(sizeof *pt);
     lhq_nltrim *t = malloc(sizeof *t);
-    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
     lhq_error e;
-    if (!ac || !pt || !t || cli_load(&o, ac))
+    int rc = CLI_EDATA;
+    if (!pt || !t)
         goto out;
-    if (cli_fcs_list("nllinearize", &o, ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("nllinearize", "--fcs: give a single configuration (got %d)", nf);
-        rc = CLI_EUSAGE;
+    if (lhq_point_model_nltrim(c->ac, &c->o.cases[0], s->lat, s->tm, LHQ_COMPAT_NONE, c->cfg[0],
+                               LHQ_NLPOINT_NUMERICAL, t, pt, &e)) {
+        rc = cli_fail(&e);
         goto out;
     }
-    lhq_nl_model m = {ac, tm, 0.0, 0, 0};
-    if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e) ||
-        lhq_nltrim_as_trim(ac, t, tm, &pt->trim, &e) ||
-        lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e) ||
-        lhq_nl_linearize(&m, t, &pt->basic, &e))
-        goto fail;
-    if (cfg[0] == LHQ_FCS_BASIC) {
-        pt->model = pt->basic;
-    } else {
-        lhq_accel_rows acc;
-        lhq_point_work ws;
-        if (lhq_nl_accel_rows(&m, t, &acc, &e) ||
-            lhq_fcs_assemble(ac, &pt->trim, &pt->basic, &acc, cfg[0], LHQ_COMPAT_NONE,
-                             &ws.fcs, &pt->model, &pt->surf, &e))
-            goto fail;
-    }
-    cli_print_model(o.format, ac, o.file, "none", fnames[0], &pt->trim, &pt->model,
+    cli_print_model(c->o.format, c->ac, c->o.file, "none", c->fnames[0], &pt->trim, &pt->model,
                     " (numerical, non-linear model)");
     rc = CLI_OK;
-    goto out;
-fail:
-    fprintf(stderr, "loadhq: %s\n", e.msg);
 out:
-    free(ac);
     free(pt);
     free(t);
     return rc;
+}
+
+static const cli_verb nllin_verb = {
+    .name = "nllinearize",
+    .help = nllin_help,
+    .options = nllin_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .state_size = sizeof(nl_modes_state),
+    .check = nllin_check,
+    .run = nllin_run,
+};
+
+int cmd_nllinearize(int argc, char **argv)
+{
+    return cli_verb_main(&nllin_verb, argc, argv);
 }
 
 /* ---- nlsim ------------------------------------------------------------- */
@@ -301,32 +326,32 @@ static const char *const nlsim_opts[] = {"--allow-extrapolation", "--n", "--bank
                                          "--plot", "--overlay-linear", "--preset", "--lateral",
                                          "--alpha-tables", "--unlimit", NULL};
 
-static void nlsim_help(void)
-{
-    puts("usage: loadhq nlsim FILE [--n N] [--fcs NAME]\n"
-         "        (--preset NAME | --input step|pulse|doublet --on delta_e|delta_r|delta_a\n"
-         "         --magnitude M [--period S])\n"
-         "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
-         "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
-         "        [--unlimit delta_e,delta_r,delta_a]\n"
-         "\n"
-         "Time response of the non-linear model from its trim (GSL rk8pd under error\n"
-         "control, restarted at every input change), surfaces saturated at the file's\n"
-         "surface_limits.  The input is held over each --dt (default 0.01 s) and ends at\n"
-         "--release-at (an abrupt roll termination).  Presets, the seed's Table 4-1 test\n"
-         "matrix: roll-quarter, roll-half, roll-full (step aileron of 1/4, 1/2, all of its\n"
-         "travel, rolling into the turn), pitch-doublet, rudder-doublet (--magnitude deg;\n"
-         "a fixed period of 2.5 s, not the mode's, unless --period).\n"
-         "The summary gives the peak sideslip, the roll-mode time constant fitted to the\n"
-         "initial roll rate (63 % of its peak), the time to bank through 30, 50 and 90 deg,\n"
-         "and the same from the linear model.  --overlay-linear draws the linear prediction\n"
-         "dashed on the figure.  With --fcs NAME the control system flies in the loop with\n"
-         "its limiters, feel spring and a_y switch, the inputs are the pilot's (lb), and the\n"
-         "roll presets take a fraction of --magnitude (the full-deflection stick force) or,\n"
-         "without it, of the force whose static gain commands the full aileron travel.\n"
-         "--unlimit removes the travel of the named surfaces (e.g. the rudder the control\n"
-         "system would command without its 6 deg stop).");
-}
+static const char nlsim_help[] =
+    "usage: loadhq nlsim FILE [--n N] [--fcs NAME]\n"
+    "        (--preset NAME | --input step|pulse|doublet --on INPUT\n"
+    "         --magnitude M [--period S])\n"
+    "        [--release-at S] [--dt S] [--duration S] [--csv | --json]\n"
+    "        [--plot FILE.svg] [--overlay-linear] [--alpha-tables clamp|file|extrapolate]\n"
+    "        [--unlimit delta_e,delta_r,delta_a]\n"
+    "\n"
+    "Time response of the non-linear model from its trim (GSL rk8pd under error\n"
+    "control, restarted at every input change), surfaces saturated at the file's\n"
+    "surface_limits.  The input is held over each --dt (default 0.01 s) and ends at\n"
+    "--release-at (an abrupt roll termination).  --preset NAME: an input of the file's\n"
+    "presets section (for: nlsim; docs/data-format.md) on the pilot input that drives\n"
+    "its surface; data/a7d.yaml has the seed's Table 4-1 test matrix: roll-quarter,\n"
+    "roll-half, roll-full (a step of 1/4, 1/2, all of the aileron travel, rolling into\n"
+    "the turn), pitch-doublet, rudder-doublet (a fixed period of 2.5 s, not the mode's,\n"
+    "unless --period).\n"
+    "The summary gives the peak sideslip, the roll-mode time constant fitted to the\n"
+    "initial roll rate (63 % of its peak), the time to bank through 30, 50 and 90 deg,\n"
+    "and the same from the linear model.  --overlay-linear draws the linear prediction\n"
+    "dashed on the figure.  With --fcs NAME the control system flies in the loop with\n"
+    "its limiters, feel spring and a_y switch, the inputs are the pilot's (lb), and the\n"
+    "roll presets take a fraction of --magnitude (the full-deflection stick force) or,\n"
+    "without it, of the force whose static gain commands the full aileron travel.\n"
+    "--unlimit removes the travel of the named surfaces (e.g. the rudder the control\n"
+    "system would command without its 6 deg stop).";
 
 /* "%12.3f", or "-" for a quantity that does not exist */
 static void col12(double v)
@@ -335,22 +360,6 @@ static void col12(double v)
         printf(" %12s", "-");
     else
         printf(" %12.3f", v);
-}
-
-/* The pilot input (or surface, basic) that drives a surface hardest. */
-static int main_input(const lhq_aircraft *ac, const lhq_trim *t, int cfg, int surface)
-{
-    if (cfg == LHQ_FCS_BASIC)
-        return surface;
-    double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
-    lhq_error e;
-    if (lhq_fcs_static_gains(ac, t, cfg, g, &e))
-        return 0;
-    int best = 0;
-    for (int k = 1; k < ac->fcs.ninputs; k++)
-        if (fabs(g[surface][k]) > fabs(g[surface][best]))
-            best = k;
-    return best;
 }
 
 /* ---- nlsim's passes --------------------------------------------------
@@ -452,70 +461,6 @@ static double lin_surface(const lhq_point *pt, const double *xk, const double *u
     return v;
 }
 
-/* One model's roll response, from the trim, accumulated sample by sample.  A
- * roll rate below LHQ_ROLL_NEGLIGIBLE of the peak |p|, |q| or |r| (w_peak;
- * e.g. a pitch doublet: p is rounding noise) is "no roll": the roll time
- * constant and the times to bank are NaN (null in JSON, - in text). */
-typedef struct {
-    double peak_beta, peak_p, pk, w_peak, tau, t_bank[LHQ_N_BANK];
-    double phi_prev, p_prev, t_prev;
-    int tau_done;
-} roll_acc;
-
-static void roll_init(roll_acc *a)
-{
-    memset(a, 0, sizeof *a);
-    a->tau = NAN;
-    for (int b = 0; b < LHQ_N_BANK; b++)
-        a->t_bank[b] = NAN;
-}
-
-/* peak_p over t <= t_end, the others over the run; the time to bank through
- * lhq_bank_angles at the first crossing, interpolated as lhq_roll_metrics */
-static void roll_add(roll_acc *a, int k, double t, double t_end, double dt, double phi,
-                     double p, double beta)
-{
-    a->peak_beta = fmax(a->peak_beta, fabs(beta));
-    if (t <= t_end)
-        a->peak_p = fmax(a->peak_p, fabs(p));
-    a->pk = fmax(a->pk, fabs(p));
-    for (int b = 0; b < LHQ_N_BANK && k > 0; b++) {
-        double target = lhq_bank_angles[b] * LHQ_DEG, f0 = fabs(a->phi_prev), f1 = fabs(phi);
-        if (isnan(a->t_bank[b]) && f1 >= target && f0 < target)
-            a->t_bank[b] = dt * (k - 1 + (target - f0) / (f1 - f0));
-    }
-    a->phi_prev = phi;
-}
-
-/* After the first pass: whether there is a roll time constant to look for. */
-static void roll_settle(roll_acc *a)
-{
-    if (!(a->pk > LHQ_ROLL_NEGLIGIBLE * a->w_peak)) {
-        for (int b = 0; b < LHQ_N_BANK; b++)
-            a->t_bank[b] = NAN;
-        a->tau_done = 1;
-    }
-    if (!(a->peak_p > 0))
-        a->tau_done = 1;
-}
-
-/* Second pass: the roll time constant, where |p| first reaches 63.2 % of
- * peak_p (interpolated), within t <= t_end. */
-static void roll_tau(roll_acc *a, int k, double t, double t_end, double p)
-{
-    if (!a->tau_done && k >= 1) {
-        if (!(t <= t_end)) {
-            a->tau_done = 1;
-        } else if (fabs(p) >= 0.632 * a->peak_p) {
-            double f = (0.632 * a->peak_p - fabs(a->p_prev)) / (fabs(p) - fabs(a->p_prev));
-            a->tau = a->t_prev + f * (t - a->t_prev);
-            a->tau_done = 1;
-        }
-    }
-    a->p_prev = p;
-    a->t_prev = t;
-}
-
 /* The strip chart's curves, decimated to every stride-th sample. */
 typedef struct {
     int stride, npts;
@@ -525,7 +470,7 @@ typedef struct {
 /* What the summary prints, from the first pass (and the second for tau). */
 typedef struct {
     const nl_run *r;
-    roll_acc n, l;               /* non-linear, linear */
+    lhq_roll_acc n, l;               /* non-linear, linear */
     int saturated, over;
     double lin_peak_surf, lin_peak_dr, nl_peak_dr, peak_nl;
     nl_plot *plot;               /* NULL: no figure */
@@ -560,17 +505,15 @@ static int scan_sample(void *arg, int k, const double *r, const double *xk, cons
     const nl_run *run = sm->r;
     const lhq_aircraft *ac = run->ac;
     const double *x0 = run->x0;
-    static const int nlw[3] = {LHQ_NL_P, LHQ_NL_Q, LHQ_NL_R};
-    static const int lw[3] = {LHQ_X_P, LHQ_X_Q, LHQ_X_R};
-    for (int a = 0; a < 3; a++) {
-        sm->n.w_peak = fmax(sm->n.w_peak, fabs(r[LHQ_NLSIM_X0 + nlw[a]] - x0[nlw[a]]));
-        sm->l.w_peak = fmax(sm->l.w_peak, fabs(xk[lw[a]]));
-    }
+    lhq_roll_acc_rates(&sm->n, r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P],
+                       r[LHQ_NLSIM_X0 + LHQ_NL_Q] - x0[LHQ_NL_Q],
+                       r[LHQ_NLSIM_X0 + LHQ_NL_R] - x0[LHQ_NL_R]);
+    lhq_roll_acc_rates(&sm->l, xk[LHQ_X_P], xk[LHQ_X_Q], xk[LHQ_X_R]);
     const double t = r[LHQ_NLSIM_T], dt = run->dt;
-    roll_add(&sm->n, k, t, run->t_end, dt, r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI],
+    lhq_roll_acc_add(&sm->n, k, t, run->t_end, dt, r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI],
              r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P],
              r[LHQ_NLSIM_X0 + LHQ_NL_BETA] - x0[LHQ_NL_BETA]);
-    roll_add(&sm->l, k, t, run->t_end, dt, xk[LHQ_X_PHI], xk[LHQ_X_P], xk[LHQ_X_BETA]);
+    lhq_roll_acc_add(&sm->l, k, t, run->t_end, dt, xk[LHQ_X_PHI], xk[LHQ_X_P], xk[LHQ_X_BETA]);
     int at = 0;
     for (int j = 0; j < 3; j++)
         if (ac->limits.has[j]) {
@@ -599,8 +542,8 @@ static int tau_sample(void *arg, int k, const double *r, const double *xk, const
     (void)uk;
     nl_summary *sm = arg;
     const double t = r[LHQ_NLSIM_T];
-    roll_tau(&sm->n, k, t, sm->r->t_end, r[LHQ_NLSIM_X0 + LHQ_NL_P] - sm->r->x0[LHQ_NL_P]);
-    roll_tau(&sm->l, k, t, sm->r->t_end, xk[LHQ_X_P]);
+    lhq_roll_acc_tau(&sm->n, k, t, sm->r->t_end, r[LHQ_NLSIM_X0 + LHQ_NL_P] - sm->r->x0[LHQ_NL_P]);
+    lhq_roll_acc_tau(&sm->l, k, t, sm->r->t_end, xk[LHQ_X_P]);
     return sm->n.tau_done && sm->l.tau_done;
 }
 
@@ -682,8 +625,8 @@ static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, con
 {
     memset(sm, 0, sizeof *sm);
     sm->r = r;
-    roll_init(&sm->n);
-    roll_init(&sm->l);
+    lhq_roll_acc_init(&sm->n);
+    lhq_roll_acc_init(&sm->l);
     if (o->plot && !(sm->plot = plot_alloc(r->nsteps)))
         return lhq_error_set(e, LHQ_ENOMEM, "out of memory");
     lhq_status s = nl_pass(r, scan_sample, sm, st, e);
@@ -691,8 +634,8 @@ static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, con
         s = lhq_error_set(e, LHQ_EVALUE, "nlsim: internal error: a surface exceeded its travel "
                           "in %d samples", sm->over);
     if (!s) {
-        roll_settle(&sm->n);
-        roll_settle(&sm->l);
+        lhq_roll_acc_settle(&sm->n);
+        lhq_roll_acc_settle(&sm->l);
         if (need_tau && !(sm->n.tau_done && sm->l.tau_done))
             s = nl_pass(r, tau_sample, sm, NULL, e);
     }
@@ -706,7 +649,7 @@ static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, con
 /* the 30, 50 and 90 deg of lhq_bank_angles */
 static const int bank_idx[3] = {0, 2, 4};
 
-static void json_model(jout *j, const roll_acc *a)
+static void json_model(jout *j, const lhq_roll_acc *a)
 {
     j_knum(j, "peak_beta_deg", a->peak_beta / LHQ_DEG);
     j_knum(j, "peak_p_deg_s", a->peak_p / LHQ_DEG);
@@ -760,7 +703,7 @@ static void nl_text(const nl_run *r, const cli_opts *o, double n, const char *fn
     static const char *const snames[3] = {"delta_e", "delta_r", "delta_a"};
     const lhq_aircraft *ac = r->ac;
     const lhq_signal *in = &r->pt->model.u[r->ex.input];
-    const roll_acc *sn = &sm->n, *sl = &sm->l;
+    const lhq_roll_acc *sn = &sm->n, *sl = &sm->l;
     printf("%s — non-linear time response at n = %g g, fcs %s (surfaces within "
            "surface_limits)\n", ac->name, n, fname);
     printf("input: %s on %s, %.4g %s%s; dt %g s, %g s; %d samples at a surface limit, %d "
@@ -825,243 +768,326 @@ static int nl_output(const nl_run *r, const cli_opts *o, double n, const char *f
     return nl_pass(r, row_sample, NULL, NULL, e) ? 1 : 0;
 }
 
-int cmd_nlsim(int argc, char **argv)
-{
-    cli_opts o;
-    if (cli_parse(argc, argv, 2, "nlsim", nlsim_opts, &o))
-        return CLI_EUSAGE;
-    if (o.help) {
-        nlsim_help();
-        return CLI_OK;
-    }
+/* The run's context, set up by cmd_nlsim and its steps. */
+typedef struct {
+    const cli_opts *o;
     lhq_tables_mode tm;
     lhq_nltrim_lateral lat;
-    if (nl_modes("nlsim", &o, &tm, &lat))
-        return CLI_EUSAGE;
-    int dt_given = 0;
-    for (int i = 2; i < argc; i++)
-        if (strcmp(argv[i], "--dt") == 0)
-            dt_given = 1;
-    if (!dt_given)
-        o.dt = 0.01;
-    if (o.ncases != 1) {
-        cli_error("nlsim", "give a single operating point");
-        return CLI_EUSAGE;
-    }
-    if (cli_check_steps("nlsim", &o))
-        return CLI_EUSAGE;
-    int kind = LHQ_EXC_NONE;
-    double frac = 0.0;
-    int preset_surface = -1;
-    if (o.preset) {
-        if (strcmp(o.preset, "roll-quarter") == 0)
-            frac = 0.25;
-        else if (strcmp(o.preset, "roll-half") == 0)
-            frac = 0.5;
-        else if (strcmp(o.preset, "roll-full") == 0)
-            frac = 1.0;
-        else if (strcmp(o.preset, "pitch-doublet") == 0)
-            kind = LHQ_EXC_DOUBLET, preset_surface = LHQ_U_DE;
-        else if (strcmp(o.preset, "rudder-doublet") == 0)
-            kind = LHQ_EXC_DOUBLET, preset_surface = LHQ_U_DR;
-        else {
-            cli_error("nlsim", "--preset: '%s' is not roll-quarter, roll-half, roll-full, "
-                      "pitch-doublet or rudder-doublet", o.preset);
-            return CLI_EUSAGE;
-        }
-        if (frac > 0)
-            kind = LHQ_EXC_STEP, preset_surface = LHQ_U_DA;
-    } else if (o.input) {
-        if (strcmp(o.input, "step") == 0)
-            kind = LHQ_EXC_STEP;
-        else if (strcmp(o.input, "pulse") == 0)
-            kind = LHQ_EXC_PULSE;
-        else if (strcmp(o.input, "doublet") == 0)
-            kind = LHQ_EXC_DOUBLET;
-        else {
-            cli_error("nlsim", "--input: '%s' is not step, pulse or doublet", o.input);
-            return CLI_EUSAGE;
-        }
-        if (!o.have_magnitude) {
-            cli_error("nlsim", "--magnitude: give the input's size (deg for a surface, the "
-                      "pilot input's unit, e.g. lb, with a control system)");
-            return CLI_EUSAGE;
-        }
-        if (kind != LHQ_EXC_STEP && (!o.have_period || !(o.period > 0))) {
-            cli_error("nlsim", "--period: a %s needs a positive period in s", o.input);
-            return CLI_EUSAGE;
-        }
-    } else {
+    lhq_aircraft *ac;
+    lhq_nltrim *t;
+    lhq_point *pt;
+    lhq_expm_work *w;
+    lhq_nlfcs *fc;
+    const lhq_preset *pr;       /* --preset: the file's, else NULL */
+    int kind, cfg, basic, sj;   /* lhq_exc_kind; configuration; the surface shown */
+    char fname[LHQ_FCS_NAME];
+    lhq_excitation ex;
+    lhq_error e;
+} nl_ctx;
+
+/* --input step|pulse|doublet with --magnitude and --period, before the file
+ * is read.  Returns CLI_OK or CLI_EUSAGE after the message. */
+static int nl_given_kind(nl_ctx *c)
+{
+    const cli_opts *o = c->o;
+    if (!o->preset && !o->input) {
         cli_error("nlsim", "give --preset or --input (see loadhq nlsim --help)");
         return CLI_EUSAGE;
     }
-    const int nsteps = (int)floor(o.duration / o.dt + 0.5);
-    lhq_aircraft *ac = malloc(sizeof *ac);
-    lhq_nltrim *t = malloc(sizeof *t);
-    lhq_point *pt = malloc(sizeof *pt);
-    lhq_expm_work *w = malloc(sizeof *w);
-    lhq_nlfcs *fc = NULL;
-    int rc = CLI_EDATA, cfg[CLI_MAX_FCS], nf = 0;
-    char fnames[CLI_MAX_FCS][LHQ_FCS_NAME];
-    lhq_error e;
-    if (!ac || !t || !pt || !w || cli_load(&o, ac))
-        goto out;
-    if (cli_fcs_list("nlsim", &o, ac, cfg, fnames, &nf) || nf != 1) {
-        if (nf > 1)
-            cli_error("nlsim", "--fcs: give a single configuration");
-        rc = CLI_EUSAGE;
-        goto out;
+    if (o->preset)
+        return CLI_OK;
+    if (strcmp(o->input, "step") == 0)
+        c->kind = LHQ_EXC_STEP;
+    else if (strcmp(o->input, "pulse") == 0)
+        c->kind = LHQ_EXC_PULSE;
+    else if (strcmp(o->input, "doublet") == 0)
+        c->kind = LHQ_EXC_DOUBLET;
+    else {
+        cli_error("nlsim", "--input: '%s' is not step, pulse or doublet", o->input);
+        return CLI_EUSAGE;
     }
-    const int basic = cfg[0] == LHQ_FCS_BASIC;
+    if (!o->have_magnitude) {
+        cli_error("nlsim", "--magnitude: give the input's size (deg for a surface, the "
+                  "pilot input's unit, e.g. lb, with a control system)");
+        return CLI_EUSAGE;
+    }
+    if (c->kind != LHQ_EXC_STEP && (!o->have_period || !(o->period > 0))) {
+        cli_error("nlsim", "--period: a %s needs a positive period in s", o->input);
+        return CLI_EUSAGE;
+    }
+    return CLI_OK;
+}
+
+/* The file's nlsim preset --preset NAME.  Returns CLI_OK or CLI_EUSAGE after
+ * the message. */
+static int nl_find_preset(nl_ctx *c)
+{
+    const cli_opts *o = c->o;
+    if (lhq_preset_find(&c->ac->presets, c->ac->source, LHQ_PRESET_FOR_NLSIM, o->preset,
+                        &c->pr, &c->e)) {
+        char names[LHQ_PRESETS_MAX * (LHQ_NAME_MAX + 4)];
+        lhq_preset_names(&c->ac->presets, LHQ_PRESET_FOR_NLSIM, names, sizeof names);
+        if (names[0])
+            cli_error("nlsim", "--preset: '%s' is not %s", o->preset, names);
+        else
+            cli_error("nlsim", "--preset: %s", c->e.msg);
+        return CLI_EUSAGE;
+    }
+    if (c->pr->kind == LHQ_PRESET_INITIAL) {
+        cli_error("nlsim", "--preset %s: an initial condition is a sim preset", o->preset);
+        return CLI_EUSAGE;
+    }
+    c->kind = c->pr->kind == LHQ_PRESET_STEP ? LHQ_EXC_STEP
+              : c->pr->kind == LHQ_PRESET_PULSE ? LHQ_EXC_PULSE : LHQ_EXC_DOUBLET;
+    return CLI_OK;
+}
+
+/* --unlimit delta_e,delta_r,delta_a: those surfaces' travel removed.
+ * Returns CLI_OK or CLI_EUSAGE after the message. */
+static int nl_unlimit(nl_ctx *c)
+{
+    const cli_opts *o = c->o;
+    char ub[LHQ_CLI_LIST_MAX];
+    if (lhq_strlcpy_checked(ub, sizeof ub, o->unlimit, strlen(o->unlimit))) {
+        cli_error("nlsim", "--unlimit: %zu bytes exceed the limit of %d (LHQ_CLI_LIST_MAX)",
+                  strlen(o->unlimit), LHQ_CLI_LIST_MAX - 1);
+        return CLI_EUSAGE;
+    }
+    char *save = NULL;
+    for (char *tok = strtok_r(ub, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+        int j = !strcmp(tok, "delta_e") ? 0 : !strcmp(tok, "delta_r") ? 1
+                : !strcmp(tok, "delta_a") ? 2 : -1;
+        if (j < 0) {
+            cli_error("nlsim", "--unlimit: '%s' is not delta_e, delta_r or delta_a", tok);
+            return CLI_EUSAGE;
+        }
+        c->ac->limits.has[j] = 0;
+    }
+    return CLI_OK;
+}
+
+/* A preset's input, size and period into ex.  Returns CLI_OK, -1 with e set
+ * or an exit code after the message. */
+static int nl_preset_input(nl_ctx *c)
+{
+    static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
+    const cli_opts *o = c->o;
+    const lhq_preset *pr = c->pr;
+    lhq_excitation *ex = &c->ex;
+    if (c->basic || !pr->input[0]) {
+        if (lhq_input_for_surface(c->ac, &c->pt->trim, c->cfg, pr->surface, &ex->input, &c->e))
+            return -1;
+    } else {
+        ex->input = lhq_input_index(&c->pt->model, pr->input);
+    }
+    if (ex->input < 0) {
+        lhq_error_set(&c->e, LHQ_EVALUE, "%s: nlsim --preset %s: no input of configuration %s "
+                      "moves %s", c->ac->source, pr->name, c->fname, surf[pr->surface]);
+        return -1;
+    }
+    if (pr->travel_fraction > 0) {
+        /* a fraction of the aileron travel, rolling into the turn */
+        lhq_status rs = lhq_roll_step_size(c->ac, &c->pt->trim, c->cfg, ex->input,
+                                           c->t->turn_rate, c->t->u.da, pr->travel_fraction,
+                                           o->have_magnitude ? o->magnitude : NAN,
+                                           &ex->magnitude, &c->e);
+        if (rs == LHQ_EVALUE) {
+            fprintf(stderr, "loadhq: %s; give --magnitude\n", c->e.msg);
+            return CLI_EDATA;
+        }
+        return rs ? -1 : CLI_OK;
+    }
+    const double def = c->basic ? pr->surface_magnitude_deg : pr->magnitude;
+    if (!o->have_magnitude && isnan(def)) {
+        cli_error("nlsim", "--preset %s: the file gives no %s; give --magnitude", pr->name,
+                  c->basic ? "surface_magnitude_deg" : "magnitude");
+        return CLI_EUSAGE;
+    }
+    ex->magnitude = o->have_magnitude ? o->magnitude : def;
+    ex->period = o->have_period ? o->period : pr->period;
+    if (!(ex->period > 0) && ex->kind != LHQ_EXC_STEP) {
+        lhq_mode_kind mk = LHQ_MODE_KIND_COUNT;
+        for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
+            if (strcmp(lhq_mode_name((lhq_mode_kind)k), pr->period_mode) == 0)
+                mk = (lhq_mode_kind)k;
+        const lhq_mode *md = mk < LHQ_MODE_KIND_COUNT ? lhq_modes_find(&c->pt->modal, mk) : NULL;
+        if (!md) {
+            fprintf(stderr, "loadhq: %s: --preset %s: no %s mode to take the period from; give "
+                    "--period\n", o->file, pr->name, pr->period_mode);
+            return CLI_EDATA;
+        }
+        ex->period = md->period;
+    }
+    if (c->basic)
+        ex->magnitude *= LHQ_DEG;
+    return CLI_OK;
+}
+
+/* --on INPUT with the sizes given.  Returns CLI_OK or CLI_EUSAGE after the message. */
+static int nl_given_input(nl_ctx *c)
+{
+    const cli_opts *o = c->o;
+    const lhq_ss *ss = &c->pt->model;
+    const int nu = ss->nu;
+    if (!o->on) {
+        cli_error("nlsim", "--on: give the input (%s)", c->basic ? "delta_e, delta_r, delta_a"
+                  : "a pilot input of the file");
+        return CLI_EUSAGE;
+    }
+    for (int j = 0; j < nu; j++)
+        if (strcmp(ss->u[j].name, o->on) == 0)
+            c->ex.input = j;
+    if (c->ex.input < 0) {
+        cli_error("nlsim", "--on: '%s' is not an input of this model (%s%s%s%s%s)", o->on,
+                  ss->u[0].name, nu > 1 ? ", " : "", nu > 1 ? ss->u[1].name : "",
+                  nu > 2 ? ", " : "", nu > 2 ? ss->u[2].name : "");
+        return CLI_EUSAGE;
+    }
+    c->ex.magnitude = o->magnitude * (c->basic ? LHQ_DEG : 1.0);
+    c->ex.period = o->period;
+    return CLI_OK;
+}
+
+/* Check what the run would not use, trim both models.  Returns CLI_OK,
+ * -1 with e set or an exit code after the message. */
+static int nl_setup(cli_ctx *cc, nl_ctx *c)
+{
+    const cli_opts *o = c->o;
+    if (!c->t || !c->pt || !c->w)
+        return CLI_EDATA;
+    if (cc->nf != 1) {
+        if (cc->nf > 1)
+            cli_usage(cc, "--fcs: give a single configuration");
+        return CLI_EUSAGE;
+    }
+    c->cfg = cc->cfg[0];
+    memcpy(c->fname, cc->fnames[0], sizeof c->fname);
+    c->basic = c->cfg == LHQ_FCS_BASIC;
+    if (o->preset && nl_find_preset(c))
+        return CLI_EUSAGE;
     /* an option the run would not use is refused, not ignored: the basic aircraft's
      * roll presets are a fraction of the aileron travel, and every roll preset is a
      * step (no period) */
-    if (frac > 0 && ((basic && o.have_magnitude) || o.have_period)) {
-        cli_error("nlsim", o.have_period
+    const int frac = c->pr && c->pr->travel_fraction > 0;
+    if (frac && ((c->basic && o->have_magnitude) || o->have_period)) {
+        cli_error("nlsim", o->have_period
                                ? "--period: the roll presets are steps; they take no period"
                                : "--magnitude: the roll presets of the basic aircraft take a "
                                  "fraction of the aileron travel (surface_limits); --magnitude "
                                  "is the full stick force of a control system (--fcs)");
-        rc = CLI_EUSAGE;
-        goto out;
+        return CLI_EUSAGE;
     }
-    if (o.unlimit) {
-        char ub[LHQ_CLI_LIST_MAX];
-        if (lhq_strlcpy_checked(ub, sizeof ub, o.unlimit, strlen(o.unlimit))) {
-            cli_error("nlsim", "--unlimit: %zu bytes exceed the limit of %d (LHQ_CLI_LIST_MAX)",
-                      strlen(o.unlimit), LHQ_CLI_LIST_MAX - 1);
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        for (char *tok = strtok(ub, ","); tok; tok = strtok(NULL, ",")) {
-            int j = !strcmp(tok, "delta_e") ? 0 : !strcmp(tok, "delta_r") ? 1
-                    : !strcmp(tok, "delta_a") ? 2 : -1;
-            if (j < 0) {
-                cli_error("nlsim", "--unlimit: '%s' is not delta_e, delta_r or delta_a", tok);
-                rc = CLI_EUSAGE;
-                goto out;
-            }
-            ac->limits.has[j] = 0;
-        }
-    }
-    if (lhq_nltrim_solve(ac, &o.cases[0], lat, tm, t, &e) ||
-        lhq_nltrim_as_trim(ac, t, tm, &pt->trim, &e) ||
-        lhq_trim_check_data(ac, &pt->trim, LHQ_BEYOND_TABLES, &e))
-        goto fail;
+    if (o->unlimit && nl_unlimit(c))
+        return CLI_EUSAGE;
+    if (lhq_nltrim_solve(c->ac, &o->cases[0], c->lat, c->tm, c->t, &c->e) ||
+        lhq_nltrim_as_trim(c->ac, c->t, c->tm, &c->pt->trim, &c->e) ||
+        lhq_trim_check_data(c->ac, &c->pt->trim, LHQ_BEYOND_TABLES, &c->e))
+        return -1;
     /* the linear model (also gives the static gains and input names) */
-    if (lhq_point_run(ac, &o.cases[0], LHQ_COMPAT_NONE, cfg[0], pt, &e))
-        goto fail;
-    const lhq_ss *ss = &pt->model;
-    const int nu = ss->nu;
-    lhq_nl_model m = {ac, tm, t->alpha, 0, 0};
-    if (!basic) {
-        fc = malloc(sizeof *fc);
-        if (!fc)
-            goto out;
-        if (lhq_nlfcs_init(&m, t, cfg[0], fc, &e))
-            goto fail;
+    if (lhq_point_run(c->ac, &o->cases[0], LHQ_COMPAT_NONE, c->cfg, c->pt, &c->e))
+        return -1;
+    return CLI_OK;
+}
+
+/* Fly the run and write it.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
+static int nl_fly(nl_ctx *c)
+{
+    const cli_opts *o = c->o;
+    const lhq_nltrim *t = c->t;
+    const int nsteps = (int)floor(o->duration / o->dt + 0.5);
+    nl_run *run = calloc(1, sizeof *run);
+    if (!run)
+        return CLI_EDATA;
+    run->ac = c->ac;
+    run->pt = c->pt;
+    run->ex = c->ex;
+    run->w = c->w;
+    run->dt = o->dt;
+    run->release_at = o->release_at;
+    run->t_end = o->release_at > 0 ? o->release_at : o->duration;
+    run->trim_u[0] = t->u.de;
+    run->trim_u[1] = t->u.dr;
+    run->trim_u[2] = t->u.da;
+    run->nsteps = nsteps;
+    run->nu = c->pt->model.nu;
+    run->basic = c->basic;
+    run->sj = c->pr ? c->pr->surface : c->basic ? c->ex.input : LHQ_U_DA;
+    run->s.model = (lhq_nl_model){c->ac, c->tm, t->alpha, 0, 0};
+    run->s.u0 = t->u;
+    run->s.input = nl_input;
+    run->s.input_ctx = run;
+    run->s.dt = o->dt;
+    run->s.nsteps = nsteps;
+    run->s.fcs = c->fc;
+    lhq_nltrim_state(c->ac, t, run->x0);
+    int orc = nl_output(run, o, t->n, c->fname, &c->e);
+    free(run);
+    return orc > 0 ? -1 : orc < 0 ? CLI_EDATA : CLI_OK;
+}
+
+/* Everything after the options.  Returns an exit code; -1: e is to be printed. */
+static int nl_main(cli_ctx *cc, nl_ctx *c)
+{
+    int rc = nl_setup(cc, c);
+    if (rc)
+        return rc;
+    if (!c->basic) {
+        const lhq_nl_model m = {c->ac, c->tm, c->t->alpha, 0, 0};
+        c->fc = malloc(sizeof *c->fc);
+        if (!c->fc)
+            return CLI_EDATA;
+        if (lhq_nlfcs_init(&m, c->t, c->cfg, c->fc, &c->e))
+            return -1;
     }
-    lhq_excitation ex = {(lhq_exc_kind)kind, -1, 0.0, 0.0, NULL, 0};
-    if (o.preset) {
-        ex.input = main_input(ac, &pt->trim, cfg[0], preset_surface);
-        if (preset_surface == LHQ_U_DE)
-            ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 1.0 : 5.0;
-        if (preset_surface == LHQ_U_DR)
-            ex.magnitude = o.have_magnitude ? o.magnitude : basic ? 2.0 : 20.0;
-        ex.period = o.have_period ? o.period : 2.5;
-        if (basic)
-            ex.magnitude *= LHQ_DEG;
-    } else {
-        if (!o.on) {
-            cli_error("nlsim", "--on: give the input (%s)", basic ? "delta_e, delta_r, delta_a"
-                      : "a pilot input of the file");
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        for (int j = 0; j < nu; j++)
-            if (strcmp(ss->u[j].name, o.on) == 0)
-                ex.input = j;
-        if (ex.input < 0) {
-            cli_error("nlsim", "--on: '%s' is not an input of this model (%s%s%s%s%s)", o.on,
-                      ss->u[0].name, nu > 1 ? ", " : "", nu > 1 ? ss->u[1].name : "",
-                      nu > 2 ? ", " : "", nu > 2 ? ss->u[2].name : "");
-            rc = CLI_EUSAGE;
-            goto out;
-        }
-        ex.magnitude = o.magnitude * (basic ? LHQ_DEG : 1.0);
-        ex.period = o.period;
-    }
-    if (frac > 0) {
-        /* roll into the turn: the aileron sign whose rolling moment has the sign of the
-         * turn (Cl_da at the 1 g alpha, inside every table) */
-        lhq_coeffs cf;
-        if (lhq_aircraft_coeffs(ac, ac->alpha0, &cf, &e))
-            goto fail;
-        if (!ac->limits.has[2]) {
-            lhq_error_set(&e, LHQ_EMISSING, "%s: surface_limits.delta_a_deg: the roll presets "
-                          "need the aileron travel", ac->source);
-            goto fail;
-        }
-        double dir = (cf.c[LHQ_CLL_DA] < 0 ? -1.0 : 1.0) * (t->turn_rate < 0 ? -1.0 : 1.0);
-        double travel = dir > 0 ? ac->limits.hi[2] : -ac->limits.lo[2];
-        if (basic) {
-            /* a fraction of the travel from neutral, as a step from the trim aileron */
-            ex.magnitude = dir * frac * travel - t->u.da;
-        } else {
-            /* a fraction of the full stick force: --magnitude, or the force whose static
-             * gain through the control system commands the full travel */
-            double g[LHQ_NU_AIRCRAFT][LHQ_FCS_MAX_INPUTS];
-            if (lhq_fcs_static_gains(ac, &pt->trim, cfg[0], g, &e))
-                goto fail;
-            double gk = g[LHQ_U_DA][ex.input];
-            if (!(fabs(gk) > 0) || !isfinite(gk)) {
-                lhq_error_set(&e, LHQ_EVALUE, "%s: nlsim: the control system has no finite "
-                              "static gain from %s to delta_a; give --magnitude", ac->source,
-                              ss->u[ex.input].name);
-                goto fail;
-            }
-            double full = o.have_magnitude ? fabs(o.magnitude) : travel / fabs(gk);
-            ex.magnitude = frac * full * dir * (gk > 0 ? 1.0 : -1.0);
-        }
-    }
-    nl_run run;
-    memset(&run, 0, sizeof run);
-    run.ac = ac;
-    run.pt = pt;
-    run.ex = ex;
-    run.w = w;
-    run.dt = o.dt;
-    run.release_at = o.release_at;
-    run.t_end = o.release_at > 0 ? o.release_at : o.duration;
-    run.trim_u[0] = t->u.de;
-    run.trim_u[1] = t->u.dr;
-    run.trim_u[2] = t->u.da;
-    run.nsteps = nsteps;
-    run.nu = nu;
-    run.basic = basic;
-    run.sj = preset_surface >= 0 ? preset_surface : basic ? ex.input : LHQ_U_DA;
-    run.s.model = m;
-    run.s.u0 = t->u;
-    run.s.input = nl_input;
-    run.s.input_ctx = &run;
-    run.s.dt = o.dt;
-    run.s.nsteps = nsteps;
-    run.s.fcs = fc;
-    lhq_nltrim_state(ac, t, run.x0);
-    int orc = nl_output(&run, &o, t->n, fnames[0], &e);
-    if (orc > 0)
-        goto fail;
-    if (orc < 0)
-        goto out;
-    rc = CLI_OK;
-    goto out;
-fail:
-    fprintf(stderr, "loadhq: %s\n", e.msg);
-out:
-    free(ac);
-    free(t);
-    free(pt);
-    free(w);
-    free(fc);
+    c->ex = (lhq_excitation){(lhq_exc_kind)c->kind, -1, 0.0, 0.0, NULL, 0};
+    rc = c->pr ? nl_preset_input(c) : nl_given_input(c);
+    return rc ? rc : nl_fly(c);
+}
+
+/* Usage checks that need no aircraft; nlsim's step defaults to 0.01 s. */
+static int nlsim_check(cli_ctx *cc)
+{
+    nl_ctx *c = cc->state;
+    c->o = &cc->o;
+    if (nl_modes("nlsim", &cc->o, &c->tm, &c->lat))
+        return CLI_EUSAGE;
+    if (!cc->o.have_dt)
+        cc->o.dt = 0.01;
+    if (cc->o.ncases != 1)
+        return cli_usage(cc, "give a single operating point");
+    if (cli_check_steps("nlsim", &cc->o) || nl_given_kind(c))
+        return CLI_EUSAGE;
+    return CLI_OK;
+}
+
+static int nlsim_run(cli_ctx *cc)
+{
+    nl_ctx *c = cc->state;
+    c->ac = cc->ac;
+    c->t = malloc(sizeof *c->t);
+    c->pt = malloc(sizeof *c->pt);
+    c->w = malloc(sizeof *c->w);
+    int rc = nl_main(cc, c);
+    if (rc < 0)
+        rc = cli_fail(&c->e);
+    free(c->t);
+    free(c->pt);
+    free(c->w);
+    free(c->fc);
     return rc;
+}
+
+static const cli_verb nlsim_verb = {
+    .name = "nlsim",
+    .help = nlsim_help,
+    .options = nlsim_opts,
+    .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
+    .state_size = sizeof(nl_ctx),
+    .check = nlsim_check,
+    .run = nlsim_run,
+};
+
+int cmd_nlsim(int argc, char **argv)
+{
+    return cli_verb_main(&nlsim_verb, argc, argv);
 }

@@ -64,5 +64,5 @@ while IFS= read -r f; do
   [ -n "${rank[$l]:-}" ] && check_file "$f" "$l"
 done < <(find "$root/src" -mindepth 2 -name '*.[ch]' | sort)
 while IFS= read -r f; do check_file "$f" cli; done < <(find "$root/cli" -name '*.[ch]' | sort)
-if [ "$fails" -gt 0 ]; then echo "check-layers: $fails upward or unknown include(s)"; exit 1; fi
+if [ "$fails" -gt 0 ]; then echo "check-layers: $fails problem(s)"; exit 1; fi
 echo "check-layers: every include of src/, include/loadhq/ and cli/ points down or sideways"

@@ -8,7 +8,7 @@ target_compile_definitions(lhq_testref PUBLIC
   LHQ_TEST_REFDIR="${CMAKE_CURRENT_SOURCE_DIR}/reference"
   LHQ_A7D="${PROJECT_SOURCE_DIR}/data/a7d.yaml")
 
-foreach(t test_basics test_aircraft test_trim test_linmodel test_modes test_fcs test_eigvec test_tf test_expm test_sim test_milspec test_malformed test_fuzz test_nlmodel test_figures)
+foreach(t test_basics test_aircraft test_trim test_linmodel test_modes test_fcs test_eigvec test_tf test_expm test_sim test_milspec test_malformed test_fuzz test_nlmodel test_figures test_roll test_nlpoint)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE lhq_testref)
   add_test(NAME ${t} COMMAND ${t})
@@ -82,3 +82,6 @@ foreach(t ${lhq_tests})
     set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT "PATH=${lhq_pybin}:$ENV{PATH}")
   endif()
 endforeach()
+add_test(NAME cli_presets
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_presets.sh $<TARGET_FILE:loadhq_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)

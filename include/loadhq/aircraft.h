@@ -16,6 +16,7 @@
 #include "loadhq/compat.h"
 #include "loadhq/units.h"
 #include "loadhq/fcs.h"
+#include "loadhq/presets.h"
 
 #include "loadhq/export.h"
 LHQ_BEGIN_DECLS
@@ -92,6 +93,9 @@ typedef struct {
      * against unless the caller says otherwise; "" when the file gives none */
     char hq_class[LHQ_NAME_MAX];
     char hq_category[LHQ_NAME_MAX];
+
+    /* added for issue 10 item 5 (fields of other changes may follow) */
+    lhq_presets presets;     /* the optional presets: section (sim, nlsim --preset) */
 } lhq_aircraft;
 
 /* Derivatives evaluated at one angle of attack. */
