@@ -39,7 +39,8 @@ pkg_check_modules(PLPLOT REQUIRED IMPORTED_TARGET plplot)
 set(LOADHQ_CORE      src/core/error.c src/core/text.c src/core/units.c src/core/table.c
                      src/core/compat.c)
 set(LOADHQ_IO        src/io/file_io.c src/io/yaml_reader.c)
-set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c)
+set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c
+                     src/model/report_config.c)
 set(LOADHQ_TRIM      src/trim/trim.c)
 set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
                      src/linear/matrix_exponential.c)
@@ -51,9 +52,11 @@ set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs
                      src/nonlinear/nonlinear_sim.c)
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
+set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
+                     src/report/report_sections.c)
 add_library(loadhq
   ${LOADHQ_CORE} ${LOADHQ_IO} ${LOADHQ_MODEL} ${LOADHQ_TRIM} ${LOADHQ_LINEAR}
-  ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA} ${LOADHQ_PLOT}
+  ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA} ${LOADHQ_PLOT} ${LOADHQ_REPORT}
 )
 target_include_directories(loadhq PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_include_directories(loadhq PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

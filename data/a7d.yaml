@@ -156,3 +156,16 @@ flight_control:
     - {name: delta_r, type: sum,
        in: {delta_rp: 0.001, delta_a: {gain: 0.2, when: yaw_stab}, delta_r3: 1,
             delta_r8: 1, delta_r6: 0.003}}
+report:                      # what `loadhq report` shows (docs/report.md)
+  notes: >
+    The seed's analysis: the mechanical paths (configuration 5) and the full control
+    system (1) beside the bare aircraft; the Table 3-1 load factors; the Table 2-2 and
+    2-4 trim at 1 to 3 g by 0.5; the Appendix F Bode figures and the Table 4-1 step rolls
+    (recommendation R1) on both configurations.
+  configurations: [mechanical, full]
+  load_factors: [1, 2, 3]
+  trim_load_factors: [1, 1.5, 2, 2.5, 3]
+  matrices_load_factors: [1, 2, 3]
+  seed_figure_configurations: [mechanical, full]
+  step_roll_configurations: [mechanical, full]
+  step_roll_load_factors: [1, 3]

@@ -84,7 +84,7 @@ expect 1 "outside the table" report "$w/cut.yaml" --out "$p/mine"
 expect 2 "configuration 'nosuch'" report "$a7d" --fcs nosuch --out "$p/mine"
 "$bin" report "$w/cut.yaml" --n 1,2 --out "$p/mine" >"$out" 2>"$err"; st=$?
 [ "$st" -eq 1 ] && [ ! -s "$out" ] || fail "a failed section: status $st, stdout $(head -c 100 "$out")"
-tail -1 "$err" | grep -q "section 'trim --n 1:3:0.5' failed (no report written): .*outside the table" ||
+tail -1 "$err" | grep -q "section 'trim' failed (no report written): .*outside the table" ||
   fail "a failed section: $(tail -1 "$err")"
 grep -q 'wrote' "$err" && fail "a failed run says it wrote the report"
 cmp -s "$w/before.html" "$p/mine/index.html" || fail "a failed run changed the previous report"

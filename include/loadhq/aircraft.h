@@ -17,6 +17,9 @@
 #include "loadhq/units.h"
 #include "loadhq/fcs.h"
 
+#define LHQ_REPORT_MAX_CONFIGS 7 /* configurations of a report besides basic: LHQ_CLI_MAX_FCS - 1 */
+#define LHQ_REPORT_MAX_N 16      /* load factors of one report list: the A-7D's trim table has 5 */
+
 /* Stability-axis non-dimensional derivatives, per rad; p and r derivatives
  * per (p b / 2V), (r b / 2V); q and alpha-dot per (q c / 2V); "_V" per (V/Ve). */
 typedef enum {
@@ -83,6 +86,25 @@ typedef struct {
     } limits;
 
     lhq_fcs fcs;             /* flight control system (fcs.present = 0: none) */
+
+    /* what `loadhq report` shows: the optional section report:
+     * (docs/data-format.md, docs/report.md); the defaults when absent */
+    struct {
+        int nconfigs;        /* configurations shown besides basic (default none) */
+        char configs[LHQ_REPORT_MAX_CONFIGS][LHQ_NAME_MAX];
+        int nn;              /* load factors of the modes, eigenvectors, ... (1, 2, 3) */
+        double n[LHQ_REPORT_MAX_N];
+        int ntrim_n;         /* load factors of the trim tables (1 to 3 by 0.5) */
+        double trim_n[LHQ_REPORT_MAX_N];
+        int nmatrices_n;     /* load factors of the A and B matrices (1, 2, 3) */
+        double matrices_n[LHQ_REPORT_MAX_N];
+        int nseed_configs;   /* configurations the seed's Bode figures need (none: no figures) */
+        char seed_configs[LHQ_REPORT_MAX_CONFIGS][LHQ_NAME_MAX];
+        int nroll_configs;   /* configurations of the non-linear step rolls (default none) */
+        char roll_configs[LHQ_REPORT_MAX_CONFIGS][LHQ_NAME_MAX];
+        int nroll_n;         /* their load factors (1, 3) */
+        double roll_n[LHQ_REPORT_MAX_N];
+    } report;
 } lhq_aircraft;
 
 /* Derivatives evaluated at one angle of attack. */

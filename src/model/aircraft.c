@@ -3,6 +3,7 @@
 #include "loadhq/aircraft.h"
 #include "io/yaml_reader.h"
 #include "model/fcs_reader.h"
+#include "model/report_config.h"
 #include "loadhq/text.h"
 
 #include <libfyaml.h>
@@ -234,7 +235,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
                                       "derivatives", "surface_limits", "flight_control",
-                                      NULL};
+                                      "report", NULL};
     st = lhq_yr_check_keys(r, root, "", top);
     if (st)
         return st;
@@ -454,6 +455,8 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     if ((st = lhq_yr_get_section(r, root, "flight_control", OPTIONAL, &fcs)))
         return st;
     if ((st = lhq_fcs_read(r, fcs, &ac->fcs)))
+        return st;
+    if ((st = lhq_report_config_read(r, root, ac)))
         return st;
     /* a sensor on the aircraft, within the bound of the n_z@X outputs (tf.h) */
     for (int i = 0; i < ac->fcs.nsensors; i++) {

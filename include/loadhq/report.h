@@ -1,0 +1,112 @@
+/* loadhq — the report: one HTML page of the whole analysis of an aircraft
+ * (DIR/index.html, figures as SVG files beside it), built from library
+ * calls (docs/report.md).
+ *
+ * The page is built in a private folder beside DIR and put in place only
+ * when every section succeeded (an atomic exchange where the file system
+ * can): a reader or an interruption sees the previous complete report or
+ * the new one, never a mixture.  Only a folder holding loadhq's marker and
+ * nothing else than the files it lists is replaced; anything else is
+ * refused, or moved aside with `force`.  Nothing loadhq did not write is
+ * ever deleted.  Nothing is printed: progress and notices go through the
+ * caller's callback.  Figures are drawn by the plot layer (one at a time:
+ * PLplot keeps global state). */
+#ifndef LOADHQ_REPORT_H
+#define LOADHQ_REPORT_H
+
+#include "loadhq/aircraft.h"
+#include "loadhq/compat.h"
+#include "loadhq/error.h"
+#include "loadhq/pipeline.h"
+
+#include <stdio.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#define LHQ_REPORT_MAX_FILES 512   /* files of one report: 86 for the A-7D */
+#define LHQ_REPORT_MANIFEST_MAX 65536 /* bytes of a marker file read back */
+#define LHQ_REPORT_PATH_MAX 4096   /* PATH_MAX on Linux */
+#define LHQ_REPORT_NAME_MAX 255    /* NAME_MAX on Linux */
+#define LHQ_REPORT_NAME_ROOM 64    /* room kept in a path for the longest name written in the folder */
+/* the target: room for "/.", ".tmp-XXXXXX", "/" and that name within PATH_MAX */
+#define LHQ_REPORT_OUT_MAX (LHQ_REPORT_PATH_MAX - 16 - LHQ_REPORT_NAME_ROOM)
+
+/* One line for the user (a stage begun, a leftover removed, a folder moved
+ * aside), without a trailing newline. */
+typedef void (*lhq_report_note)(void *arg, const char *line);
+
+/* The folder a report goes to, split into PARENT and NAME. */
+typedef struct {
+    char parent[LHQ_REPORT_PATH_MAX], name[LHQ_REPORT_NAME_MAX + 1];
+    char target[LHQ_REPORT_PATH_MAX];
+} lhq_report_target;
+
+/* Split `out`.  Refuses (LHQ_EINVAL) what cannot be replaced by a rename
+ * ("/", ".", "..") and a path that leaves no room for the private folder
+ * beside it (longer than LHQ_REPORT_OUT_MAX, or a last component longer
+ * than LHQ_REPORT_NAME_MAX - 16). */
+lhq_status lhq_report_target_parse(const char *out, lhq_report_target *t, lhq_error *err);
+
+/* The page being built (opaque). */
+typedef struct lhq_report_page lhq_report_page;
+
+/* For a caller's section (lhq_report_opts.more): the page's HTML stream;
+ * the private folder (for messages); the path there of a figure NAME to be
+ * drawn; the figure, once drawn, checked (there, a regular file, not empty),
+ * recorded in the marker and linked; a scratch file in the folder, already
+ * unlinked; a progress line; HTML text escaped (& < > " '). */
+FILE *lhq_report_page_html(lhq_report_page *pg);
+const char *lhq_report_page_folder(const lhq_report_page *pg);
+lhq_status lhq_report_page_figure(lhq_report_page *pg, const char *name, char *path, size_t n,
+                                  lhq_error *err);
+lhq_status lhq_report_page_img(lhq_report_page *pg, const char *name, const char *alt,
+                               const char *width, lhq_error *err);
+FILE *lhq_report_page_scratch(lhq_report_page *pg, const char *name, lhq_error *err);
+void lhq_report_page_note(lhq_report_page *pg, const char *line);
+void lhq_report_html_text(FILE *f, const char *s);
+
+typedef struct {
+    const char *file;      /* the data file's path, shown in the page */
+    const char *n_text;    /* the load factors and configurations as given, shown */
+    const char *fcs_text;
+    int ncases;            /* the load factors analysed (every case must trim) */
+    const lhq_turn_spec *cases;
+    int nf;                /* the configurations: indices and names */
+    const int *cfg;
+    const char (*fnames)[LHQ_FCS_NAME];
+    lhq_compat compat;     /* the profile of the page (riemer1984 sections aside) */
+    const char *version;   /* the program's version, shown (may be NULL) */
+    int force;             /* move a target that is not a report aside */
+    lhq_report_note note;  /* may be NULL */
+    void *note_arg;
+    /* Transitional (issue 10, item 3): the sections whose presentation still
+     * lives in the caller (eigenvectors, Bode figures, time histories,
+     * MIL-F-8785C, flight test, non-linear step rolls), written between the
+     * modal characteristics and the differences from the thesis.  May be
+     * NULL. */
+    lhq_status (*more)(void *arg, struct lhq_report_page *pg, lhq_error *err);
+    void *more_arg;
+} lhq_report_opts;
+
+typedef struct {
+    int target_error;      /* the error is about the target folder */
+    int refused;           /* ... which is there and is not a loadhq report: */
+    char why[LHQ_REPORT_NAME_MAX + 64]; /* what it is ("is a symbolic link", ...): a message
+                                         * with a long target may be cut, this never */
+    char index[LHQ_REPORT_PATH_MAX]; /* TARGET/index.html, when written */
+} lhq_report_result;
+
+/* Build the report of `ac` and put it in place at t.  Every configuration
+ * name must use only letters, digits, '_' and '-' (it names figure files).
+ * Errors: one line (a section's failure names the section; I/O names the
+ * file and the system's reason). */
+lhq_status lhq_report_write(const lhq_aircraft *ac, const lhq_report_opts *o,
+                            const lhq_report_target *t, lhq_report_result *res,
+                            lhq_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

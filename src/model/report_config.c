@@ -1,0 +1,118 @@
+/* loadhq — the report: section of an aircraft data package: which
+ * configurations and load factors `loadhq report` shows, which
+ * configurations its seed figures and step rolls need.  Aircraft specifics
+ * live here, in data, not in the report's code (issue 10, item 5). */
+#include "model/report_config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+/* A list of load factors, each finite and > 0 (a turn at n < 1 g is not a
+ * level turn: the trim refuses it with its own reason). */
+static lhq_status read_n(rd *r, struct fy_node *sec, const char *key, double *out, int *count)
+{
+    struct fy_node *n = lhq_yr_lookup(sec, key);
+    if (!n)
+        return LHQ_OK;
+    char field[64];
+    snprintf(field, sizeof field, "report.%s", key);
+    if (!fy_node_is_sequence(n))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a sequence of load factors", n);
+    int cnt = fy_node_sequence_item_count(n);
+    lhq_status st = lhq_yr_limit(r, field, cnt, "load factors", LHQ_REPORT_MAX_N,
+                                 "LHQ_REPORT_MAX_N");
+    if (st)
+        return st;
+    if (cnt < 1)
+        return lhq_yr_fail(r, LHQ_EVALUE, field, "expected at least one load factor", n);
+    for (int i = 0; i < cnt; i++) {
+        char f[80];
+        snprintf(f, sizeof f, "%s[%d]", field, i);
+        struct fy_node *it = fy_node_sequence_get_by_index(n, i);
+        if ((st = lhq_yr_scalar_number(r, it, f, &out[i])))
+            return st;
+        if (!(out[i] > 0.0))
+            return lhq_yr_fail(r, LHQ_EVALUE, f, "expected a load factor > 0 g", it);
+    }
+    *count = cnt;
+    return LHQ_OK;
+}
+
+/* A list of configuration names the file defines ("basic" is always there). */
+static lhq_status read_configs(rd *r, struct fy_node *sec, const char *key, const lhq_fcs *fcs,
+                               char (*out)[LHQ_NAME_MAX], int *count)
+{
+    struct fy_node *n = lhq_yr_lookup(sec, key);
+    if (!n)
+        return LHQ_OK;
+    char field[64];
+    snprintf(field, sizeof field, "report.%s", key);
+    if (!fy_node_is_sequence(n))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a sequence of configuration names", n);
+    int cnt = fy_node_sequence_item_count(n);
+    lhq_status st = lhq_yr_limit(r, field, cnt, "configurations", LHQ_REPORT_MAX_CONFIGS,
+                                 "LHQ_REPORT_MAX_CONFIGS");
+    if (st)
+        return st;
+    for (int i = 0; i < cnt; i++) {
+        char f[80];
+        snprintf(f, sizeof f, "%s[%d]", field, i);
+        struct fy_node *it = fy_node_sequence_get_by_index(n, i);
+        if ((st = lhq_yr_scalar_string(r, it, f, out[i], LHQ_NAME_MAX, "LHQ_NAME_MAX")))
+            return st;
+        int known = strcmp(out[i], "basic") == 0;
+        for (int c = 0; !known && c < fcs->nconfigs; c++)
+            known = strcmp(fcs->configs[c].name, out[i]) == 0;
+        if (!known)
+            return lhq_yr_fail(r, LHQ_EVALUE, f,
+                               "names no configuration defined in flight_control.configurations",
+                               it);
+    }
+    *count = cnt;
+    return LHQ_OK;
+}
+
+lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
+{
+    /* the defaults: generic, nothing that needs a particular aircraft */
+    ac->report.nconfigs = 0; /* basic only */
+    ac->report.nn = 3;       /* 1, 2, 3 g */
+    for (int i = 0; i < 3; i++)
+        ac->report.n[i] = ac->report.matrices_n[i] = i + 1;
+    ac->report.nmatrices_n = 3;
+    ac->report.ntrim_n = 5; /* 1 to 3 g by 0.5 */
+    for (int i = 0; i < 5; i++)
+        ac->report.trim_n[i] = 1.0 + 0.5 * i;
+    ac->report.nseed_configs = 0;
+    ac->report.nroll_configs = 0;
+    ac->report.nroll_n = 2;
+    ac->report.roll_n[0] = 1;
+    ac->report.roll_n[1] = 3;
+
+    struct fy_node *sec;
+    lhq_status st;
+    if ((st = lhq_yr_get_section(r, root, "report", OPTIONAL, &sec)) || !sec)
+        return st;
+    static const char *const keys[] = {"notes", "configurations", "load_factors",
+                                       "trim_load_factors", "matrices_load_factors",
+                                       "seed_figure_configurations", "step_roll_configurations",
+                                       "step_roll_load_factors", NULL};
+    if ((st = lhq_yr_check_keys(r, sec, "report", keys)))
+        return st;
+    const lhq_fcs *f = &ac->fcs;
+    if ((st = read_configs(r, sec, "configurations", f, ac->report.configs,
+                           &ac->report.nconfigs)) ||
+        (st = read_configs(r, sec, "seed_figure_configurations", f, ac->report.seed_configs,
+                           &ac->report.nseed_configs)) ||
+        (st = read_configs(r, sec, "step_roll_configurations", f, ac->report.roll_configs,
+                           &ac->report.nroll_configs)))
+        return st;
+    if ((st = read_n(r, sec, "load_factors", ac->report.n, &ac->report.nn)) ||
+        (st = read_n(r, sec, "trim_load_factors", ac->report.trim_n, &ac->report.ntrim_n)) ||
+        (st = read_n(r, sec, "matrices_load_factors", ac->report.matrices_n,
+                     &ac->report.nmatrices_n)) ||
+        (st = read_n(r, sec, "step_roll_load_factors", ac->report.roll_n, &ac->report.nroll_n)))
+        return st;
+    return LHQ_OK;
+}
