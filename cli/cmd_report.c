@@ -176,26 +176,6 @@ static lhq_status rep_fig(lhq_report_page *pg, int (*verb)(int, char **), int ar
     return st ? st : lhq_report_page_img(pg, name, alt, width, err);
 }
 
-static lhq_status sec_eigvec(lhq_report_page *pg, rep_job *j, lhq_error *err)
-{
-    FILE *h = lhq_report_page_html(pg);
-    lhq_report_page_note(pg, "eigenvectors");
-    fputs("<h2 id=\"eigvec\">Eigenvectors (Tables 3-2..3-6) and Argand diagrams</h2>\n", h);
-    char *a[] = {"loadhq", "eigvec", j->file, "--n", j->nl, "--fcs", j->fcsl, NULL};
-    lhq_status st = rep_run(pg, cmd_eigvec, 7, a, err);
-    static const char *const modes[3] = {"phugoid", "short_period", "dutch_roll"};
-    for (int k = 0; !st && k < 3; k++) {
-        char mo[32], name[64], alt[64];
-        snprintf(mo, sizeof mo, "%s", modes[k]);
-        snprintf(name, sizeof name, "argand_%s.svg", modes[k]);
-        snprintf(alt, sizeof alt, "Argand %s", modes[k]);
-        char *b[] = {"loadhq", "eigvec", j->file, "--n", j->nl, "--fcs", j->fcsl, "--mode", mo,
-                     "--plot", "PLOT", NULL};
-        st = rep_fig(pg, cmd_eigvec, 11, b, name, alt, NULL, err);
-    }
-    return st;
-}
-
 static lhq_status sec_bode(lhq_report_page *pg, rep_job *j, lhq_error *err)
 {
     FILE *h = lhq_report_page_html(pg);
@@ -266,14 +246,6 @@ static lhq_status sec_hq(lhq_report_page *pg, rep_job *j, lhq_error *err)
     return rep_run(pg, cmd_hqparams, 7, b, err);
 }
 
-static lhq_status sec_ft(lhq_report_page *pg, rep_job *j, lhq_error *err)
-{
-    lhq_report_page_note(pg, "flight test");
-    fputs("<h2 id=\"ft\">Flight test (Tables 4-2, 4-3)</h2>\n", lhq_report_page_html(pg));
-    char *a[] = {"loadhq", "flighttest", j->file, NULL};
-    return rep_run(pg, cmd_flighttest, 3, a, err);
-}
-
 static lhq_status sec_nl(lhq_report_page *pg, rep_job *j, lhq_error *err)
 {
     lhq_report_page_note(pg, "non-linear model (trim, step rolls)");
@@ -301,16 +273,17 @@ static lhq_status sec_nl(lhq_report_page *pg, rep_job *j, lhq_error *err)
     return st;
 }
 
-/* The caller's sections of lhq_report_write, in the page's order. */
-static lhq_status rep_more(void *arg, lhq_report_page *pg, lhq_error *err)
+/* The caller's sections of lhq_report_write. */
+static lhq_status rep_more(void *arg, const char *id, lhq_report_page *pg, lhq_error *err)
 {
-    static lhq_status (*const secs[])(lhq_report_page *, rep_job *, lhq_error *) = {
-        sec_eigvec, sec_bode, sec_sim, sec_hq, sec_ft, sec_nl};
-    for (size_t i = 0; i < sizeof secs / sizeof secs[0]; i++) {
-        lhq_status st = secs[i](pg, arg, err);
-        if (st)
-            return st;
-    }
+    if (strcmp(id, "bode") == 0)
+        return sec_bode(pg, arg, err);
+    if (strcmp(id, "sim") == 0)
+        return sec_sim(pg, arg, err);
+    if (strcmp(id, "hq") == 0)
+        return sec_hq(pg, arg, err);
+    if (strcmp(id, "nl") == 0)
+        return sec_nl(pg, arg, err);
     return LHQ_OK;
 }
 
@@ -401,7 +374,9 @@ static int rep_main(const lhq_report_target *t, cli_opts *o, int force)
                               .ncases = o->ncases, .cases = o->cases, .nf = j.nf, .cfg = j.cfg,
                               .fnames = (const char(*)[LHQ_FCS_NAME])j.fnames,
                               .compat = o->compat, .version = LOADHQ_VERSION, .force = force,
-                              .note = note, .more = rep_more, .more_arg = &j};
+                              .note = note,
+                              .flight_test = LOADHQ_DATADIR "/a7d-flight-test.yaml",
+                              .more = rep_more, .more_arg = &j};
         lhq_report_result res;
         lhq_error e;
         lhq_status st = lhq_report_write(ac, &ro, t, &res, &e);

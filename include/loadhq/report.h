@@ -81,12 +81,13 @@ typedef struct {
     int force;             /* move a target that is not a report aside */
     lhq_report_note note;  /* may be NULL */
     void *note_arg;
+    const char *flight_test; /* a flight-test file (flighttest.h) to compare with, or NULL */
     /* Transitional (issue 10, item 3): the sections whose presentation still
-     * lives in the caller (eigenvectors, Bode figures, time histories,
-     * MIL-F-8785C, flight test, non-linear step rolls), written between the
-     * modal characteristics and the differences from the thesis.  May be
-     * NULL. */
-    lhq_status (*more)(void *arg, struct lhq_report_page *pg, lhq_error *err);
+     * lives in the caller, each written when the page reaches it: "bode"
+     * (the seed's figures), "sim" (time histories), "hq" (MIL-F-8785C), "nl"
+     * (non-linear step rolls).  May be NULL: those sections are left out. */
+    lhq_status (*more)(void *arg, const char *section, struct lhq_report_page *pg,
+                       lhq_error *err);
     void *more_arg;
 } lhq_report_opts;
 
