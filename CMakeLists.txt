@@ -54,7 +54,7 @@ set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
 set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
                      src/report/report_sections.c src/report/report_eigvec.c
-                     src/report/report_flighttest.c)
+                     src/report/report_flighttest.c src/report/report_hq.c)
 add_library(loadhq
   ${LOADHQ_CORE} ${LOADHQ_IO} ${LOADHQ_MODEL} ${LOADHQ_TRIM} ${LOADHQ_LINEAR}
   ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA} ${LOADHQ_PLOT} ${LOADHQ_REPORT}

@@ -223,29 +223,6 @@ static lhq_status sec_sim(lhq_report_page *pg, rep_job *j, lhq_error *err)
     return st;
 }
 
-static lhq_status sec_hq(lhq_report_page *pg, rep_job *j, lhq_error *err)
-{
-    FILE *h = lhq_report_page_html(pg);
-    lhq_report_page_note(pg, "MIL-F-8785C");
-    fputs("<h2 id=\"hq\">MIL-F-8785C (Class IV, Category A)</h2>\n", h);
-    char *a[] = {"loadhq", "hq", j->file, "--n", j->nl, "--fcs", j->fcsl, NULL};
-    lhq_status st = rep_run(pg, cmd_hq, 7, a, err);
-    char fn[PATH_MAX];
-    if (!st)
-        st = lhq_report_page_figure(pg, "short-period-cap.svg", fn, sizeof fn, err);
-    char *c[] = {"loadhq", "hq", j->file, "--n", j->nl, "--fcs", j->fcsl, "--plot", fn, NULL};
-    if (!st)
-        st = rep_run(pg, cmd_hq, 9, c, err);
-    if (st)
-        return st;
-    fputs("<p>Short period against the level regions of MIL-F-8785C Figure 1:</p>", h);
-    if ((st = lhq_report_page_img(pg, "short-period-cap.svg", "omega_sp against n/alpha", NULL,
-                                  err)))
-        return st;
-    char *b[] = {"loadhq", "hqparams", j->file, "--n", j->nl, "--fcs", j->fcsl, NULL};
-    return rep_run(pg, cmd_hqparams, 7, b, err);
-}
-
 static lhq_status sec_nl(lhq_report_page *pg, rep_job *j, lhq_error *err)
 {
     lhq_report_page_note(pg, "non-linear model (trim, step rolls)");
@@ -280,8 +257,6 @@ static lhq_status rep_more(void *arg, const char *id, lhq_report_page *pg, lhq_e
         return sec_bode(pg, arg, err);
     if (strcmp(id, "sim") == 0)
         return sec_sim(pg, arg, err);
-    if (strcmp(id, "hq") == 0)
-        return sec_hq(pg, arg, err);
     if (strcmp(id, "nl") == 0)
         return sec_nl(pg, arg, err);
     return LHQ_OK;

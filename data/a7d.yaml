@@ -169,3 +169,5 @@ report:                      # what `loadhq report` shows (docs/report.md)
   seed_figure_configurations: [mechanical, full]
   step_roll_configurations: [mechanical, full]
   step_roll_load_factors: [1, 3]
+  class: IV                  # MIL-F-8785C: a ground-attack aircraft (seed Chapter V)
+  category: A                # the flight phase of the seed's evaluation

@@ -104,6 +104,8 @@ typedef struct {
         char roll_configs[LHQ_REPORT_MAX_CONFIGS][LHQ_NAME_MAX];
         int nroll_n;         /* their load factors (1, 3) */
         double roll_n[LHQ_REPORT_MAX_N];
+        char hq_class[8];    /* MIL-F-8785C class and flight-phase category of the levels */
+        char hq_category[4]; /* (IV, A: the defaults of `loadhq hq`) */
     } report;
 } lhq_aircraft;
 

@@ -84,7 +84,7 @@ typedef struct {
     const char *flight_test; /* a flight-test file (flighttest.h) to compare with, or NULL */
     /* Transitional (issue 10, item 3): the sections whose presentation still
      * lives in the caller, each written when the page reaches it: "bode"
-     * (the seed's figures), "sim" (time histories), "hq" (MIL-F-8785C), "nl"
+     * (the seed's figures), "sim" (time histories), "nl"
      * (non-linear step rolls).  May be NULL: those sections are left out. */
     lhq_status (*more)(void *arg, const char *section, struct lhq_report_page *pg,
                        lhq_error *err);

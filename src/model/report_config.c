@@ -89,6 +89,8 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->report.nroll_n = 2;
     ac->report.roll_n[0] = 1;
     ac->report.roll_n[1] = 3;
+    strcpy(ac->report.hq_class, "IV");
+    strcpy(ac->report.hq_category, "A");
 
     struct fy_node *sec;
     lhq_status st;
@@ -97,7 +99,7 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     static const char *const keys[] = {"notes", "configurations", "load_factors",
                                        "trim_load_factors", "matrices_load_factors",
                                        "seed_figure_configurations", "step_roll_configurations",
-                                       "step_roll_load_factors", NULL};
+                                       "step_roll_load_factors", "class", "category", NULL};
     if ((st = lhq_yr_check_keys(r, sec, "report", keys)))
         return st;
     const lhq_fcs *f = &ac->fcs;
@@ -113,6 +115,12 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
         (st = read_n(r, sec, "matrices_load_factors", ac->report.matrices_n,
                      &ac->report.nmatrices_n)) ||
         (st = read_n(r, sec, "step_roll_load_factors", ac->report.roll_n, &ac->report.nroll_n)))
+        return st;
+    /* checked by the criteria layer when the report rates the levels */
+    if ((st = lhq_yr_get_string(r, sec, "report", "class", OPTIONAL, ac->report.hq_class,
+                                sizeof ac->report.hq_class, "8 bytes")) ||
+        (st = lhq_yr_get_string(r, sec, "report", "category", OPTIONAL, ac->report.hq_category,
+                                sizeof ac->report.hq_category, "4 bytes")))
         return st;
     return LHQ_OK;
 }
