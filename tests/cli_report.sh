@@ -78,6 +78,56 @@ grep -qF "R&amp;D &lt;script&gt;alert(&quot;x&quot;)&lt;/script&gt; &#39;q&#39;<
 no_leftovers "a complete run"
 cp "$p/mine/index.html" "$w/before.html"
 
+# The numbers are in the page, and right: the trim tables against the level
+# turn's identities with the data file's own numbers (not the program's
+# output): CL = n W / (qbar S) (eq D19, qbar = rho V^2 / 2 as the programs),
+# stability-axis bank acos(1/n), turn rate g sqrt(n^2 - 1) / V (eq D16).
+# Tolerances: half a unit of the printed last digit, plus 1e-9 of slack.
+/usr/bin/python3 - "$p/mine/index.html" "$a7d" <<'PY' || fail "the trim numbers of the page"
+import html, math, re, sys
+page = open(sys.argv[1]).read()
+data = open(sys.argv[2]).read()
+def num(key):
+    return float(re.search(r'^\s*' + key + r':\s*([-0-9.eE+]+)', data, re.M).group(1))
+rho, V, g = num('density'), num('true_airspeed'), num('gravity')
+W, S = num('weight'), num('wing_area')
+qbar = 0.5 * rho * V * V
+def rows(tid):
+    t = re.search(r'<table id="' + tid + r'">(.*?)</table>', page, re.S).group(1)
+    out = []
+    for tr in re.findall(r'<tr>(.*?)</tr>', t, re.S):
+        cells = [html.unescape(c) for c in re.findall(r'<td[^>]*>(.*?)</td>', tr)]
+        if cells:
+            out.append([float(c) for c in cells])
+    return out
+bad = 0
+def check(what, got, want, half):
+    global bad
+    if abs(got - want) > half + 1e-9:
+        print("FAIL: %s: the page shows %r, the identity gives %.6f" % (what, got, want))
+        bad += 1
+for tag in ("default", "riemer1984"):
+    r24 = rows("trim24-" + tag)
+    r22 = rows("trim22-" + tag)
+    if [r[0] for r in r24] != [1, 1.5, 2, 2.5, 3] or len(r22) != 5:
+        print("FAIL: %s: the trim table is not at n = 1 to 3 by 0.5" % tag); bad += 1; continue
+    for r, q in zip(r24, r22):
+        n = r[0]
+        check("%s CL at n = %g" % (tag, n), r[12], n * W / (qbar * S), 0.00005)
+        check("%s turn rate at n = %g" % (tag, n), r[11],
+              math.degrees(g * math.sqrt(n * n - 1) / V), 0.0005)
+        check("%s stability bank at n = %g" % (tag, n), q[3], math.degrees(math.acos(1 / n)), 0.05)
+sys.exit(1 if bad else 0)
+PY
+# Every section of the table of contents is there, with the figures each
+# should have: the pole map, three Argand diagrams, the short-period chart.
+for id in trim matrices modes eigvec bode sim hq ft nl diff; do
+  grep -q "<h2 id=\"$id\">" "$p/mine/index.html" || fail "the page has no section $id"
+done
+for img in polemap.svg argand_phugoid.svg argand_short_period.svg argand_dutch_roll.svg short-period-cap.svg F46.svg; do
+  grep -q "<img src=\"$img\"" "$p/mine/index.html" || fail "the page does not show $img"
+done
+
 # A run that fails leaves the previous report as it was: before any work
 # (--n, --fcs) and in the middle (the trim table at 2.5 g, past 9 deg).
 expect 1 "outside the table" report "$w/cut.yaml" --out "$p/mine"
