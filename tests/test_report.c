@@ -1,0 +1,148 @@
+/* The report as a library: lhq_report_target_parse splits a folder as a
+ * rename needs it; the report: section of a data package and its generic
+ * defaults; lhq_report_write builds a whole folder with no caller sections
+ * and tells its progress only through the callback; a target that is not
+ * a report is refused with what it is. */
+#include "ref.h"
+#include "loadhq/report.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+static void test_target_parse(void **state)
+{
+    (void)state;
+    lhq_report_target t;
+    lhq_error e;
+    assert_int_equal(lhq_report_target_parse("out/rep//", &t, &e), LHQ_OK);
+    assert_string_equal(t.parent, "out");
+    assert_string_equal(t.name, "rep");
+    assert_string_equal(t.target, "out/rep");
+    assert_int_equal(lhq_report_target_parse("rep", &t, &e), LHQ_OK);
+    assert_string_equal(t.parent, ".");
+    assert_int_equal(lhq_report_target_parse("/rep", &t, &e), LHQ_OK);
+    assert_string_equal(t.parent, "/");
+    static const char *const bad[] = {"/", ".", "..", "a/..", ""};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++)
+        assert_int_equal(lhq_report_target_parse(bad[i], &t, &e), LHQ_EINVAL);
+    assert_non_null(strstr(e.msg, "names no folder"));
+}
+
+static void test_report_section(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    assert_non_null(ac);
+    load_a7d(ac); /* data/a7d.yaml asks for the seed's analysis */
+    assert_int_equal(ac->report.nconfigs, 2);
+    assert_string_equal(ac->report.configs[0], "mechanical");
+    assert_string_equal(ac->report.configs[1], "full");
+    assert_int_equal(ac->report.ntrim_n, 5);
+    assert_true(ac->report.trim_n[4] == 3.0);
+    assert_string_equal(ac->report.hq_class, "IV");
+    /* without the section: the generic defaults (docs/data-format.md) */
+    FILE *f = fopen(LHQ_A7D, "rb");
+    assert_non_null(f);
+    static char buf[1 << 16];
+    size_t len = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    buf[len] = '\0';
+    char *sec = strstr(buf, "\nreport:");
+    assert_non_null(sec);
+    size_t cut = (size_t)(sec - buf) + 1;
+    lhq_error e;
+    assert_int_equal(lhq_aircraft_load_buffer(buf, cut, "norep.yaml", ac, &e), LHQ_OK);
+    assert_int_equal(ac->report.nconfigs, 0);
+    assert_int_equal(ac->report.nn, 3);
+    assert_true(ac->report.n[0] == 1.0 && ac->report.n[2] == 3.0);
+    assert_int_equal(ac->report.nseed_configs, 0);
+    assert_int_equal(ac->report.nroll_configs, 0);
+    assert_string_equal(ac->report.hq_category, "A");
+    /* a name the file does not define, a load factor of 0: refused, field named */
+    static const char *const bad[][2] = {
+        {"report:\n  configurations: [nosuch]\n", "report.configurations[0]"},
+        {"report:\n  load_factors: [1, 0]\n", "report.load_factors[1]"},
+        {"report:\n  colours: [red]\n", "colours"}};
+    for (int i = 0; i < 3; i++) {
+        static char b2[1 << 16];
+        memcpy(b2, buf, cut);
+        size_t l2 = strlen(bad[i][0]);
+        memcpy(b2 + cut, bad[i][0], l2);
+        assert_int_not_equal(lhq_aircraft_load_buffer(b2, cut + l2, "bad.yaml", ac, &e), LHQ_OK);
+        assert_non_null(strstr(e.msg, bad[i][1]));
+    }
+    free(ac);
+}
+
+typedef struct {
+    int n;
+    char first[64], last[64];
+} notes;
+
+static void note(void *arg, const char *line)
+{
+    notes *s = arg;
+    if (s->n++ == 0)
+        snprintf(s->first, sizeof s->first, "%s", line);
+    snprintf(s->last, sizeof s->last, "%s", line);
+}
+
+static void test_write(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    assert_non_null(ac);
+    load_a7d(ac);
+    char dir[] = "/tmp/lhq-test-report-XXXXXX", out[64], path[128];
+    assert_non_null(mkdtemp(dir));
+    snprintf(out, sizeof out, "%s/rep", dir);
+    lhq_report_target t;
+    lhq_error e;
+    assert_int_equal(lhq_report_target_parse(out, &t, &e), LHQ_OK);
+    const lhq_turn_spec cases[2] = {{LHQ_TURN_LOAD_FACTOR, 1}, {LHQ_TURN_LOAD_FACTOR, 2}};
+    const int cfg[1] = {LHQ_FCS_BASIC};
+    const char names[1][LHQ_FCS_NAME] = {"basic"};
+    notes s = {0};
+    lhq_report_opts o = {.file = "a7d.yaml", .n_text = "1,2", .fcs_text = "basic",
+                         .ncases = 2, .cases = cases, .nf = 1, .cfg = cfg, .fnames = names,
+                         .compat = LHQ_COMPAT_NONE, .note = note, .note_arg = &s};
+    lhq_report_result res;
+    if (lhq_report_write(ac, &o, &t, &res, &e) != LHQ_OK)
+        fail_msg("%s", e.msg);
+    snprintf(path, sizeof path, "%s/index.html", out);
+    assert_string_equal(res.index, path);
+    struct stat st;
+    assert_int_equal(stat(path, &st), 0);
+    assert_true(st.st_size > 10000);
+    assert_string_equal(s.first, "trim"); /* the progress, through the callback only */
+    assert_string_equal(s.last, "differences from the thesis");
+    /* a file where the report should go: refused, not touched */
+    snprintf(path, sizeof path, "%s/afile", dir);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fclose(f);
+    assert_int_equal(lhq_report_target_parse(path, &t, &e), LHQ_OK);
+    assert_int_not_equal(lhq_report_write(ac, &o, &t, &res, &e), LHQ_OK);
+    assert_true(res.refused && res.target_error);
+    assert_string_equal(res.why, "is not a folder");
+    assert_int_equal(stat(path, &st), 0);
+    assert_true(S_ISREG(st.st_mode) && st.st_size == 0);
+    unlink(path);
+    char cmd[160]; /* the test's own temporary folder */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+    free(ac);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_target_parse),
+        cmocka_unit_test(test_report_section),
+        cmocka_unit_test(test_write),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
