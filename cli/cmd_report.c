@@ -350,7 +350,6 @@ static int rep_main(const lhq_report_target *t, cli_opts *o, int force)
                               .fnames = (const char(*)[LHQ_FCS_NAME])j.fnames,
                               .compat = o->compat, .version = LOADHQ_VERSION, .force = force,
                               .note = note,
-                              .flight_test = LOADHQ_DATADIR "/a7d-flight-test.yaml",
                               .more = rep_more, .more_arg = &j};
         lhq_report_result res;
         lhq_error e;

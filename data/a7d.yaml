@@ -171,3 +171,4 @@ report:                      # what `loadhq report` shows (docs/report.md)
   step_roll_load_factors: [1, 3]
   class: IV                  # MIL-F-8785C: a ground-attack aircraft (seed Chapter V)
   category: A                # the flight phase of the seed's evaluation
+  flight_test: a7d-flight-test.yaml   # seed Tables 4-2, 4-3, beside this file

@@ -46,6 +46,8 @@ no_leftovers() { # what
 { echo "name: Aircraft-Bravo"; grep -v '^name:' "$a7d"; } >"$w/b.yaml"
 sed 's/^  alpha_deg: \[4.36, 7.47, 10.579\]/  alpha_deg: [4.36, 7.47, 9.0]/' "$a7d" >"$w/cut.yaml"
 grep -q '9.0\]' "$w/cut.yaml" || fail "could not make the cut tables"
+# their report: section names the flight test beside the data file
+cp "$(dirname "$a7d")/a7d-flight-test.yaml" "$w/"
 
 # Refused before any work: nothing made, nothing touched.
 mkdir "$w/notes"; echo keep >"$w/notes/notes.txt"

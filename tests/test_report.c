@@ -43,6 +43,11 @@ static void test_report_section(void **state)
     assert_int_equal(ac->report.ntrim_n, 5);
     assert_true(ac->report.trim_n[4] == 3.0);
     assert_string_equal(ac->report.hq_class, "IV");
+    /* the flight test named beside the data file, from its folder */
+    const char *slash = strrchr(LHQ_A7D, '/');
+    assert_non_null(slash);
+    assert_memory_equal(ac->report.flight_test, LHQ_A7D, (size_t)(slash - LHQ_A7D) + 1);
+    assert_string_equal(ac->report.flight_test + (slash - LHQ_A7D) + 1, "a7d-flight-test.yaml");
     /* without the section: the generic defaults (docs/data-format.md) */
     FILE *f = fopen(LHQ_A7D, "rb");
     assert_non_null(f);
@@ -61,6 +66,7 @@ static void test_report_section(void **state)
     assert_int_equal(ac->report.nseed_configs, 0);
     assert_int_equal(ac->report.nroll_configs, 0);
     assert_string_equal(ac->report.hq_category, "A");
+    assert_string_equal(ac->report.flight_test, "");
     /* a name the file does not define, a load factor of 0: refused, field named */
     static const char *const bad[][2] = {
         {"report:\n  configurations: [nosuch]\n", "report.configurations[0]"},

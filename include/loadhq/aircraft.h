@@ -106,6 +106,8 @@ typedef struct {
         double roll_n[LHQ_REPORT_MAX_N];
         char hq_class[8];    /* MIL-F-8785C class and flight-phase category of the levels */
         char hq_category[4]; /* (IV, A: the defaults of `loadhq hq`) */
+        char flight_test[LHQ_PATH_MAX]; /* a flight-test file to compare with, as a path
+                                         * from the data file's folder ("": none) */
     } report;
 } lhq_aircraft;
 

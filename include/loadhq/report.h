@@ -81,7 +81,8 @@ typedef struct {
     int force;             /* move a target that is not a report aside */
     lhq_report_note note;  /* may be NULL */
     void *note_arg;
-    const char *flight_test; /* a flight-test file (flighttest.h) to compare with, or NULL */
+    const char *flight_test; /* a flight-test file (flighttest.h) to compare with; NULL:
+                              * the data file's report.flight_test, if any */
     /* Transitional (issue 10, item 3): the sections whose presentation still
      * lives in the caller, each written when the page reaches it: "bode"
      * (the seed's figures), "sim" (time histories), "nl"

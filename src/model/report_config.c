@@ -73,6 +73,27 @@ static lhq_status read_configs(rd *r, struct fy_node *sec, const char *key, cons
     return LHQ_OK;
 }
 
+/* report.flight_test: a path relative to the data file's folder (as the
+ * file names it), or absolute; kept whole or refused, never cut. */
+static lhq_status read_flight_test(rd *r, struct fy_node *sec, lhq_aircraft *ac)
+{
+    char rel[LHQ_PATH_MAX];
+    rel[0] = '\0';
+    lhq_status st = lhq_yr_get_string(r, sec, "report", "flight_test", OPTIONAL, rel, sizeof rel,
+                                      "LHQ_PATH_MAX");
+    if (st || !rel[0])
+        return st;
+    const char *slash = strrchr(r->file, '/');
+    int dirlen = rel[0] == '/' || !slash ? 0 : (int)(slash - r->file) + 1;
+    int k = snprintf(ac->report.flight_test, sizeof ac->report.flight_test, "%.*s%s", dirlen,
+                     r->file, rel);
+    if (k < 0 || (size_t)k >= sizeof ac->report.flight_test)
+        return lhq_error_set(r->err, LHQ_EINVAL, "%s: report.flight_test: the path from the "
+                             "data file's folder exceeds the limit of %d bytes (LHQ_PATH_MAX)",
+                             r->file, LHQ_PATH_MAX - 1);
+    return LHQ_OK;
+}
+
 lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
 {
     /* the defaults: generic, nothing that needs a particular aircraft */
@@ -91,6 +112,7 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->report.roll_n[1] = 3;
     strcpy(ac->report.hq_class, "IV");
     strcpy(ac->report.hq_category, "A");
+    ac->report.flight_test[0] = '\0';
 
     struct fy_node *sec;
     lhq_status st;
@@ -99,7 +121,8 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     static const char *const keys[] = {"notes", "configurations", "load_factors",
                                        "trim_load_factors", "matrices_load_factors",
                                        "seed_figure_configurations", "step_roll_configurations",
-                                       "step_roll_load_factors", "class", "category", NULL};
+                                       "step_roll_load_factors", "class", "category", "flight_test",
+                                       NULL};
     if ((st = lhq_yr_check_keys(r, sec, "report", keys)))
         return st;
     const lhq_fcs *f = &ac->fcs;
@@ -122,5 +145,5 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
         (st = lhq_yr_get_string(r, sec, "report", "category", OPTIONAL, ac->report.hq_category,
                                 sizeof ac->report.hq_category, "4 bytes")))
         return st;
-    return LHQ_OK;
+    return read_flight_test(r, sec, ac);
 }
