@@ -1,0 +1,44 @@
+/* loadhq report — the page being built: the folder, the HTML file, and the
+ * writers of its parts.  Internal to the report layer. */
+#ifndef LOADHQ_REPORT_PAGE_H
+#define LOADHQ_REPORT_PAGE_H
+
+#include <stdio.h>
+#include "loadhq/report.h"
+#include "report/report_folder.h"
+
+struct lhq_report_page {
+    lhq_rep_folder f;
+    FILE *html;
+    const lhq_aircraft *ac;
+    const lhq_report_opts *o;
+    lhq_point *pts;  /* o->ncases x o->nf points (modes, pole map) */
+    lhq_point *work; /* three points of scratch (matrices, differences) */
+};
+
+/* report_html.c */
+void lhq_rep_esc(FILE *f, const char *s);
+void lhq_rep_head(lhq_report_page *pg);
+/* The path in the private folder of a figure about to be drawn. */
+lhq_status lhq_rep_fig_path(lhq_report_page *pg, char *buf, size_t n, const char *name,
+                            lhq_error *err);
+/* A figure drawn: checked, recorded, linked (width NULL: the page's). */
+lhq_status lhq_rep_img(lhq_report_page *pg, const char *name, const char *alt, const char *width,
+                       lhq_error *err);
+/* A section's heading; a stage line to the caller. */
+void lhq_rep_section(lhq_report_page *pg, const char *stage, const char *id, const char *title);
+
+/* report_sections.c: each writes its part of the page; a failure is one
+ * line naming the section */
+lhq_status lhq_rep_sec_trim(lhq_report_page *pg, lhq_error *err);
+lhq_status lhq_rep_sec_matrices(lhq_report_page *pg, lhq_error *err);
+lhq_status lhq_rep_sec_modes(lhq_report_page *pg, lhq_error *err);
+/* report_eigvec.c */
+lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err);
+/* report_hq.c */
+lhq_status lhq_rep_sec_hq(lhq_report_page *pg, lhq_error *err);
+/* report_flighttest.c */
+lhq_status lhq_rep_sec_flighttest(lhq_report_page *pg, lhq_error *err);
+lhq_status lhq_rep_sec_diff(lhq_report_page *pg, lhq_error *err);
+
+#endif
