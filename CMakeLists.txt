@@ -41,7 +41,8 @@ set(LOADHQ_CORE      src/core/error.c src/core/text.c src/core/units.c src/core/
                      src/core/compat.c)
 set(LOADHQ_IO        src/io/file_io.c src/io/yaml_reader.c)
 set(LOADHQ_MODEL     src/model/aircraft.c src/model/fcs_reader.c src/model/aero.c
-                     src/model/hq_class_reader.c src/model/presets_reader.c)
+                     src/model/hq_class_reader.c src/model/presets_reader.c
+                     src/model/report_config.c)
 set(LOADHQ_TRIM      src/trim/trim.c)
 set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
                      src/linear/matrix_exponential.c)
@@ -54,11 +55,15 @@ set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs
                      src/nonlinear/nonlinear_sim.c src/nonlinear/nonlinear_point.c)
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
+set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
+                     src/report/report_sections.c src/report/report_eigvec.c
+                     src/report/report_flighttest.c src/report/report_hq.c)
 # libloadhq is compiled once (position-independent, symbols hidden unless a
 # public header exports them: include/loadhq/export.h) and linked twice: the
 # shared library that is installed and that the CLI uses, and a static one
 # for the tests, benchmarks and fuzzer, which also reach internal helpers.
-# PLplot is only in libloadhq_plot (src/plot), so the core needs no plotting.
+# PLplot is only in libloadhq_plot (src/plot, and src/report which draws the
+# report's figures), so the core needs no plotting.
 set(LOADHQ_DEPS PkgConfig::FYAML PkgConfig::GSL PkgConfig::LAPACKE PkgConfig::OPENBLAS m)
 set(lhq_include $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                 $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -66,7 +71,7 @@ add_library(loadhq_objects OBJECT
   ${LOADHQ_CORE} ${LOADHQ_IO} ${LOADHQ_MODEL} ${LOADHQ_TRIM} ${LOADHQ_LINEAR}
   ${LOADHQ_ANALYSIS} ${LOADHQ_NONLINEAR} ${LOADHQ_CRITERIA}
 )
-add_library(loadhq_plot_objects OBJECT ${LOADHQ_PLOT})
+add_library(loadhq_plot_objects OBJECT ${LOADHQ_PLOT} ${LOADHQ_REPORT})
 target_link_libraries(loadhq_objects PRIVATE ${LOADHQ_DEPS})
 target_link_libraries(loadhq_plot_objects PRIVATE PkgConfig::PLPLOT)
 foreach(o loadhq_objects loadhq_plot_objects)

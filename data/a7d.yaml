@@ -183,3 +183,18 @@ presets:                     # the inputs of --preset: sim, the seed's Table 3-7
      surface_magnitude_deg: 1, period_s: 2.5}
   - {name: rudder-doublet, for: nlsim, kind: doublet, surface: delta_r, magnitude: 20,
      surface_magnitude_deg: 2, period_s: 2.5}
+
+report:                      # what `loadhq report` shows (docs/report.md)
+  notes: >
+    The seed's analysis: the mechanical paths (configuration 5) and the full control
+    system (1) beside the bare aircraft; the Table 3-1 load factors; the Table 2-2 and
+    2-4 trim at 1 to 3 g by 0.5; the Appendix F Bode figures and the Table 4-1 step rolls
+    (recommendation R1) on both configurations.
+  configurations: [mechanical, full]
+  load_factors: [1, 2, 3]
+  trim_load_factors: [1, 1.5, 2, 2.5, 3]
+  matrices_load_factors: [1, 2, 3]
+  seed_figure_configurations: [mechanical, full]
+  step_roll_configurations: [mechanical, full]
+  step_roll_load_factors: [1, 3]
+  flight_test: a7d-flight-test.yaml   # seed Tables 4-2, 4-3, beside this file

@@ -5,6 +5,7 @@
 #include "model/fcs_reader.h"
 #include "model/presets_reader.h"
 #include "model/hq_class_reader.h"
+#include "model/report_config.h"
 #include "loadhq/text.h"
 
 #include <libfyaml.h>
@@ -466,6 +467,8 @@ static lhq_status read_flight_control(rd *r, struct fy_node *root, lhq_aircraft 
         return st;
     if ((st = lhq_fcs_read(r, fcs, &ac->fcs)) || (st = lhq_presets_read(r, root, ac)))
         return st;
+    if ((st = lhq_report_config_read(r, root, ac)))
+        return st;
     /* a sensor on the aircraft, within the bound of the n_z@X outputs (tf.h) */
     for (int i = 0; i < ac->fcs.nsensors; i++) {
         const double *sr = ac->fcs.sensors[i].r;
@@ -490,7 +493,7 @@ static lhq_status read_document(rd *r, struct fy_node *root, lhq_aircraft *ac)
     static const char *const top[] = {"name", "units", "compat", "notes", "flight_condition",
                                       "mass", "geometry", "inertia", "reference_trim",
                                       "derivatives", "surface_limits", "flight_control",
-                                      "handling_qualities", "presets", NULL};
+                                      "handling_qualities", "presets", "report", NULL};
     struct fy_node *dv;
     if ((st = lhq_yr_check_keys(r, root, "", top)) || (st = read_identity(r, root, ac)) ||
         (st = read_flight_condition(r, root, ac)) || (st = read_mass(r, root, ac)) ||
