@@ -30,11 +30,21 @@ static int is_file(const char *p)
 
 const char *cli_data_file(const char *verb, const char *name)
 {
-    /* A few results can be held at once (a verb may default both an
-     * aircraft and a flight-test file); each call takes the next slot. */
-    static char slot[4][LHQ_PATH_MAX];
-    static unsigned next;
-    char *out = slot[next++ % 4];
+    /* One path per shipped file, kept for the run: a caller may hold the
+     * aircraft's while asking for the figure list's 46 times (the report). */
+    static struct {
+        char name[64], path[LHQ_PATH_MAX];
+    } found[8];
+    static int nfound;
+    for (int i = 0; i < nfound; i++)
+        if (strcmp(found[i].name, name) == 0)
+            return found[i].path;
+    if (nfound == 8 || strlen(name) >= sizeof found[0].name) {
+        cli_error(verb, "internal: too many data files asked for (%s)", name);
+        exit(CLI_EDATA);
+    }
+    char *out = found[nfound].path;
+    snprintf(found[nfound].name, sizeof found[nfound].name, "%s", name);
     const char *env = getenv("LOADHQ_DATA_DIR");
     if (env && *env) {
         if (!is_dir(env)) {
@@ -45,6 +55,7 @@ const char *cli_data_file(const char *verb, const char *name)
             cli_error(verb, "LOADHQ_DATA_DIR: the path is longer than %d bytes", LHQ_PATH_MAX - 1);
             exit(CLI_EDATA);
         }
+        nfound++;
         return out;
     }
     char exe[LHQ_PATH_MAX];
@@ -60,8 +71,10 @@ const char *cli_data_file(const char *verb, const char *name)
     for (size_t i = 0; i < sizeof where / sizeof where[0]; i++) {
         char cand[LHQ_PATH_MAX];
         if (snprintf(cand, sizeof cand, "%s/%s/%s", exe, where[i], name) < (int)sizeof cand
-            && is_file(cand) && realpath(cand, out))
+            && is_file(cand) && realpath(cand, out)) {
+            nfound++;
             return out;
+        }
     }
     cli_error(verb, "cannot find %s in %s/../share/loadhq/data or %s/data; set LOADHQ_DATA_DIR",
               name, exe, exe);

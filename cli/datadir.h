@@ -6,7 +6,7 @@
  * $LOADHQ_DATA_DIR when that is set, else beside the running program, in
  * PREFIX/share/loadhq/data (installed) or BUILD/data (a build tree).  When
  * there is no such folder, prints one line ("loadhq VERB: ...") and exits 1.
- * The string stays valid for the rest of the run. */
+ * The string stays valid for the rest of the run (one per name). */
 const char *cli_data_file(const char *verb, const char *name);
 
 #endif
