@@ -28,6 +28,16 @@ endif()
 add_compile_definitions(_POSIX_C_SOURCE=200809L)
 include(GNUInstallDirs)
 
+# The version the headers and the CLI print is the project's: checked here so
+# that the two cannot drift (include/loadhq/loadhq.h is installed as written).
+file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/include/loadhq/loadhq.h lhq_version_line
+     REGEX "^#define LOADHQ_VERSION ")
+string(REGEX REPLACE ".*\"([^\"]*)\".*" "\\1" lhq_header_version "${lhq_version_line}")
+if(NOT lhq_header_version STREQUAL PROJECT_VERSION)
+  message(FATAL_ERROR "include/loadhq/loadhq.h says LOADHQ_VERSION \"${lhq_header_version}\", "
+                      "project() says ${PROJECT_VERSION}: make them agree")
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FYAML REQUIRED IMPORTED_TARGET libfyaml)
 pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)

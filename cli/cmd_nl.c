@@ -891,7 +891,7 @@ static int nl_preset_input(nl_ctx *c)
                                            c->t->turn_rate, c->t->u.da, pr->travel_fraction,
                                            o->have_magnitude ? o->magnitude : NAN,
                                            &ex->magnitude, &c->e);
-        if (rs == LHQ_EVALUE) {
+        if (rs == LHQ_EVALUE && !o->have_magnitude) { /* the size may then come from --magnitude */
             fprintf(stderr, "loadhq: %s; give --magnitude\n", c->e.msg);
             return CLI_EDATA;
         }

@@ -21,8 +21,6 @@
 #include "loadhq/export.h"
 LHQ_BEGIN_DECLS
 
-#define LHQ_REPORT_MAX_CONFIGS 7 /* configurations of a report besides basic: LHQ_CLI_MAX_FCS - 1 */
-#define LHQ_REPORT_MAX_N 16      /* load factors of one report list: the A-7D's trim table has 5 */
 
 /* Stability-axis non-dimensional derivatives, per rad; p and r derivatives
  * per (p b / 2V), (r b / 2V); q and alpha-dot per (q c / 2V); "_V" per (V/Ve). */

@@ -41,6 +41,11 @@
 
 /* flight-test file */
 #define LHQ_FT_MAX 32              /* equilibrium points, and modal points, of one flight-test file */
+#define LHQ_PRESETS_MAX 32         /* presets: of a package: the A-7D declares 9 */
+#define LHQ_REPORT_MAX_CONFIGS 7   /* report: configurations besides basic: LHQ_CLI_MAX_FCS - 1 */
+#define LHQ_REPORT_MAX_N 16        /* load factors of one report: list: the A-7D's trim table has 5 */
+#define LHQ_REPORT_MAX_FILES 512   /* files of one report folder: 86 for the A-7D */
+#define LHQ_REPORT_MANIFEST_MAX 65536 /* bytes of a report's marker file read back */
 #define LHQ_FIGURES_MAX 64         /* figures of one figure list: the seed's Appendix F has 46 */
 
 /* input time history (sim --input-csv) */

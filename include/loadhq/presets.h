@@ -11,9 +11,6 @@
 #include "loadhq/export.h"
 LHQ_BEGIN_DECLS
 
-/* Presets a package may declare (the A-7D's: 9). */
-#define LHQ_PRESETS_MAX 32
-
 typedef enum { LHQ_PRESET_FOR_SIM = 0, LHQ_PRESET_FOR_NLSIM } lhq_preset_for;
 
 typedef enum {

@@ -24,8 +24,6 @@
 LHQ_BEGIN_DECLS
 
 
-#define LHQ_REPORT_MAX_FILES 512   /* files of one report: 86 for the A-7D */
-#define LHQ_REPORT_MANIFEST_MAX 65536 /* bytes of a marker file read back */
 #define LHQ_REPORT_PATH_MAX 4096   /* PATH_MAX on Linux */
 #define LHQ_REPORT_NAME_MAX 255    /* NAME_MAX on Linux */
 #define LHQ_REPORT_NAME_ROOM 64    /* room kept in a path for the longest name written in the folder */

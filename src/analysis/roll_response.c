@@ -101,7 +101,7 @@ lhq_status lhq_roll_step_size(const lhq_aircraft *ac, const lhq_trim *t, int con
         return st;
     double gk = input >= 0 && input < ac->fcs.ninputs ? g[LHQ_U_DA][input] : NAN;
     if (!(fabs(gk) > 0) || !isfinite(gk))
-        return lhq_error_set(err, LHQ_EVALUE, "%s: nlsim: the control system has no finite "
+        return lhq_error_set(err, LHQ_EVALUE, "%s: the control system has no finite "
                              "static gain from %s to delta_a", ac->source,
                              input >= 0 && input < ac->fcs.ninputs ? ac->fcs.inputs[input].name
                                                                    : "(no input)");
