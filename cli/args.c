@@ -384,17 +384,23 @@ int cli_run_points(const cli_opts *o, const lhq_aircraft *ac, const int *cfg, in
                    lhq_point **out)
 {
     lhq_point *pts = malloc(sizeof *pts * (size_t)(o->ncases * nf));
+    /* one workspace for the whole sweep (pipeline.h): the points keep only results */
+    lhq_point_work *ws = malloc(sizeof *ws);
     *out = pts;
-    if (!pts) {
+    if (!pts || !ws) {
+        free(ws);
         fprintf(stderr, "loadhq: out of memory\n");
         return -1;
     }
-    for (int i = 0; i < o->ncases * nf; i++) {
+    int rc = 0;
+    for (int i = 0; i < o->ncases * nf && !rc; i++) {
         lhq_error e;
-        if (lhq_point_run(ac, &o->cases[i / nf], o->compat, cfg[i % nf], &pts[i], &e) != LHQ_OK) {
+        if (lhq_point_run_ws(ac, &o->cases[i / nf], o->compat, cfg[i % nf], ws, &pts[i], &e) !=
+            LHQ_OK) {
             fprintf(stderr, "loadhq: %s\n", e.msg);
-            return -1;
+            rc = -1;
         }
     }
-    return 0;
+    free(ws);
+    return rc;
 }

@@ -57,16 +57,26 @@ typedef struct {
     double vl[LHQ_MAX_X * LHQ_MAX_X];
     int nmodes;
     lhq_mode modes[LHQ_MAX_X];
-    /* workspace for dgeev, owned here so that analysis never allocates */
-    double a_work[LHQ_MAX_X * LHQ_MAX_X];
-    double work[64 * LHQ_MAX_X];
-} lhq_modal;
+} lhq_modal; /* results only (27.5 KB): dgeev's scratch is lhq_modes_work */
+
+/* Scratch of one modal analysis (24 KB), caller-owned so that the analysis
+ * never allocates and a sweep does not keep it per point: reuse one per
+ * thread (docs/threads.md).  Nothing in it is read after the call returns. */
+typedef struct {
+    double a_work[LHQ_MAX_X * LHQ_MAX_X]; /* column-major copy of A, dgeev overwrites it */
+    double work[64 * LHQ_MAX_X];          /* dgeev's work array: 64 n, above its optimal
+                                             size at LAPACK's default block size */
+} lhq_modes_work;
 
 /* Analyse ss.  Modes are ordered: the named aircraft modes in the order
  * phugoid, short period, dutch roll, spiral, spiral_fcs, roll, then the
  * others by increasing |lambda|.  Of two real roots with spiral content
  * (speed and bank angle, which trade in a turn) the one with the larger
  * aircraft participation is the spiral. */
+lhq_status lhq_modes_analyze_ws(const lhq_ss *ss, lhq_modes_work *ws, lhq_modal *out,
+                                lhq_error *err);
+
+/* lhq_modes_analyze_ws with the workspace on the stack (24 KB). */
 lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *out, lhq_error *err);
 
 /* Mode of a given kind, or NULL. */

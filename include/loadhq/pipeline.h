@@ -17,8 +17,9 @@ LHQ_BEGIN_DECLS
 /* Configuration index meaning "no flight control system". */
 #define LHQ_FCS_BASIC (-1)
 
-/* The results of one point: what a sweep keeps per point (77 KB; the
- * assembly workspace lives in lhq_point_work, one per thread). */
+/* The results of one point: what a sweep keeps per point (53 KB; the
+ * assembly and dgeev workspaces live in lhq_point_work, one per thread).
+ * Every member is read after the call (the CLI prints from them). */
 typedef struct {
     lhq_trim trim;
     lhq_ss basic;      /* the 8-state aircraft (inputs: surfaces) */
@@ -31,7 +32,8 @@ typedef struct {
  * allocates: reused from point to point, one per thread (docs/threads.md).
  * Nothing in it is read after the call returns. */
 typedef struct {
-    lhq_fcs_work fcs;  /* assembly of the control system's loop (81 KB) */
+    lhq_fcs_work fcs;     /* assembly of the control system's loop (81 KB) */
+    lhq_modes_work modes; /* dgeev's copy of A and work array (24 KB) */
 } lhq_point_work;
 
 /* Index of a configuration name: "basic" is LHQ_FCS_BASIC; -2 when the
@@ -53,7 +55,7 @@ lhq_status lhq_point_run_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                             lhq_error *err);
 
 /* lhq_point_model_ws and lhq_point_run_ws with a workspace on the stack
- * (sizeof(lhq_point_work), 81 KB: within any default thread stack). */
+ * (sizeof(lhq_point_work), 105 KB: within any default thread stack). */
 lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                            lhq_compat compat, int config, lhq_point *out, lhq_error *err);
 lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec,

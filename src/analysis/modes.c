@@ -184,7 +184,8 @@ static int assign_best(lhq_mode *tmp, int cnt, int *taken, const lhq_mode_kind *
     return 1;
 }
 
-lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
+lhq_status lhq_modes_analyze_ws(const lhq_ss *ss, lhq_modes_work *ws, lhq_modal *m,
+                                lhq_error *err)
 {
     int n = ss->nx;
     if (n < 1 || n > LHQ_MAX_X)
@@ -196,11 +197,11 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
             if (!isfinite(a))
                 return lhq_error_set(err, LHQ_EVALUE, "modes: A(%d,%d) is not finite", i + 1,
                                      j + 1);
-            m->a_work[j * n + i] = a; /* column-major copy, dgeev overwrites it */
+            ws->a_work[j * n + i] = a; /* column-major copy, dgeev overwrites it */
         }
-    lapack_int lwork = (lapack_int)(sizeof m->work / sizeof m->work[0]);
-    lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'V', 'V', n, m->a_work, n, m->wr,
-                                         m->wi, m->vl, n, m->vr, n, m->work, lwork);
+    lapack_int lwork = (lapack_int)(sizeof ws->work / sizeof ws->work[0]);
+    lapack_int info = LAPACKE_dgeev_work(LAPACK_COL_MAJOR, 'V', 'V', n, ws->a_work, n, m->wr,
+                                         m->wi, m->vl, n, m->vr, n, ws->work, lwork);
     if (info != 0)
         return lhq_error_set(err, LHQ_ELAPACK, "modes: LAPACK dgeev failed (info %d)", (int)info);
 
@@ -309,4 +310,10 @@ const lhq_mode *lhq_modes_find(const lhq_modal *m, lhq_mode_kind k)
         if (m->modes[i].kind == k)
             return &m->modes[i];
     return NULL;
+}
+
+lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
+{
+    lhq_modes_work ws;
+    return lhq_modes_analyze_ws(ss, &ws, m, err);
 }

@@ -48,7 +48,7 @@ lhq_status lhq_point_run_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
     lhq_status st = lhq_point_model_ws(ac, spec, compat, config, ws, out, err);
     if (st)
         return st;
-    return lhq_modes_analyze(&out->model, &out->modal, err);
+    return lhq_modes_analyze_ws(&out->model, &ws->modes, &out->modal, err);
 }
 
 lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
