@@ -8,8 +8,9 @@
  * with the control system in the loop).  Bitwise, not to a tolerance: the
  * library has no shared mutable state, so any difference is a race.
  *
- * Also: the per-point analysis (lhq_point_run_ws) allocates nothing once
- * warm, counted by interposing malloc in this program. */
+ * Also: the per-point analysis (lhq_point_run_ws) and the modal analysis
+ * alone (lhq_modes_analyze_ws) allocate nothing once warm, counted by
+ * interposing malloc in this program; a point's size is bounded. */
 #include "ref.h"
 
 #include <math.h>
@@ -293,6 +294,14 @@ static void test_concurrent_equals_serial(void **state)
     free(con);
 }
 
+/* issue 10 item 2: a sweep of N points holds N lhq_point (the CLI's
+ * cli_run_points keeps every case x configuration), so a point keeps results
+ * only; the scratch (the control system's assembly, dgeev's copy of A and work
+ * array) is in lhq_point_work, one per thread.  The bound documents where that
+ * left it: 54448 bytes with LHQ_MAX_X 32 (158 KB before the workspaces moved). */
+_Static_assert(sizeof(lhq_point) < 64 * 1024, "lhq_point holds scratch again?");
+_Static_assert(sizeof(lhq_modal) < 32 * 1024, "lhq_modal holds dgeev's workspace again?");
+
 /* issue 10 item 2: the per-point analysis takes caller-owned workspaces and
  * does not allocate.  The first call warms what a library sets up once per
  * thread; every later point, basic or with the control system, of either
@@ -325,6 +334,39 @@ static void test_point_does_not_allocate(void **state)
                     fail_msg("n %g config %d compat %u: %ld allocations in one point",
                              loads[a], c, cp, allocations);
             }
+    /* the modal analysis alone, with the caller's workspace and with the stack
+     * one, on the last model (a control-system configuration: 17 states) */
+    lhq_modes_work *mw = malloc(sizeof *mw);
+    lhq_modal *m1 = malloc(sizeof *m1), *m2 = malloc(sizeof *m2);
+    assert_non_null(mw);
+    assert_non_null(m1);
+    assert_non_null(m2);
+    assert_true(pt->model.nx > LHQ_NX_AIRCRAFT);
+    allocations = 0;
+    counting = 1;
+    lhq_status sm = lhq_modes_analyze_ws(&pt->model, mw, m1, &e);
+    sm = sm ? sm : lhq_modes_analyze(&pt->model, m2, &e);
+    counting = 0;
+    assert_int_equal(sm, LHQ_OK);
+    if (allocations)
+        fail_msg("%ld allocations in one modal analysis", allocations);
+    /* the same answer either way, bit for bit (the workspace is scratch) */
+    int n = m1->n;
+    assert_int_equal(m2->n, n);
+    assert_memory_equal(m1->wr, m2->wr, sizeof m1->wr[0] * (size_t)n);
+    assert_memory_equal(m1->wi, m2->wi, sizeof m1->wi[0] * (size_t)n);
+    assert_memory_equal(m1->vr, m2->vr, sizeof m1->vr[0] * (size_t)(n * n));
+    assert_memory_equal(m1->vl, m2->vl, sizeof m1->vl[0] * (size_t)(n * n));
+    assert_int_equal(m1->nmodes, m2->nmodes);
+    for (int i = 0; i < m1->nmodes; i++) {
+        assert_int_equal(m1->modes[i].kind, m2->modes[i].kind);
+        assert_int_equal(m1->modes[i].index, m2->modes[i].index);
+        assert_memory_equal(m1->modes[i].participation, m2->modes[i].participation,
+                            sizeof m1->modes[i].participation[0] * (size_t)n);
+    }
+    free(mw);
+    free(m1);
+    free(m2);
     /* the counter sees the allocations of a shared library: the non-linear
      * trim allocates GSL's solver (libgsl) */
     lhq_nltrim t;
