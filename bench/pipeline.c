@@ -1,7 +1,14 @@
 /* bench_pipeline — mean time of one operating point (trim + linear model +
  * eigenvalues/eigenvectors + mode naming) over a sweep of load factors,
  * beside the bare LAPACKE_dgeev time (right eigenvectors) for the same
- * 8x8 matrices, measured in the same run.
+ * 8x8 matrices, measured in the same run; and the point with one
+ * caller-owned workspace for the sweep (lhq_point_run_ws, as the CLI runs
+ * it) against the workspace on the stack (lhq_point_run).
+ *
+ * OpenBLAS reads its thread count when it loads, so the program re-executes
+ * itself with OPENBLAS_NUM_THREADS=1 when it is not set: every path is then
+ * timed with one BLAS thread (docs/threads.md).  A value set by the caller
+ * is kept and printed.
  *
  * usage: bench_pipeline [points] [aircraft.yaml]   (defaults 2000, data/a7d.yaml) */
 #include "loadhq/loadhq.h"
@@ -11,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 static double now(void)
 {
@@ -21,6 +29,13 @@ static double now(void)
 
 int main(int argc, char **argv)
 {
+    if (!getenv("OPENBLAS_NUM_THREADS")) {
+        if (setenv("OPENBLAS_NUM_THREADS", "1", 1) == 0)
+            execv("/proc/self/exe", argv);
+        /* no re-execution (no /proc): timed with the pool, as printed below */
+        unsetenv("OPENBLAS_NUM_THREADS");
+    }
+    const char *blas_threads = getenv("OPENBLAS_NUM_THREADS");
     int npts = argc > 1 ? atoi(argv[1]) : 2000;
     const char *file = argc > 2 ? argv[2] : "data/a7d.yaml";
     if (npts < 1) {
@@ -29,8 +44,9 @@ int main(int argc, char **argv)
     }
     lhq_aircraft *ac = malloc(sizeof *ac);
     lhq_point *pt = malloc(sizeof *pt);
+    lhq_point_work *ws = malloc(sizeof *ws);
     double *mats = malloc(sizeof(double) * 64 * (size_t)npts);
-    if (!ac || !pt || !mats)
+    if (!ac || !pt || !ws || !mats)
         return 1;
     lhq_error e;
     if (lhq_aircraft_load(file, ac, &e) != LHQ_OK) {
@@ -39,6 +55,7 @@ int main(int argc, char **argv)
     }
     const int reps = 5;
     double best_pipe = 1e30, best_eig = 1e30, best_full = 1e30, sink = 0.0;
+    double best_ws = 1e30, best_full_ws = 1e30;
     int full = ac->fcs.present ? lhq_point_config(ac, "full") : -2;
     for (int rep = 0; rep < reps; rep++) {
         double t0 = now();
@@ -71,6 +88,28 @@ int main(int argc, char **argv)
             sink += pt->modal.modes[0].re;
         }
         double t3 = now();
+        for (int i = 0; i < npts; i++) {
+            lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + 2.0 * i / (npts > 1 ? npts - 1 : 1)};
+            if (lhq_point_run_ws(ac, &s, LHQ_COMPAT_NONE, LHQ_FCS_BASIC, ws, pt, &e) != LHQ_OK) {
+                fprintf(stderr, "bench_pipeline: %s\n", e.msg);
+                return 1;
+            }
+            sink += pt->modal.modes[0].re;
+        }
+        double t4 = now();
+        for (int i = 0; full >= 0 && i < npts; i++) {
+            lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + 2.0 * i / (npts > 1 ? npts - 1 : 1)};
+            if (lhq_point_run_ws(ac, &s, LHQ_COMPAT_NONE, full, ws, pt, &e) != LHQ_OK) {
+                fprintf(stderr, "bench_pipeline: %s\n", e.msg);
+                return 1;
+            }
+            sink += pt->modal.modes[0].re;
+        }
+        double t5 = now();
+        if (t4 - t3 < best_ws)
+            best_ws = t4 - t3;
+        if (t5 - t4 < best_full_ws)
+            best_full_ws = t5 - t4;
         if (t3 - t2 < best_full)
             best_full = t3 - t2;
         if (t1 - t0 < best_pipe)
@@ -79,8 +118,9 @@ int main(int argc, char **argv)
             best_eig = t2 - t1;
     }
     double per_pipe = best_pipe / npts * 1e6, per_eig = best_eig / npts * 1e6;
-    printf("loadhq bench_pipeline: %s, %d load factors from 1 to 3 g, best of %d runs\n",
-           ac->name, npts, reps);
+    printf("loadhq bench_pipeline: %s, %d load factors from 1 to 3 g, best of %d runs, "
+           "OPENBLAS_NUM_THREADS=%s\n",
+           ac->name, npts, reps, blas_threads ? blas_threads : "(unset)");
     printf("  operating point (trim + A,B + dgeev left/right vectors + naming): %9.2f us\n",
            per_pipe);
     printf("  bare LAPACKE_dgeev, 8x8, right eigenvectors:                      %9.2f us\n",
@@ -92,10 +132,19 @@ int main(int argc, char **argv)
     if (full >= 0)
         printf("  with the 'full' flight control system (17 states, assembly):     %9.2f us\n",
                best_full / npts * 1e6);
+    double per_ws = best_ws / npts * 1e6;
+    printf("  operating point, one lhq_point_work for the sweep (_ws):          %9.2f us\n",
+           per_ws);
+    printf("  ratio _ws / stack workspace, basic:                               %9.3f\n",
+           per_ws / per_pipe);
+    if (full >= 0)
+        printf("  ratio _ws / stack workspace, 'full':                              %9.3f\n",
+               best_full_ws / best_full);
     if (sink == 12345.678)
         puts("");
     free(ac);
     free(pt);
+    free(ws);
     free(mats);
     return 0;
 }
