@@ -142,7 +142,8 @@ static lhq_status rep_run(lhq_report_page *pg, int (*verb)(int, char **), int ar
             snprintf(why, sizeof why, "cannot capture its output in '%s' (%s)",
                      lhq_report_page_folder(pg), strerror(werr));
         else if (line[0])
-            snprintf(why, sizeof why, "%s", line);
+            snprintf(why, sizeof why, "%.*s", /* cut at a character, never inside one */
+                     (int)lhq_utf8_prefix(line, strlen(line), sizeof why - 1), line);
         else
             snprintf(why, sizeof why, "exit status %d", rc);
         st = say_failed(argv, argc, why, err);
