@@ -57,7 +57,9 @@ set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
 set(LOADHQ_PLOT      src/plot/figures.c)
 set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
                      src/report/report_sections.c src/report/report_eigvec.c
-                     src/report/report_flighttest.c src/report/report_hq.c)
+                     src/report/report_flighttest.c src/report/report_hq.c
+                     src/report/report_bode.c src/report/report_sim.c
+                     src/report/report_nonlinear.c src/report/report_nlsim.c)
 # libloadhq is compiled once (position-independent, symbols hidden unless a
 # public header exports them: include/loadhq/export.h) and linked twice: the
 # shared library that is installed and that the CLI uses, and a static one

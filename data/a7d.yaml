@@ -197,4 +197,12 @@ report:                      # what `loadhq report` shows (docs/report.md)
   seed_figure_configurations: [mechanical, full]
   step_roll_configurations: [mechanical, full]
   step_roll_load_factors: [1, 3]
+  step_roll_preset: roll-full   # full roll command into the turn,
+  step_roll_duration_s: 8       # flown 8 s,
+  step_roll_release_s: 3        # released at 3 s
+  time_histories:               # the seed's Table 3-7 inputs (presets above)
+    - {preset: pitch-doublet, duration_s: 20}
+    - {preset: rudder-doublet, duration_s: 20}
+    - {preset: step-aileron, duration_s: 20}
+    - {preset: bank-20, duration_s: 60, load_factors: [1]}  # the seed's spiral: at 1 g
   flight_test: a7d-flight-test.yaml   # seed Tables 4-2, 4-3, beside this file

@@ -119,6 +119,16 @@ typedef struct {
         double roll_n[LHQ_REPORT_MAX_N];
         char flight_test[LHQ_PATH_MAX]; /* a flight-test file to compare with, as a path
                                          * from the data file's folder ("": none) */
+        char roll_preset[LHQ_NAME_MAX]; /* the nlsim preset of the step rolls ("": none) */
+        double roll_duration, roll_release; /* s (8, 3) */
+        int nhist;           /* time histories: sim presets, each with its duration and
+                              * load factors (default: every sim preset, 20 s, at n) */
+        struct {
+            char preset[LHQ_NAME_MAX];
+            double duration;
+            int nn;
+            double n[LHQ_REPORT_MAX_N];
+        } hist[LHQ_PRESETS_MAX];
     } report;
 } lhq_aircraft;
 

@@ -48,24 +48,6 @@ typedef struct {
  * than LHQ_REPORT_NAME_MAX - 16). */
 lhq_status lhq_report_target_parse(const char *out, lhq_report_target *t, lhq_error *err);
 
-/* The page being built (opaque). */
-typedef struct lhq_report_page lhq_report_page;
-
-/* For a caller's section (lhq_report_opts.more): the page's HTML stream;
- * the private folder (for messages); the path there of a figure NAME to be
- * drawn; the figure, once drawn, checked (there, a regular file, not empty),
- * recorded in the marker and linked; a scratch file in the folder, already
- * unlinked; a progress line; HTML text escaped (& < > " '). */
-FILE *lhq_report_page_html(lhq_report_page *pg);
-const char *lhq_report_page_folder(const lhq_report_page *pg);
-lhq_status lhq_report_page_figure(lhq_report_page *pg, const char *name, char *path, size_t n,
-                                  lhq_error *err);
-lhq_status lhq_report_page_img(lhq_report_page *pg, const char *name, const char *alt,
-                               const char *width, lhq_error *err);
-FILE *lhq_report_page_scratch(lhq_report_page *pg, const char *name, lhq_error *err);
-void lhq_report_page_note(lhq_report_page *pg, const char *line);
-void lhq_report_html_text(FILE *f, const char *s);
-
 typedef struct {
     const char *file;      /* the data file's path, shown in the page */
     const char *n_text;    /* the load factors and configurations as given, shown */
@@ -82,13 +64,9 @@ typedef struct {
     void *note_arg;
     const char *flight_test; /* a flight-test file (flighttest.h) to compare with; NULL:
                               * the data file's report.flight_test, if any */
-    /* Transitional (issue 10, item 3): the sections whose presentation still
-     * lives in the caller, each written when the page reaches it: "bode"
-     * (the seed's figures), "sim" (time histories), "nl"
-     * (non-linear step rolls).  May be NULL: those sections are left out. */
-    lhq_status (*more)(void *arg, const char *section, struct lhq_report_page *pg,
-                       lhq_error *err);
-    void *more_arg;
+    const char *figure_list; /* the figure list (figurelist.h) of the seed's Bode figures,
+                              * found by the caller (the library looks up no data folder);
+                              * NULL: that section says none was given */
 } lhq_report_opts;
 
 typedef struct {

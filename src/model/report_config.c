@@ -10,12 +10,10 @@
 
 /* A list of load factors, each finite and > 0 (a turn at n < 1 g is not a
  * level turn: the trim refuses it with its own reason). */
-static lhq_status read_n(rd *r, struct fy_node *sec, const char *key, double *out, int *count)
+static lhq_status read_n_node(rd *r, struct fy_node *n, const char *key, double *out,
+                              int *count)
 {
-    struct fy_node *n = lhq_yr_lookup(sec, key);
-    if (!n)
-        return LHQ_OK;
-    char field[64];
+    char field[80];
     snprintf(field, sizeof field, "report.%s", key);
     if (!fy_node_is_sequence(n))
         return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a sequence of load factors", n);
@@ -27,7 +25,7 @@ static lhq_status read_n(rd *r, struct fy_node *sec, const char *key, double *ou
     if (cnt < 1)
         return lhq_yr_fail(r, LHQ_EVALUE, field, "expected at least one load factor", n);
     for (int i = 0; i < cnt; i++) {
-        char f[80];
+        char f[96];
         snprintf(f, sizeof f, "%s[%d]", field, i);
         struct fy_node *it = fy_node_sequence_get_by_index(n, i);
         if ((st = lhq_yr_scalar_number(r, it, f, &out[i])))
@@ -37,6 +35,12 @@ static lhq_status read_n(rd *r, struct fy_node *sec, const char *key, double *ou
     }
     *count = cnt;
     return LHQ_OK;
+}
+
+static lhq_status read_n(rd *r, struct fy_node *sec, const char *key, double *out, int *count)
+{
+    struct fy_node *n = lhq_yr_lookup(sec, key);
+    return n ? read_n_node(r, n, key, out, count) : LHQ_OK;
 }
 
 /* A list of configuration names the file defines ("basic" is always there). */
@@ -94,6 +98,93 @@ static lhq_status read_flight_test(rd *r, struct fy_node *sec, lhq_aircraft *ac)
     return LHQ_OK;
 }
 
+/* An optional positive duration (s) at sec.key into *out (kept when absent). */
+static lhq_status read_seconds(rd *r, struct fy_node *sec, const char *field, const char *key,
+                               double *out)
+{
+    struct fy_node *n = lhq_yr_lookup(sec, key);
+    if (!n)
+        return LHQ_OK;
+    char f[96];
+    snprintf(f, sizeof f, "%s.%s", field, key);
+    lhq_status st = lhq_yr_scalar_number(r, n, f, out);
+    if (!st && !(*out > 0.0))
+        st = lhq_yr_fail(r, LHQ_EVALUE, f, "expected a time > 0 s", n);
+    return st;
+}
+
+/* A preset of the package's presets: for `verb` (read before this section). */
+static lhq_status check_preset(rd *r, const lhq_aircraft *ac, lhq_preset_for verb,
+                               const char *field, const char *name, struct fy_node *n)
+{
+    for (int i = 0; i < ac->presets.n; i++)
+        if (ac->presets.p[i].verb == verb && strcmp(ac->presets.p[i].name, name) == 0)
+            return LHQ_OK;
+    return lhq_yr_fail(r, LHQ_EVALUE, field,
+                       verb == LHQ_PRESET_FOR_SIM ? "names no preset for: sim in presets"
+                                                  : "names no preset for: nlsim in presets",
+                       n);
+}
+
+/* report.time_histories: [{preset: NAME, duration_s: D, load_factors: [..]}, ...];
+ * absent: every sim preset of the package, 20 s, at report.load_factors. */
+static lhq_status read_histories(rd *r, struct fy_node *sec, lhq_aircraft *ac)
+{
+    struct fy_node *n = sec ? lhq_yr_lookup(sec, "time_histories") : NULL;
+    if (!n) {
+        int k = 0;
+        for (int i = 0; i < ac->presets.n; i++)
+            if (ac->presets.p[i].verb == LHQ_PRESET_FOR_SIM) {
+                snprintf(ac->report.hist[k].preset, LHQ_NAME_MAX, "%s", ac->presets.p[i].name);
+                ac->report.hist[k].duration = 20.0;
+                ac->report.hist[k].nn = ac->report.nn;
+                memcpy(ac->report.hist[k].n, ac->report.n, sizeof ac->report.n);
+                k++;
+            }
+        ac->report.nhist = k;
+        return LHQ_OK;
+    }
+    if (!fy_node_is_sequence(n))
+        return lhq_yr_fail(r, LHQ_ETYPE, "report.time_histories",
+                           "expected a sequence of {preset, duration_s, load_factors}", n);
+    int cnt = fy_node_sequence_item_count(n);
+    lhq_status st = lhq_yr_limit(r, "report.time_histories", cnt, "time histories",
+                                 LHQ_PRESETS_MAX, "LHQ_PRESETS_MAX");
+    static const char *const keys[] = {"preset", "duration_s", "load_factors", NULL};
+    for (int i = 0; !st && i < cnt; i++) {
+        char f[64];
+        snprintf(f, sizeof f, "report.time_histories[%d]", i);
+        struct fy_node *it = fy_node_sequence_get_by_index(n, i);
+        if (!fy_node_is_mapping(it))
+            return lhq_yr_fail(r, LHQ_ETYPE, f, "expected {preset, duration_s, load_factors}",
+                               it);
+        ac->report.hist[i].duration = 20.0;
+        ac->report.hist[i].nn = ac->report.nn;
+        memcpy(ac->report.hist[i].n, ac->report.n, sizeof ac->report.n);
+        char pf[80];
+        snprintf(pf, sizeof pf, "%s.preset", f);
+        struct fy_node *pn = lhq_yr_lookup(it, "preset");
+        if (!pn)
+            return lhq_yr_fail(r, LHQ_EMISSING, pf, "is required", it);
+        if ((st = lhq_yr_check_keys(r, it, f, keys)) ||
+            (st = lhq_yr_scalar_string(r, pn, pf, ac->report.hist[i].preset, LHQ_NAME_MAX,
+                                       "LHQ_NAME_MAX")) ||
+            (st = check_preset(r, ac, LHQ_PRESET_FOR_SIM, pf, ac->report.hist[i].preset, pn)) ||
+            (st = read_seconds(r, it, f, "duration_s", &ac->report.hist[i].duration)))
+            return st;
+        struct fy_node *ln = lhq_yr_lookup(it, "load_factors");
+        if (ln) {
+            char key[48]; /* named report.KEY */
+            snprintf(key, sizeof key, "time_histories[%d].load_factors", i);
+            if ((st = read_n_node(r, ln, key, ac->report.hist[i].n, &ac->report.hist[i].nn)))
+                return st;
+        }
+    }
+    if (!st)
+        ac->report.nhist = cnt;
+    return st;
+}
+
 lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
 {
     /* the defaults: generic, nothing that needs a particular aircraft */
@@ -111,16 +202,20 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->report.roll_n[0] = 1;
     ac->report.roll_n[1] = 3;
     ac->report.flight_test[0] = '\0';
+    ac->report.roll_preset[0] = '\0';
+    ac->report.roll_duration = 8.0;
+    ac->report.roll_release = 3.0;
 
     struct fy_node *sec;
     lhq_status st;
     if ((st = lhq_yr_get_section(r, root, "report", OPTIONAL, &sec)) || !sec)
-        return st;
+        return st ? st : read_histories(r, NULL, ac);
     static const char *const keys[] = {"notes", "configurations", "load_factors",
                                        "trim_load_factors", "matrices_load_factors",
                                        "seed_figure_configurations", "step_roll_configurations",
-                                       "step_roll_load_factors", "flight_test",
-                                       NULL};
+                                       "step_roll_load_factors", "step_roll_preset",
+                                       "step_roll_duration_s", "step_roll_release_s",
+                                       "time_histories", "flight_test", NULL};
     if ((st = lhq_yr_check_keys(r, sec, "report", keys)))
         return st;
     const lhq_fcs *f = &ac->fcs;
@@ -136,6 +231,16 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
         (st = read_n(r, sec, "matrices_load_factors", ac->report.matrices_n,
                      &ac->report.nmatrices_n)) ||
         (st = read_n(r, sec, "step_roll_load_factors", ac->report.roll_n, &ac->report.nroll_n)))
+        return st;
+    struct fy_node *rp = lhq_yr_lookup(sec, "step_roll_preset");
+    if (rp && ((st = lhq_yr_scalar_string(r, rp, "report.step_roll_preset", ac->report.roll_preset,
+                                          LHQ_NAME_MAX, "LHQ_NAME_MAX")) ||
+               (st = check_preset(r, ac, LHQ_PRESET_FOR_NLSIM, "report.step_roll_preset",
+                                  ac->report.roll_preset, rp))))
+        return st;
+    if ((st = read_seconds(r, sec, "report", "step_roll_duration_s", &ac->report.roll_duration)) ||
+        (st = read_seconds(r, sec, "report", "step_roll_release_s", &ac->report.roll_release)) ||
+        (st = read_histories(r, sec, ac)))
         return st;
     return read_flight_test(r, sec, ac);
 }

@@ -17,28 +17,11 @@ static int safe_name(const char *s)
     return 1;
 }
 
-static lhq_status caller(lhq_report_page *pg, const char *id, lhq_error *err)
-{
-    return pg->o->more ? pg->o->more(pg->o->more_arg, id, pg, err) : LHQ_OK;
-}
-
-static lhq_status sec_bode(lhq_report_page *pg, lhq_error *err)
-{
-    return caller(pg, "bode", err);
-}
-static lhq_status sec_sim(lhq_report_page *pg, lhq_error *err)
-{
-    return caller(pg, "sim", err);
-}
-static lhq_status sec_nl(lhq_report_page *pg, lhq_error *err)
-{
-    return caller(pg, "nl", err);
-}
-
 /* the page's order (the table of contents of lhq_rep_head) */
 static lhq_status (*const sections[])(lhq_report_page *, lhq_error *) = {
-    lhq_rep_sec_trim, lhq_rep_sec_matrices, lhq_rep_sec_modes, lhq_rep_sec_eigvec, sec_bode,
-    sec_sim, lhq_rep_sec_hq, lhq_rep_sec_flighttest, sec_nl, lhq_rep_sec_diff};
+    lhq_rep_sec_trim, lhq_rep_sec_matrices, lhq_rep_sec_modes, lhq_rep_sec_eigvec,
+    lhq_rep_sec_bode, lhq_rep_sec_sim, lhq_rep_sec_hq, lhq_rep_sec_flighttest, lhq_rep_sec_nl,
+    lhq_rep_sec_diff};
 
 /* Build every section into the private folder, then the marker. */
 static lhq_status build(lhq_report_page *pg, lhq_error *err)

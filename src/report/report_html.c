@@ -20,11 +20,6 @@ void lhq_rep_esc(FILE *f, const char *s)
     }
 }
 
-void lhq_report_html_text(FILE *f, const char *s)
-{
-    lhq_rep_esc(f, s);
-}
-
 void lhq_rep_section(lhq_report_page *pg, const char *stage, const char *id, const char *title)
 {
     lhq_rep_note(&pg->f, "%s", stage);
@@ -88,40 +83,4 @@ lhq_status lhq_rep_img(lhq_report_page *pg, const char *name, const char *alt, c
         fprintf(h, "\" style=\"width:%s", width);
     fputs("\">\n", h);
     return LHQ_OK;
-}
-
-/* The caller's sections (include/loadhq/report.h). */
-FILE *lhq_report_page_html(lhq_report_page *pg)
-{
-    return pg->html;
-}
-
-const char *lhq_report_page_folder(const lhq_report_page *pg)
-{
-    return pg->f.tmp;
-}
-
-lhq_status lhq_report_page_figure(lhq_report_page *pg, const char *name, char *path, size_t n,
-                                  lhq_error *err)
-{
-    return lhq_rep_fig_path(pg, path, n, name, err);
-}
-
-lhq_status lhq_report_page_img(lhq_report_page *pg, const char *name, const char *alt,
-                               const char *width, lhq_error *err)
-{
-    return lhq_rep_img(pg, name, alt, width, err);
-}
-
-FILE *lhq_report_page_scratch(lhq_report_page *pg, const char *name, lhq_error *err)
-{
-    FILE *f = lhq_rep_create(&pg->f, name, "w+", 0600, err);
-    if (f)
-        unlinkat(pg->f.tmpfd, name, 0); /* nothing left behind by a kill */
-    return f;
-}
-
-void lhq_report_page_note(lhq_report_page *pg, const char *stage)
-{
-    lhq_rep_note(&pg->f, "%s", stage);
 }

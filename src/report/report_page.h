@@ -7,6 +7,7 @@
 #include "loadhq/report.h"
 #include "report/report_folder.h"
 
+typedef struct lhq_report_page lhq_report_page;
 struct lhq_report_page {
     lhq_rep_folder f;
     FILE *html;
@@ -40,5 +41,13 @@ lhq_status lhq_rep_sec_hq(lhq_report_page *pg, lhq_error *err);
 /* report_flighttest.c */
 lhq_status lhq_rep_sec_flighttest(lhq_report_page *pg, lhq_error *err);
 lhq_status lhq_rep_sec_diff(lhq_report_page *pg, lhq_error *err);
+/* report_bode.c: the seed's figures; the index of a configuration the
+ * package defines by name (LHQ_FCS_BASIC for basic, -2: none) */
+lhq_status lhq_rep_sec_bode(lhq_report_page *pg, lhq_error *err);
+int lhq_rep_config_of(const lhq_aircraft *ac, const char *name);
+/* report_sim.c: the time histories */
+lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err);
+/* report_nonlinear.c: the non-linear trim and step rolls */
+lhq_status lhq_rep_sec_nl(lhq_report_page *pg, lhq_error *err);
 
 #endif

@@ -1,0 +1,287 @@
+/* loadhq report — the time histories: each of the package's
+ * report.time_histories (a sim preset, its duration and load factors) for
+ * every configuration of the page, flown by the linear time response
+ * (eqs D66-D68) as `loadhq sim --preset` flies it, drawn as a strip chart. */
+#include "report/report_page.h"
+
+#include "loadhq/inputs.h"
+#include "loadhq/plot.h"
+#include "loadhq/sim.h"
+#include "loadhq/text.h"
+#include "loadhq/tf.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define SIM_DT 0.1 /* the seed's step, sim's default */
+
+typedef struct {
+    lhq_point p, p2;        /* the model flown (the stand-in while the input is in), after */
+    lhq_expm_work w;
+    lhq_output outs[2][LHQ_MAX_X + 1]; /* every state, then n_z: phase 1, phase 2 */
+    lhq_excitation ex;
+    double x0[LHQ_MAX_X];
+    int second;             /* the configuration after the input (-1: none) */
+} sim_work;
+
+static int mode_kind(const char *name)
+{
+    for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
+        if (strcmp(lhq_mode_name((lhq_mode_kind)k), name) == 0)
+            return k;
+    return -1;
+}
+
+static int state_index(const lhq_ss *ss, const char *name)
+{
+    for (int i = 0; i < ss->nx; i++)
+        if (strcmp(ss->x[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* An initial condition: the real part of the mode's eigenvector scaled so
+ * that the state has the preset's value (sim_preset_initial). */
+static lhq_status initial(const lhq_aircraft *ac, const lhq_preset *pr, sim_work *w,
+                          lhq_error *err)
+{
+    const lhq_ss *ss = &w->p.model;
+    const int mk = mode_kind(pr->mode), si = state_index(ss, pr->state);
+    if (mk < 0 || si < 0)
+        return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: '%s' is not a %s", ac->source,
+                             pr->name, mk < 0 ? pr->mode : pr->state,
+                             mk < 0 ? "mode" : "state of the model");
+    const lhq_mode *md = lhq_modes_find(&w->p.modal, (lhq_mode_kind)mk);
+    const int n = ss->nx;
+    const double ref = md ? w->p.modal.vr[md->index * n + si] : 0.0;
+    if (!md || ref == 0.0)
+        return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: no %s mode that moves %s",
+                             ac->source, pr->name, pr->mode, pr->state);
+    const double scale = strncmp(ss->x[si].unit, "rad", 3) == 0 ? LHQ_DEG : 1.0;
+    for (int i = 0; i < n; i++)
+        w->x0[i] = w->p.modal.vr[md->index * n + i] / ref * pr->value_deg * scale;
+    return LHQ_OK;
+}
+
+/* The configuration flown while the input is in (sim_stand_in): the
+ * package's flight_control.simulate_as when the input opens a switch. */
+static int stand_in(const lhq_aircraft *ac, const lhq_ss *ss, int cfg, int input)
+{
+    const lhq_fcs *f = &ac->fcs;
+    if (cfg < 0 || input < 0 || !f->simulate_as[cfg])
+        return -1;
+    for (int i = 0; i < f->nswitches; i++)
+        if (f->open_while[i].active && (f->configs[cfg].switches & (1u << i)) &&
+            strcmp(f->inputs[f->open_while[i].input].name, ss->u[input].name) == 0)
+            return f->simulate_as[cfg] - 1;
+    return -1;
+}
+
+/* A step, pulse or doublet of the preset (sim_preset). */
+static lhq_status excitation(const lhq_aircraft *ac, const lhq_preset *pr, int cfg,
+                             const lhq_turn_spec *spec, lhq_compat compat, sim_work *w,
+                             lhq_error *err)
+{
+    static const char *const surf[3] = {"delta_e", "delta_r", "delta_a"};
+    const int basic = cfg == LHQ_FCS_BASIC;
+    lhq_excitation *ex = &w->ex;
+    ex->kind = pr->kind == LHQ_PRESET_STEP ? LHQ_EXC_STEP
+               : pr->kind == LHQ_PRESET_PULSE ? LHQ_EXC_PULSE : LHQ_EXC_DOUBLET;
+    if (ex->kind != LHQ_EXC_STEP) {
+        ex->period = pr->period;
+        if (!(pr->period > 0)) {
+            const int mk = mode_kind(pr->period_mode);
+            const lhq_mode *md = mk < 0 ? NULL : lhq_modes_find(&w->p.modal, (lhq_mode_kind)mk);
+            if (!md)
+                return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: no %s mode at n = %g to "
+                                     "take the period from", ac->source, pr->name,
+                                     pr->period_mode, w->p.trim.n);
+            ex->period = md->period;
+        }
+    }
+    ex->magnitude = basic ? pr->surface_magnitude_deg : pr->magnitude;
+    if (isnan(ex->magnitude))
+        return lhq_error_set(err, LHQ_EMISSING, "%s: presets.%s: no %s", ac->source, pr->name,
+                             basic ? "surface_magnitude_deg" : "magnitude");
+    const char *pin = basic || !pr->input[0] ? surf[pr->surface] : pr->input;
+    lhq_status st = LHQ_OK;
+    if (!basic && !pr->input[0])
+        st = lhq_input_for_surface(ac, &w->p.trim, cfg, pr->surface, &ex->input, err);
+    else
+        ex->input = lhq_input_index(&w->p.model, pin);
+    if (!st && ex->input < 0)
+        st = lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: the model has no input %s",
+                           ac->source, pr->name, pin);
+    const int si = st ? -1 : stand_in(ac, &w->p.model, cfg, ex->input);
+    if (si >= 0) {
+        w->second = cfg; /* the switch closes again after the input */
+        st = lhq_point_run(ac, spec, compat, si, &w->p, err);
+    }
+    return st;
+}
+
+/* The strip chart's columns: V, the angles and rates in deg, n_z. */
+typedef struct {
+    int npts;
+    double *t, *cols;
+} sim_plot;
+
+static void keep(sim_plot *sp, int n, int k, const double *y)
+{
+    for (int j = 0; j <= LHQ_NX_AIRCRAFT; j++) {
+        const int src = j < LHQ_NX_AIRCRAFT ? j : n;
+        const double sc = (j == LHQ_X_V || j == LHQ_NX_AIRCRAFT) ? 1.0 : 1.0 / LHQ_DEG;
+        sp->cols[(size_t)j * sp->npts + k] = y[src] * sc;
+    }
+    sp->t[k] = k * SIM_DT;
+}
+
+/* The run as sim_pass steps it: phase 1 to k1 (with a second phase, its
+ * sample k1 is phase 2's first), then phase 2 free from the state there. */
+static lhq_status fly(sim_work *w, int nsteps, int k1, const lhq_ss *ss2, sim_plot *sp,
+                      lhq_error *err)
+{
+    lhq_sim_stepper *s = malloc(sizeof *s);
+    if (!s)
+        return lhq_error_set(err, LHQ_ENOMEM, "out of memory");
+    const int n = w->p.model.nx, nout = n + 1, last1 = ss2 ? k1 - 1 : k1;
+    double y[LHQ_MAX_X + 1];
+    lhq_status st = lhq_sim_begin(s, &w->p.model, &w->ex, w->x0, SIM_DT, k1, &w->w, err);
+    for (int k = 0; !st && k <= k1; k++) {
+        if (k <= last1) {
+            lhq_sim_outputs(s, w->outs[0], nout, y);
+            keep(sp, n, k, y);
+        }
+        if (k < k1)
+            st = lhq_sim_step(s, err);
+    }
+    if (!st && ss2) {
+        const lhq_excitation none = {LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
+        double xk[LHQ_MAX_X];
+        memcpy(xk, s->x, sizeof xk);
+        const int n2 = nsteps - k1;
+        st = lhq_sim_begin(s, ss2, &none, xk, SIM_DT, n2, &w->w, err);
+        for (int k = 0; !st && k <= n2; k++) {
+            lhq_sim_outputs(s, w->outs[1], nout, y);
+            keep(sp, n, k1 + k, y);
+            if (k < n2)
+                st = lhq_sim_step(s, err);
+        }
+    }
+    free(s);
+    return st;
+}
+
+static lhq_status output_rows(const lhq_aircraft *ac, const lhq_point *p, lhq_output *outs,
+                              lhq_error *err)
+{
+    lhq_status st = LHQ_OK;
+    for (int i = 0; !st && i <= p->model.nx; i++)
+        st = lhq_output_row(ac, p, i < p->model.nx ? p->model.x[i].name : "n_z", &outs[i], err);
+    return st;
+}
+
+/* The model, its input and the second phase of one run. */
+static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int cfg,
+                          const lhq_turn_spec *spec, int nsteps, int *k1, sim_work *w,
+                          lhq_error *err)
+{
+    const lhq_aircraft *ac = pg->ac;
+    w->ex = (lhq_excitation){LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
+    memset(w->x0, 0, sizeof w->x0);
+    w->second = -1;
+    lhq_status st = lhq_point_run(ac, spec, pg->o->compat, cfg, &w->p, err);
+    if (!st)
+        st = pr->kind == LHQ_PRESET_INITIAL ? initial(ac, pr, w, err)
+             : pr->travel_fraction > 0
+                 ? lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: a step of a fraction of the "
+                                 "travel is an nlsim preset", ac->source, pr->name)
+                 : excitation(ac, pr, cfg, spec, pg->o->compat, w, err);
+    if (!st && w->ex.input >= 0) /* surfaces in deg, pilot inputs in their unit */
+        w->ex.magnitude *= lhq_input_user_scale(&w->p.model, w->ex.input);
+    if (!st)
+        st = output_rows(ac, &w->p, w->outs[0], err);
+    *k1 = nsteps;
+    if (!st && w->second >= 0) {
+        const int ks = 2 * lhq_exc_samples(w->ex.period, SIM_DT);
+        *k1 = ks < nsteps ? ks : nsteps;
+    }
+    if (!st && w->second >= 0 && *k1 < nsteps) {
+        st = lhq_point_run(ac, spec, pg->o->compat, w->second, &w->p2, err);
+        if (!st)
+            st = output_rows(ac, &w->p2, w->outs[1], err);
+    } else {
+        w->second = -1;
+    }
+    return st;
+}
+
+static lhq_status one_run(lhq_report_page *pg, const lhq_preset *pr, int fi, double n,
+                          double duration, sim_work *w, lhq_error *err)
+{
+    static const char *const du[LHQ_NX_AIRCRAFT] = {"ft/s", "deg", "deg/s", "deg", "deg",
+                                                    "deg/s", "deg/s", "deg"};
+    const char *fname = pg->o->fnames[fi];
+    const lhq_turn_spec spec = {LHQ_TURN_LOAD_FACTOR, n};
+    const int nsteps = (int)floor(duration / SIM_DT + 1e-9);
+    int k1;
+    lhq_status st = prepare(pg, pr, pg->o->cfg[fi], &spec, nsteps, &k1, w, err);
+    if (st)
+        return st;
+    sim_plot sp = {nsteps + 1, malloc(sizeof(double) * (size_t)(nsteps + 1)),
+                   malloc(sizeof(double) * (size_t)(nsteps + 1) * (LHQ_NX_AIRCRAFT + 1))};
+    if (!sp.t || !sp.cols)
+        st = lhq_error_set(err, LHQ_ENOMEM, "out of memory");
+    if (!st)
+        st = fly(w, nsteps, k1, w->second >= 0 ? &w->p2.model : NULL, &sp, err);
+    char title[200], name[LHQ_NAME_MAX + LHQ_FCS_NAME + 48], path[LHQ_REPORT_PATH_MAX];
+    snprintf(name, sizeof name, "sim_%s_%s_%gg.svg", pr->name, fname, n);
+    if (!st)
+        st = lhq_rep_fig_path(pg, path, sizeof path, name, err);
+    if (!st) {
+        const char *names[LHQ_NX_AIRCRAFT + 1], *units[LHQ_NX_AIRCRAFT + 1];
+        const double *ptr[LHQ_NX_AIRCRAFT + 1];
+        for (int j = 0; j <= LHQ_NX_AIRCRAFT; j++) {
+            names[j] = j < LHQ_NX_AIRCRAFT ? w->p.model.x[j].name : "n_z";
+            units[j] = j < LHQ_NX_AIRCRAFT ? du[j] : "g";
+            ptr[j] = sp.cols + (size_t)j * sp.npts;
+        }
+        snprintf(title, sizeof title, "%.*s, n = %g g, fcs %s: %s",
+                 LHQ_UTF8_ARG(pg->ac->name, 60), w->p.trim.n, fname, pr->name);
+        lhq_utf8_clip(title);
+        st = lhq_plot_strip(path, title, LHQ_NX_AIRCRAFT + 1, names, units, sp.npts, sp.t, ptr,
+                            err);
+    }
+    free(sp.t);
+    free(sp.cols);
+    return st ? st : lhq_rep_img(pg, name, pr->name, "32%", err);
+}
+
+lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
+{
+    const lhq_aircraft *ac = pg->ac;
+    lhq_rep_note(&pg->f, "time histories (Table 3-7)");
+    fputs("<h2 id=\"sim\">Time histories (Table 3-7 inputs)</h2>\n", pg->html);
+    if (ac->report.nhist == 0) {
+        fputs("<p>The data file names no time histories (<code>report.time_histories</code>, "
+              "or presets for <code>sim</code>).</p>\n", pg->html);
+        return LHQ_OK;
+    }
+    sim_work *w = malloc(sizeof *w);
+    lhq_error e;
+    lhq_status st = w ? LHQ_OK : lhq_error_set(&e, LHQ_ENOMEM, "out of memory");
+    for (int fi = 0; !st && fi < pg->o->nf; fi++)
+        for (int h = 0; !st && h < ac->report.nhist; h++) {
+            const lhq_preset *pr;
+            st = lhq_preset_find(&ac->presets, ac->source, LHQ_PRESET_FOR_SIM,
+                                 ac->report.hist[h].preset, &pr, &e);
+            for (int i = 0; !st && i < ac->report.hist[h].nn; i++)
+                st = one_run(pg, pr, fi, ac->report.hist[h].n[i], ac->report.hist[h].duration,
+                             w, &e);
+        }
+    free(w);
+    if (st)
+        lhq_error_set(err, st, "section 'sim' failed (no report written): %s", e.msg);
+    return st;
+}
