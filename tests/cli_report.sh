@@ -121,12 +121,69 @@ for tag in ("default", "riemer1984"):
         check("%s stability bank at n = %g" % (tag, n), q[3], math.degrees(math.acos(1 / n)), 0.05)
 sys.exit(1 if bad else 0)
 PY
+# The library's time histories and non-linear section against the data file
+# and identities, not the program's output: the non-linear trim's turn rate
+# is g sqrt(n^2 - 1) / V (eq D16, the level turn it is trimmed for); the
+# inputs flown are the presets' sizes (a surface's surface_magnitude_deg on
+# basic, the pilot input's magnitude with a control system); a doublet is
+# floor(P / 2T) samples at +M then as many at -M (T = 0.1 s, the seed's
+# program), so it reverses at that time and ends at twice it; bank-20 starts
+# at its value_deg.  Tolerances: half a unit of the printed last digit; the
+# floor is evaluated over the printed period's half unit.
+/usr/bin/python3 - "$p/mine/index.html" "$a7d" <<'PY' || fail "the time-history and non-linear numbers of the page"
+import html, math, re, sys
+page = open(sys.argv[1]).read()
+data = open(sys.argv[2]).read()
+def num(key):
+    return float(re.search(r'^\s*' + key + r':\s*([-0-9.eE+]+)', data, re.M).group(1))
+V, g = num('true_airspeed'), num('gravity')
+presets = {}
+for m in re.finditer(r'\{name: ([\w-]+), for: sim,([^}]*)\}', data, re.S):
+    presets[m.group(1)] = dict(re.findall(r'(\w+): ([-\w.]+)', m.group(2)))
+bad = 0
+def check(what, got, want, half):
+    global bad
+    if abs(got - want) > half + 1e-9:
+        print("FAIL: %s: the page shows %r, expected %.6f" % (what, got, want)); bad += 1
+nl = re.search(r'<h2 id="nl">(.*?)<h2 id="diff">', page, re.S).group(1)
+trims = re.findall(r'<p>n = ([0-9.]+) g, turn rate <span class="turn-rate">([-0-9.]+)</span>', nl)
+if len(trims) != 3:
+    print("FAIL: %d non-linear trims, not 3" % len(trims)); bad += 1
+for n, r in trims:
+    n = float(n)
+    check("non-linear trim turn rate at n = %g" % n, float(r),
+          math.degrees(g * math.sqrt(n * n - 1) / V), 0.0005)
+if len(re.findall(r'<table id="nlroll-', nl)) != 4:
+    print("FAIL: not the four step rolls"); bad += 1
+t = re.search(r'<table id="sim-inputs">(.*?)</table>', page, re.S).group(1)
+rows = [[html.unescape(c) for c in re.findall(r'<td[^>]*>(.*?)</td>', tr)]
+        for tr in re.findall(r'<tr>(.*?)</tr>', t, re.S)]
+rows = [r for r in rows if r]
+if len(rows) != 30:
+    print("FAIL: %d time histories, not 30" % len(rows)); bad += 1
+for pr, cfg, n, inp, mag, per, rev, end, phi0, dur in rows:
+    what = "%s %s %s g" % (pr, cfg, n)
+    ps = presets[pr]
+    if ps['kind'] == 'initial':
+        check(what + " phi at t = 0", float(phi0), float(ps['value_deg']), 0.0005)
+        continue
+    check(what + " phi at t = 0", float(phi0), 0.0, 0.0005)
+    want = float(ps['surface_magnitude_deg'] if cfg == 'basic' else ps['magnitude'])
+    check(what + " magnitude", float(mag), want, 0.0)
+    if ps['kind'] == 'doublet':
+        P = float(per)
+        rs = {math.floor((P + d) / 0.2 + 1e-9) * 0.1 for d in (-0.0005, 0.0005)}
+        if not any(abs(float(rev) - x) < 0.005 for x in rs) or abs(float(end) - 2 * float(rev)) > 0.0051:
+            print("FAIL: %s: the doublet of period %s reverses at %s, ends at %s" % (what, per, rev, end)); bad += 1
+sys.exit(1 if bad else 0)
+PY
 # Every section of the table of contents is there, with the figures each
 # should have: the pole map, three Argand diagrams, the short-period chart.
 for id in trim matrices modes eigvec bode sim hq ft nl diff; do
   grep -q "<h2 id=\"$id\">" "$p/mine/index.html" || fail "the page has no section $id"
 done
-for img in polemap.svg argand_phugoid.svg argand_short_period.svg argand_dutch_roll.svg short-period-cap.svg F46.svg; do
+for img in polemap.svg argand_phugoid.svg argand_short_period.svg argand_dutch_roll.svg short-period-cap.svg F46.svg \
+    sim_bank-20_full_1g.svg sim_pitch-doublet_basic_3g.svg nl_roll_full_3g.svg; do
   grep -q "<img src=\"$img\"" "$p/mine/index.html" || fail "the page does not show $img"
 done
 

@@ -43,6 +43,15 @@ static void test_report_section(void **state)
     assert_int_equal(ac->report.ntrim_n, 5);
     assert_true(ac->report.trim_n[4] == 3.0);
     assert_string_equal(ac->hq_class, "IV"); /* handling_qualities, which the report rates by */
+    /* the time histories and step rolls the file names (data/a7d.yaml report:) */
+    assert_int_equal(ac->report.nhist, 4);
+    assert_string_equal(ac->report.hist[0].preset, "pitch-doublet");
+    assert_true(ac->report.hist[0].duration == 20.0 && ac->report.hist[0].nn == 3);
+    assert_string_equal(ac->report.hist[3].preset, "bank-20");
+    assert_true(ac->report.hist[3].duration == 60.0 && ac->report.hist[3].nn == 1 &&
+                ac->report.hist[3].n[0] == 1.0);
+    assert_string_equal(ac->report.roll_preset, "roll-full");
+    assert_true(ac->report.roll_duration == 8.0 && ac->report.roll_release == 3.0);
     /* the flight test named beside the data file, from its folder */
     const char *slash = strrchr(LHQ_A7D, '/');
     assert_non_null(slash);
@@ -66,12 +75,26 @@ static void test_report_section(void **state)
     assert_int_equal(ac->report.nseed_configs, 0);
     assert_int_equal(ac->report.nroll_configs, 0);
     assert_string_equal(ac->report.flight_test, "");
+    assert_string_equal(ac->report.roll_preset, "");
+    /* every sim preset of the package, 20 s, at the report's load factors */
+    int nsim = 0;
+    for (int i = 0; i < ac->presets.n; i++)
+        nsim += ac->presets.p[i].verb == LHQ_PRESET_FOR_SIM;
+    assert_int_equal(ac->report.nhist, nsim);
+    assert_true(nsim > 0 && ac->report.hist[0].duration == 20.0 && ac->report.hist[0].nn == 3);
     /* a name the file does not define, a load factor of 0: refused, field named */
     static const char *const bad[][2] = {
         {"report:\n  configurations: [nosuch]\n", "report.configurations[0]"},
         {"report:\n  load_factors: [1, 0]\n", "report.load_factors[1]"},
-        {"report:\n  colours: [red]\n", "colours"}};
-    for (int i = 0; i < 3; i++) {
+        {"report:\n  colours: [red]\n", "colours"},
+        {"report:\n  time_histories: [{preset: nosuch}]\n", "report.time_histories[0].preset"},
+        {"report:\n  time_histories: [{preset: roll-full}]\n", "report.time_histories[0].preset"},
+        {"report:\n  time_histories: [{preset: bank-20, duration_s: 0}]\n",
+         "report.time_histories[0].duration_s"},
+        {"report:\n  time_histories: [{preset: bank-20, load_factors: [0]}]\n",
+         "report.time_histories[0].load_factors[0]"},
+        {"report:\n  step_roll_preset: bank-20\n", "report.step_roll_preset"}};
+    for (int i = 0; i < (int)(sizeof bad / sizeof bad[0]); i++) {
         static char b2[1 << 16];
         memcpy(b2, buf, cut);
         size_t l2 = strlen(bad[i][0]);

@@ -258,6 +258,82 @@ static lhq_status one_run(lhq_report_page *pg, const lhq_preset *pr, int fi, dou
     return st ? st : lhq_rep_img(pg, name, pr->name, "32%", err);
 }
 
+/* t (s) of the first sample from k0 on where the input's sign differs from
+ * its value at k0 (stops: the end of the run); NaN when it never does. */
+static double input_change(const lhq_excitation *ex, int k0, int nsteps)
+{
+    const double v0 = lhq_exc_value(ex, SIM_DT, k0);
+    for (int k = k0 + 1; k <= nsteps; k++) {
+        const double v = lhq_exc_value(ex, SIM_DT, k);
+        if ((v > 0) != (v0 > 0) || (v < 0) != (v0 < 0))
+            return k * SIM_DT;
+    }
+    return NAN;
+}
+
+static void cell(FILE *h, const char *fmt, double v)
+{
+    fputs("<td class=\"n\">", h);
+    if (isnan(v))
+        fputs("-", h);
+    else
+        fprintf(h, fmt, v);
+    fputs("</td>", h);
+}
+
+/* The row of one run: what it flies (the input as sampled, the start). */
+static lhq_status input_row(lhq_report_page *pg, const lhq_preset *pr, int fi, double n,
+                            double duration, sim_work *w, lhq_error *err)
+{
+    const lhq_turn_spec spec = {LHQ_TURN_LOAD_FACTOR, n};
+    const int nsteps = (int)floor(duration / SIM_DT + 1e-9);
+    int k1;
+    lhq_status st = prepare(pg, pr, pg->o->cfg[fi], &spec, nsteps, &k1, w, err);
+    if (st)
+        return st;
+    FILE *h = pg->html;
+    const lhq_excitation *ex = &w->ex;
+    fprintf(h, "<tr><td>%s</td><td>%s</td><td class=\"n\">%g</td><td>", pr->name,
+            pg->o->fnames[fi], n);
+    lhq_rep_esc(h, ex->input >= 0 ? w->p.model.u[ex->input].name : "-");
+    fputs("</td>", h);
+    const int in = ex->input >= 0 && ex->kind != LHQ_EXC_NONE;
+    const double mag = in ? ex->magnitude / lhq_input_user_scale(&w->p.model, ex->input) : NAN;
+    const int periodic = in && (ex->kind == LHQ_EXC_PULSE || ex->kind == LHQ_EXC_DOUBLET);
+    const double rev = periodic ? input_change(ex, 0, nsteps) : NAN;
+    cell(h, "%.4g", mag);
+    cell(h, "%.3f", periodic ? ex->period : NAN);
+    cell(h, "%.2f", ex->kind == LHQ_EXC_DOUBLET ? rev : NAN);
+    cell(h, "%.2f", ex->kind == LHQ_EXC_DOUBLET && !isnan(rev) ? input_change(ex, (int)lround(rev / SIM_DT), nsteps)
+                    : periodic ? rev : NAN);
+    cell(h, "%.3f", w->x0[LHQ_X_PHI] / LHQ_DEG);
+    cell(h, "%g", duration);
+    fputs("</tr>\n", h);
+    return LHQ_OK;
+}
+
+/* Every run's input, before the figures. */
+static lhq_status inputs_table(lhq_report_page *pg, sim_work *w, lhq_error *e)
+{
+    const lhq_aircraft *ac = pg->ac;
+    fputs("<table id=\"sim-inputs\"><tr><th>preset</th><th>configuration</th><th>n (g)</th>"
+          "<th>input</th><th>magnitude (input's unit; deg for a surface)</th>"
+          "<th>period (s)</th><th>input reverses at (s)</th><th>input ends at (s)</th>"
+          "<th>phi at t = 0 (deg)</th><th>duration (s)</th></tr>\n", pg->html);
+    lhq_status st = LHQ_OK;
+    for (int fi = 0; !st && fi < pg->o->nf; fi++)
+        for (int h = 0; !st && h < ac->report.nhist; h++) {
+            const lhq_preset *pr;
+            st = lhq_preset_find(&ac->presets, ac->source, LHQ_PRESET_FOR_SIM,
+                                 ac->report.hist[h].preset, &pr, e);
+            for (int i = 0; !st && i < ac->report.hist[h].nn; i++)
+                st = input_row(pg, pr, fi, ac->report.hist[h].n[i],
+                               ac->report.hist[h].duration, w, e);
+        }
+    fputs("</table>\n", pg->html);
+    return st;
+}
+
 lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
 {
     const lhq_aircraft *ac = pg->ac;
@@ -270,7 +346,7 @@ lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
     }
     sim_work *w = malloc(sizeof *w);
     lhq_error e;
-    lhq_status st = w ? LHQ_OK : lhq_error_set(&e, LHQ_ENOMEM, "out of memory");
+    lhq_status st = w ? inputs_table(pg, w, &e) : lhq_error_set(&e, LHQ_ENOMEM, "out of memory");
     for (int fi = 0; !st && fi < pg->o->nf; fi++)
         for (int h = 0; !st && h < ac->report.nhist; h++) {
             const lhq_preset *pr;
