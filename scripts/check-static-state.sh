@@ -7,7 +7,7 @@
 # shared library (crtstuff).
 # Usage: scripts/check-static-state.sh LIBRARY...
 set -euo pipefail
-allowed='^(plplot_lock|completed\.[0-9]+|__dso_handle|__TMC_END__)$'
+allowed='^(plplot_lock|completed\.[0-9]+|__dso_handle|__TMC_END__|__odr_asan\..*)$' # __odr_asan.*: AddressSanitizer's one-definition markers of exported globals
 bad=0
 for lib in "$@"; do
   while read -r name; do
