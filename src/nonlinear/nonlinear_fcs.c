@@ -79,35 +79,37 @@ static double spring_force(const lhq_fcs_block *b, double y, int region)
     return b->k2 * y + sg * b->breakout * (b->k1 - b->k2);
 }
 
-lhq_status lhq_nlfcs_derivs(const lhq_nlfcs *c, const double *y, const double *u,
-                            const lhq_nlfcs_mode *frozen, double *ydot, lhq_nlfcs_mode *mode,
-                            double applied[NU], lhq_nl_eval *ev, lhq_error *err)
+/* The network variant: the open_while switches the pilot inputs open. */
+static int network_variant(const lhq_nlfcs *c, const double *u)
 {
-    const lhq_aircraft *ac = c->ac;
-    const lhq_fcs *f = &ac->fcs;
-    const int nxi = c->nxi, nu = c->nu, nw = c->nw, nb = f->nblocks;
-    const int brow0 = LHQ_FCSW_SENSORS + f->nsensors;
-
-    /* the network variant: open_while switches by the pilot inputs */
+    const lhq_fcs *f = &c->ac->fcs;
     int var = 0;
     for (int k = 0; k < c->ncond; k++) {
         const lhq_fcs_open_while *o = &f->open_while[c->condsw[k]];
         if (fabs(o->gain * u[o->input]) > o->above)
             var |= 1 << k;
     }
-    const lhq_fcs_work *w = &c->net[var];
+    return var;
+}
 
-    /* the aircraft, affine in the surfaces: g0 at the trim surfaces, G per unit */
-    lhq_status st;
-    lhq_nl_eval e0, ej;
-    lhq_nl_controls uc = {c->u_e[0], c->u_e[1], c->u_e[2], c->thrust};
-    if ((st = lhq_nl_derivs(&c->model, y, &uc, &e0, err)))
-        return st;
+/* The aircraft, affine in the surfaces: g0 at the trim surfaces, G per unit. */
+typedef struct {
+    lhq_nl_eval e0;
     double g0[NX + 2], G[NX + 2][NU];
+} affine_aircraft;
+
+static lhq_status surface_sensitivities(const lhq_nlfcs *c, const double *y, affine_aircraft *a,
+                                        lhq_error *err)
+{
+    lhq_status st;
+    lhq_nl_eval ej;
+    lhq_nl_controls uc = {c->u_e[0], c->u_e[1], c->u_e[2], c->thrust};
+    if ((st = lhq_nl_derivs(&c->model, y, &uc, &a->e0, err)))
+        return st;
     for (int i = 0; i < NX; i++)
-        g0[i] = e0.xdot[i];
-    g0[NX] = e0.a_z - c->a_z_e;
-    g0[NX + 1] = e0.a_y - c->a_y_e;
+        a->g0[i] = a->e0.xdot[i];
+    a->g0[NX] = a->e0.a_z - c->a_z_e;
+    a->g0[NX + 1] = a->e0.a_y - c->a_y_e;
     const double h = 0.01; /* rad; exact for an affine map */
     for (int j = 0; j < NU; j++) {
         lhq_nl_controls uj = uc;
@@ -116,131 +118,273 @@ lhq_status lhq_nlfcs_derivs(const lhq_nlfcs *c, const double *y, const double *u
         if ((st = lhq_nl_derivs(&c->model, y, &uj, &ej, err)))
             return st;
         for (int i = 0; i < NX; i++)
-            G[i][j] = (ej.xdot[i] - e0.xdot[i]) / h;
-        G[NX][j] = (ej.a_z - e0.a_z) / h;
-        G[NX + 1][j] = (ej.a_y - e0.a_y) / h;
+            a->G[i][j] = (ej.xdot[i] - a->e0.xdot[i]) / h;
+        a->G[NX][j] = (ej.a_z - a->e0.a_z) / h;
+        a->G[NX + 1][j] = (ej.a_y - a->e0.a_y) / h;
     }
+    return LHQ_OK;
+}
 
-    /* signal columns [dx xi u] */
-    double col[LHQ_FCS_MAXCOL];
+/* Signal columns [dx xi u]. */
+static void signal_columns(const lhq_nlfcs *c, const double *y, const double *u, double *col)
+{
     for (int i = 0; i < NX; i++)
         col[i] = y[i] - c->x_e[i];
-    for (int i = 0; i < nxi; i++)
+    for (int i = 0; i < c->nxi; i++)
         col[NX + i] = y[LHQ_NL_NX + i];
-    for (int i = 0; i < nu; i++)
-        col[NX + nxi + i] = u[i];
+    for (int i = 0; i < c->nu; i++)
+        col[NX + c->nxi + i] = u[i];
+}
 
-    /* sensors: the full omega x (omega x r), less its trim value */
-    const double om[3] = {y[LHQ_NL_P], y[LHQ_NL_Q], y[LHQ_NL_R]};
-    const double oe[3] = {c->x_e[LHQ_NL_P], c->x_e[LHQ_NL_Q], c->x_e[LHQ_NL_R]};
+/* Springs: the region is the state's (unless the mode is frozen). */
+static void spring_regions(const lhq_nlfcs *c, const lhq_fcs_work *w, const double *y,
+                           lhq_nlfcs_mode *md)
+{
+    const lhq_fcs *f = &c->ac->fcs;
+    for (int b = 0; b < f->nblocks; b++) {
+        const lhq_fcs_block *bl = &f->blocks[b];
+        if (bl->spring) {
+            double v = y[LHQ_NL_NX + w->xi0[b]];
+            md->s[b] = fabs(v) <= bl->breakout ? 0 : (v > 0 ? 1 : -1);
+        }
+    }
+}
+
+/* The loop equations (I - A) W = rhs, column-major, in one mode. */
+typedef struct {
+    const lhq_nlfcs *c;
+    const lhq_fcs_work *w;
+    const affine_aircraft *a;
+    const double *col;
+    double om[3], oe[3]; /* body rates now and at trim */
+} loop_inputs;
+
+#define AW(i, j) Aw[(j) * nw + (i)]
+
+static void aircraft_rows(const loop_inputs *in, const lhq_nlfcs_mode *md, double *Aw, double *W)
+{
+    const lhq_nlfcs *c = in->c;
+    const lhq_aircraft *ac = c->ac;
+    const int nw = c->nw, nb = ac->fcs.nblocks;
+    for (int i = 0; i < NX + 2; i++) {
+        W[i] = in->a->g0[i];
+        for (int j = 0; j < NU; j++) {
+            if (c->surf[j] < 0)
+                continue;
+            int sj = md->s[nb + j];
+            if (sj == 0)
+                AW(i, c->surf[j]) -= in->a->G[i][j];
+            else
+                W[i] += in->a->G[i][j] * ((sj < 0 ? ac->limits.lo[j] : ac->limits.hi[j]) -
+                                          c->u_e[j]);
+        }
+    }
+}
+
+/* Sensors: the full omega x (omega x r), less its trim value. */
+static void sensor_rows(const loop_inputs *in, double *Aw, double *W)
+{
     static const int wst[3] = {LHQ_X_P, LHQ_X_Q, LHQ_X_R};
+    const lhq_fcs *f = &in->c->ac->fcs;
+    const int nw = in->c->nw;
+    const double *om = in->om, *oe = in->oe;
+    for (int s = 0; s < f->nsensors; s++) {
+        const lhq_fcs_sensor *se = &f->sensors[s];
+        const int row = LHQ_FCSW_SENSORS + s, k = se->kind == LHQ_SENSOR_AY ? 1 : 2;
+        const double *r = se->r;
+        double cr[3][3] = {{0, r[2], -r[1]}, {-r[2], 0, r[0]}, {r[1], -r[0], 0}};
+        AW(row, k == 1 ? LHQ_FCSW_AY : LHQ_FCSW_AZ) -= 1.0;
+        for (int mm = 0; mm < 3; mm++)
+            AW(row, LHQ_FCSW_RATES + wst[mm]) -= cr[k][mm];
+        double wr = om[0] * r[0] + om[1] * r[1] + om[2] * r[2];
+        double er = oe[0] * r[0] + oe[1] * r[1] + oe[2] * r[2];
+        /* [omega x (omega x r)]_k = omega_k (omega . r) - r_k |omega|^2 */
+        double now = om[k] * wr - r[k] * (om[0] * om[0] + om[1] * om[1] + om[2] * om[2]);
+        double tr = oe[k] * er - r[k] * (oe[0] * oe[0] + oe[1] * oe[1] + oe[2] * oe[2]);
+        W[row] = now - tr;
+    }
+}
+
+/* Blocks: a limiter at its stop is a constant, otherwise M [dx xi u] + Mw W. */
+static void block_rows(const loop_inputs *in, const lhq_nlfcs_mode *md, double *Aw, double *W)
+{
+    const lhq_fcs *f = &in->c->ac->fcs;
+    const lhq_fcs_work *w = in->w;
+    const int nw = in->c->nw, nb = f->nblocks, brow0 = LHQ_FCSW_SENSORS + f->nsensors;
+    for (int b = 0; b < nb; b++) {
+        const int row = brow0 + b;
+        const lhq_fcs_block *bl = &f->blocks[b];
+        if (bl->has_limits && md->s[b] != 0) {
+            W[row] = md->s[b] < 0 ? bl->lo : bl->hi;
+            continue;
+        }
+        double v = 0.0;
+        for (int k = 0; k < w->ncol; k++)
+            v += MM(w, row, k) * in->col[k];
+        W[row] = v;
+        for (int k = 0; k < nw; k++)
+            if (MW(w, row, k) != 0.0)
+                AW(row, k) -= MW(w, row, k);
+    }
+}
+
+/* Solve the loop for the signals W in the mode md. */
+static lhq_status solve_loop(const loop_inputs *in, const lhq_nlfcs_mode *md, double *W,
+                             lhq_error *err)
+{
+    const int nw = in->c->nw;
+    double Aw[LHQ_FCS_MAXW * LHQ_FCS_MAXW];
+    lapack_int ipiv[LHQ_FCS_MAXW];
+    memset(Aw, 0, sizeof(double) * (size_t)nw * (size_t)nw);
+    for (int i = 0; i < nw; i++)
+        AW(i, i) = 1.0;
+    aircraft_rows(in, md, Aw, W);
+    sensor_rows(in, Aw, W);
+    block_rows(in, md, Aw, W);
+    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, nw, 1, Aw, nw, ipiv, W, nw);
+    if (info != 0)
+        return lhq_error_set(err, LHQ_ESINGULAR, "%s: flight_control: the non-linear loop "
+                             "is singular in this mode (LAPACK dgesv info %d)", in->c->ac->source,
+                             (int)info);
+    return LHQ_OK;
+}
+#undef AW
+
+/* The active set: limits entered, limits left; 1 if the mode changed. */
+static int update_active_set(const loop_inputs *in, const double *W, lhq_nlfcs_mode *md)
+{
+    const lhq_nlfcs *c = in->c;
+    const lhq_aircraft *ac = c->ac;
+    const lhq_fcs *f = &ac->fcs;
+    const lhq_fcs_work *w = in->w;
+    const int nw = c->nw, nb = f->nblocks, brow0 = LHQ_FCSW_SENSORS + f->nsensors;
+    int changed = 0;
+    for (int b = 0; b < nb; b++) {
+        const lhq_fcs_block *bl = &f->blocks[b];
+        if (!bl->has_limits)
+            continue;
+        const int row = brow0 + b;
+        double arg = 0.0; /* the sum before its limiter */
+        for (int k = 0; k < w->ncol; k++)
+            arg += MM(w, row, k) * in->col[k];
+        for (int k = 0; k < nw; k++)
+            arg += MW(w, row, k) * W[k];
+        int want = arg < bl->lo ? -1 : arg > bl->hi ? 1 : 0;
+        if (want != md->s[b]) {
+            md->s[b] = (signed char)want;
+            changed = 1;
+        }
+    }
+    for (int j = 0; j < NU; j++) {
+        if (c->surf[j] < 0 || !ac->limits.has[j])
+            continue;
+        double cmd = c->u_e[j] + W[c->surf[j]];
+        int want = cmd < ac->limits.lo[j] ? -1 : cmd > ac->limits.hi[j] ? 1 : 0;
+        if (want != md->s[nb + j]) {
+            md->s[nb + j] = (signed char)want;
+            changed = 1;
+        }
+    }
+    return changed;
+}
+
+/* Surfaces applied: the loop's command, or the stop it saturates at. */
+static void saturate_surfaces(const lhq_nlfcs *c, const lhq_nlfcs_mode *md, const double *W,
+                              double dp[NU], double applied[NU])
+{
+    const lhq_aircraft *ac = c->ac;
+    const int nb = ac->fcs.nblocks;
+    for (int j = 0; j < NU; j++) {
+        int sj = md->s[nb + j];
+        dp[j] = c->surf[j] < 0 ? 0.0
+                : sj == 0 ? W[c->surf[j]]
+                : (sj < 0 ? ac->limits.lo[j] : ac->limits.hi[j]) - c->u_e[j];
+        applied[j] = c->u_e[j] + dp[j];
+    }
+}
+
+/* Aircraft derivative: affine in the surfaces; the accelerations alike. */
+static void aircraft_derivative(const lhq_nlfcs *c, const affine_aircraft *a, const double dp[NU],
+                                double *ydot, lhq_nl_eval *ev)
+{
+    for (int i = 0; i < LHQ_NL_NX; i++) {
+        double v = a->e0.xdot[i];
+        if (i < NX)
+            for (int j = 0; j < NU; j++)
+                v += a->G[i][j] * dp[j];
+        ydot[i] = v;
+    }
+    if (ev) {
+        *ev = a->e0;
+        for (int i = 0; i < NX; i++)
+            ev->xdot[i] = ydot[i];
+        ev->a_z = a->e0.a_z;
+        ev->a_y = a->e0.a_y;
+        for (int j = 0; j < NU; j++) {
+            ev->a_z += a->G[NX][j] * dp[j];
+            ev->a_y += a->G[NX + 1][j] * dp[j];
+        }
+        ev->n_z = c->ac->g > 0 ? -ev->a_z / c->ac->g : NAN;
+    }
+}
+
+/* Control-system states: F [dx xi u] + Fw W, springs with their own force. */
+static void fcs_state_derivs(const loop_inputs *in, const double *y, const double *W,
+                             const lhq_nlfcs_mode *md, double *ydot)
+{
+    const lhq_fcs *f = &in->c->ac->fcs;
+    const lhq_fcs_work *w = in->w;
+    const int nxi = in->c->nxi, nw = in->c->nw;
+    for (int i = 0; i < nxi; i++) {
+        double v = 0.0;
+        for (int k = 0; k < w->ncol; k++)
+            v += FF(w, i, k) * in->col[k];
+        for (int k = 0; k < nw; k++)
+            if (FW(w, i, k) != 0.0)
+                v += FW(w, i, k) * W[k];
+        ydot[LHQ_NL_NX + i] = v;
+    }
+    for (int b = 0; b < f->nblocks; b++) {
+        const lhq_fcs_block *bl = &f->blocks[b];
+        if (!bl->spring || w->xi0[b] < 0)
+            continue;
+        double yb = y[LHQ_NL_NX + w->xi0[b]];
+        ydot[LHQ_NL_NX + w->xi0[b]] += bl->k * (bl->k1 * yb - spring_force(bl, yb, md->s[b]));
+    }
+}
+
+lhq_status lhq_nlfcs_derivs(const lhq_nlfcs *c, const double *y, const double *u,
+                            const lhq_nlfcs_mode *frozen, double *ydot, lhq_nlfcs_mode *mode,
+                            double applied[NU], lhq_nl_eval *ev, lhq_error *err)
+{
+    const lhq_aircraft *ac = c->ac;
+    const int var = network_variant(c, u);
+    lhq_status st;
+    affine_aircraft a;
+    if ((st = surface_sensitivities(c, y, &a, err)))
+        return st;
+    double col[LHQ_FCS_MAXCOL];
+    signal_columns(c, y, u, col);
+    loop_inputs in = {c, &c->net[var], &a, col,
+                      {y[LHQ_NL_P], y[LHQ_NL_Q], y[LHQ_NL_R]},
+                      {c->x_e[LHQ_NL_P], c->x_e[LHQ_NL_Q], c->x_e[LHQ_NL_R]}};
 
     lhq_nlfcs_mode md;
     memset(&md, 0, sizeof md);
     md.opened = (unsigned char)var;
     if (frozen)
         memcpy(md.s, frozen->s, sizeof md.s);
-    /* springs: the region is the state's */
-    for (int b = 0; b < nb; b++) {
-        const lhq_fcs_block *bl = &f->blocks[b];
-        if (bl->spring && !frozen) {
-            double v = y[LHQ_NL_NX + w->xi0[b]];
-            md.s[b] = fabs(v) <= bl->breakout ? 0 : (v > 0 ? 1 : -1);
-        }
-    }
+    else
+        spring_regions(c, in.w, y, &md);
 
     double W[LHQ_FCS_MAXW];
-    double Aw[LHQ_FCS_MAXW * LHQ_FCS_MAXW];
-    lapack_int ipiv[LHQ_FCS_MAXW];
     int settled = 0;
     for (int iter = 0; iter < 4 * LHQ_NLFCS_NELEM && !settled; iter++) {
-        memset(Aw, 0, sizeof(double) * (size_t)nw * (size_t)nw);
-#define AW(i, j) Aw[(j) * nw + (i)]
-        for (int i = 0; i < nw; i++)
-            AW(i, i) = 1.0;
-        /* aircraft rows */
-        for (int i = 0; i < NX + 2; i++) {
-            W[i] = g0[i];
-            for (int j = 0; j < NU; j++) {
-                if (c->surf[j] < 0)
-                    continue;
-                int sj = md.s[nb + j];
-                if (sj == 0)
-                    AW(i, c->surf[j]) -= G[i][j];
-                else
-                    W[i] += G[i][j] * ((sj < 0 ? ac->limits.lo[j] : ac->limits.hi[j]) -
-                                       c->u_e[j]);
-            }
-        }
-        /* sensors */
-        for (int s = 0; s < f->nsensors; s++) {
-            const lhq_fcs_sensor *se = &f->sensors[s];
-            const int row = LHQ_FCSW_SENSORS + s, k = se->kind == LHQ_SENSOR_AY ? 1 : 2;
-            const double *r = se->r;
-            double cr[3][3] = {{0, r[2], -r[1]}, {-r[2], 0, r[0]}, {r[1], -r[0], 0}};
-            AW(row, k == 1 ? LHQ_FCSW_AY : LHQ_FCSW_AZ) -= 1.0;
-            for (int mm = 0; mm < 3; mm++)
-                AW(row, LHQ_FCSW_RATES + wst[mm]) -= cr[k][mm];
-            double wr = om[0] * r[0] + om[1] * r[1] + om[2] * r[2];
-            double er = oe[0] * r[0] + oe[1] * r[1] + oe[2] * r[2];
-            /* [omega x (omega x r)]_k = omega_k (omega . r) - r_k |omega|^2 */
-            double now = om[k] * wr - r[k] * (om[0] * om[0] + om[1] * om[1] + om[2] * om[2]);
-            double tr = oe[k] * er - r[k] * (oe[0] * oe[0] + oe[1] * oe[1] + oe[2] * oe[2]);
-            W[row] = now - tr;
-        }
-        /* blocks */
-        for (int b = 0; b < nb; b++) {
-            const int row = brow0 + b;
-            const lhq_fcs_block *bl = &f->blocks[b];
-            if (bl->has_limits && md.s[b] != 0) {
-                W[row] = md.s[b] < 0 ? bl->lo : bl->hi;
-                continue;
-            }
-            double v = 0.0;
-            for (int k = 0; k < w->ncol; k++)
-                v += MM(w, row, k) * col[k];
-            W[row] = v;
-            for (int k = 0; k < nw; k++)
-                if (MW(w, row, k) != 0.0)
-                    AW(row, k) -= MW(w, row, k);
-        }
-#undef AW
-        lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, nw, 1, Aw, nw, ipiv, W, nw);
-        if (info != 0)
-            return lhq_error_set(err, LHQ_ESINGULAR, "%s: flight_control: the non-linear loop "
-                                 "is singular in this mode (LAPACK dgesv info %d)", ac->source,
-                                 (int)info);
+        if ((st = solve_loop(&in, &md, W, err)))
+            return st;
         if (frozen)
             break;
-        /* the active set: limits entered, limits left */
-        int changed = 0;
-        for (int b = 0; b < nb; b++) {
-            const lhq_fcs_block *bl = &f->blocks[b];
-            if (!bl->has_limits)
-                continue;
-            const int row = brow0 + b;
-            double arg = 0.0; /* the sum before its limiter */
-            for (int k = 0; k < w->ncol; k++)
-                arg += MM(w, row, k) * col[k];
-            for (int k = 0; k < nw; k++)
-                arg += MW(w, row, k) * W[k];
-            int want = arg < bl->lo ? -1 : arg > bl->hi ? 1 : 0;
-            if (want != md.s[b]) {
-                md.s[b] = (signed char)want;
-                changed = 1;
-            }
-        }
-        for (int j = 0; j < NU; j++) {
-            if (c->surf[j] < 0 || !ac->limits.has[j])
-                continue;
-            double cmd = c->u_e[j] + W[c->surf[j]];
-            int want = cmd < ac->limits.lo[j] ? -1 : cmd > ac->limits.hi[j] ? 1 : 0;
-            if (want != md.s[nb + j]) {
-                md.s[nb + j] = (signed char)want;
-                changed = 1;
-            }
-        }
-        settled = !changed;
+        settled = !update_active_set(&in, W, &md);
     }
     if (!frozen && !settled)
         return lhq_error_set(err, LHQ_ENOCONV, "%s: flight_control: the limits of the non-linear "
@@ -248,53 +392,11 @@ lhq_status lhq_nlfcs_derivs(const lhq_nlfcs *c, const double *y, const double *u
     if (mode)
         *mode = md;
 
-    /* surfaces applied */
     double dp[NU];
-    for (int j = 0; j < NU; j++) {
-        int sj = md.s[nb + j];
-        dp[j] = c->surf[j] < 0 ? 0.0
-                : sj == 0 ? W[c->surf[j]]
-                : (sj < 0 ? ac->limits.lo[j] : ac->limits.hi[j]) - c->u_e[j];
-        applied[j] = c->u_e[j] + dp[j];
-    }
-    /* aircraft derivative: affine in the surfaces */
-    for (int i = 0; i < LHQ_NL_NX; i++) {
-        double v = e0.xdot[i];
-        if (i < NX)
-            for (int j = 0; j < NU; j++)
-                v += G[i][j] * dp[j];
-        ydot[i] = v;
-    }
-    if (ev) {
-        *ev = e0;
-        for (int i = 0; i < NX; i++)
-            ev->xdot[i] = ydot[i];
-        ev->a_z = e0.a_z;
-        ev->a_y = e0.a_y;
-        for (int j = 0; j < NU; j++) {
-            ev->a_z += G[NX][j] * dp[j];
-            ev->a_y += G[NX + 1][j] * dp[j];
-        }
-        ev->n_z = ac->g > 0 ? -ev->a_z / ac->g : NAN;
-    }
-    /* control-system states: F [dx xi u] + Fw W, springs with their own force */
-    for (int i = 0; i < nxi; i++) {
-        double v = 0.0;
-        for (int k = 0; k < w->ncol; k++)
-            v += FF(w, i, k) * col[k];
-        for (int k = 0; k < nw; k++)
-            if (FW(w, i, k) != 0.0)
-                v += FW(w, i, k) * W[k];
-        ydot[LHQ_NL_NX + i] = v;
-    }
-    for (int b = 0; b < nb; b++) {
-        const lhq_fcs_block *bl = &f->blocks[b];
-        if (!bl->spring || w->xi0[b] < 0)
-            continue;
-        double yb = y[LHQ_NL_NX + w->xi0[b]];
-        ydot[LHQ_NL_NX + w->xi0[b]] += bl->k * (bl->k1 * yb - spring_force(bl, yb, md.s[b]));
-    }
-    for (int i = 0; i < LHQ_NL_NX + nxi; i++)
+    saturate_surfaces(c, &md, W, dp, applied);
+    aircraft_derivative(c, &a, dp, ydot, ev);
+    fcs_state_derivs(&in, y, W, &md, ydot);
+    for (int i = 0; i < LHQ_NL_NX + c->nxi; i++)
         if (!isfinite(ydot[i]))
             return lhq_error_set(err, LHQ_EVALUE, "%s: non-linear loop: a state derivative is "
                                  "not finite", ac->source);
