@@ -133,43 +133,46 @@ void lhq_accel_rows_at(const lhq_aircraft *ac, const lhq_trim *t, lhq_accel_rows
     o->ay_u[LHQ_U_DA] = d.Yda / m;
 }
 
-lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat compat,
-                         lhq_ss *out, lhq_error *err)
-{
-    const double m = ac->mass, V = ac->V;
-    const double cb = ac->cbar, b = ac->b;
-    const double al = t->alpha, ca = cos(al), sa = sin(al);
-    const double be = t->beta, cB = cos(be), sB = sin(be);
-    const double th = t->theta, cth = cos(th), sth = sin(th), tth = tan(th);
-    const double cf = cos(t->phi), sf = sin(t->phi);
-    const double pe = t->p, qe = t->q, re = t->r;
-    const double Ix = ac->Ix, Iy = ac->Iy, Iz = ac->Iz, Ixz = ac->Ixz;
-    /* riemer1984:partials holds when the trim or this call asks for it */
-    const int exact = !((compat | t->compat) & LHQ_COMPAT_PARTIALS);
+/* The steady-turn point the equations are written about: trig of the trim
+ * angles, the trim rates and the dimensional derivatives. */
+typedef struct {
+    const lhq_aircraft *ac;
+    int exact;
     dimderiv d;
-    dimensional(ac, t, exact, &d);
-    const double XV = d.XV, Xa = d.Xa, Xde = d.Xde, ZV = d.ZV, Za = d.Za, Zde = d.Zde;
-    const double Lad = d.Lad, Lq = d.Lq, MV = d.MV, Ma = d.Ma, Mad = d.Mad, Mq = d.Mq;
-    const double Mde = d.Mde;
-    const double Yb = d.Yb, Ydr = d.Ydr, Yda = d.Yda, Yp = d.Yp, Yr = d.Yr;
-    const double Lb = d.Lb, Lp = d.Lp, Lr = d.Lr, Ldr = d.Ldr, Lda = d.Lda;
-    const double Nb = d.Nb, Np = d.Np, Nr = d.Nr, Ndr = d.Ndr, Nda = d.Nda;
+    double ca, sa, cB, sB, cth, sth, tth, cf, sf;
+    double pe, qe, re;
+} turn_point;
 
-    /* E xdot = F x + G u; equation rows in state order (V, alpha, q,
-     * theta, beta, p, r, phi).  Column-major for LAPACK. */
-    double E[NX * NX] = {0}, FG[NX * (NX + NU)] = {0};
-#define EE(i, j) E[(j) * NX + (i)]
-#define FF(i, j) FG[(j) * NX + (i)]
-#define GG(i, j) FG[(NX + (j)) * NX + (i)]
-    enum { V_ = LHQ_X_V, A_ = LHQ_X_ALPHA, Q_ = LHQ_X_Q, T_ = LHQ_X_THETA, B_ = LHQ_X_BETA,
-           P_ = LHQ_X_P, R_ = LHQ_X_R, F_ = LHQ_X_PHI };
-    const double mg = m * ac->g;
+/* E xdot = F x + G u; equation rows in state order (V, alpha, q,
+ * theta, beta, p, r, phi).  Column-major for LAPACK. */
+typedef struct {
+    double E[NX * NX], FG[NX * (NX + NU)];
+} lin_equations;
+
+#define EE(i, j) q->E[(j) * NX + (i)]
+#define FF(i, j) q->FG[(j) * NX + (i)]
+#define GG(i, j) q->FG[(NX + (j)) * NX + (i)]
+enum { V_ = LHQ_X_V, A_ = LHQ_X_ALPHA, Q_ = LHQ_X_Q, T_ = LHQ_X_THETA, B_ = LHQ_X_BETA,
+       P_ = LHQ_X_P, R_ = LHQ_X_R, F_ = LHQ_X_PHI };
+
+/* The force equations: X, Z and Y. */
+static void force_equations(const turn_point *pt, lin_equations *q)
+{
+    const lhq_aircraft *ac = pt->ac;
+    const dimderiv *dd = &pt->d;
+    const double m = ac->mass, V = ac->V, mg = m * ac->g;
+    const double ca = pt->ca, sa = pt->sa, cB = pt->cB, sB = pt->sB;
+    const double cth = pt->cth, sth = pt->sth, cf = pt->cf, sf = pt->sf;
+    const double pe = pt->pe, qe = pt->qe, re = pt->re;
+    const double XV = dd->XV, Xa = dd->Xa, Xde = dd->Xde, ZV = dd->ZV, Za = dd->Za;
+    const double Zde = dd->Zde, Lad = dd->Lad, Lq = dd->Lq;
+    const double Yb = dd->Yb, Ydr = dd->Ydr, Yda = dd->Yda, Yp = dd->Yp, Yr = dd->Yr;
 
     /* X force, eq 2.13 / B78 (lines 2700-2790) */
     EE(V_, V_) = m * ca * cB;
     EE(V_, A_) = -Lad * sa - m * V * sa * cB;
     /* B78 prints +m V cos a sin b; d(V cos a cos b)/dt gives the minus */
-    EE(V_, B_) = (exact ? -1.0 : 1.0) * m * V * ca * sB;
+    EE(V_, B_) = (pt->exact ? -1.0 : 1.0) * m * V * ca * sB;
     FF(V_, V_) = XV - m * qe * sa * cB + m * re * sB;
     FF(V_, A_) = Xa - m * qe * V * ca * cB;
     FF(V_, Q_) = Lq * sa - m * V * sa * cB;
@@ -191,6 +194,31 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     FF(A_, F_) = -mg * sf * cth;
     GG(A_, LHQ_U_DE) = Zde;
 
+    /* Y force, eq 2.14 / B82 (lines 2800-2900) */
+    EE(B_, V_) = m * sB;
+    EE(B_, B_) = m * V * cB;
+    FF(B_, V_) = dd->YV + m * cB * (pe * sa - re * ca);
+    FF(B_, A_) = m * V * cB * (re * sa + pe * ca);
+    FF(B_, T_) = -mg * sf * sth;
+    FF(B_, B_) = Yb + m * V * sB * (re * ca - pe * sa);
+    FF(B_, P_) = Yp + m * V * sa * cB;
+    FF(B_, R_) = Yr - m * V * ca * cB;
+    FF(B_, F_) = mg * cf * cth;
+    GG(B_, LHQ_U_DR) = Ydr;
+    GG(B_, LHQ_U_DA) = Yda;
+}
+
+/* The moment equations: pitch, roll and yaw. */
+static void moment_equations(const turn_point *pt, lin_equations *q)
+{
+    const lhq_aircraft *ac = pt->ac;
+    const dimderiv *dd = &pt->d;
+    const double Ix = ac->Ix, Iy = ac->Iy, Iz = ac->Iz, Ixz = ac->Ixz;
+    const double pe = pt->pe, qe = pt->qe, re = pt->re;
+    const double MV = dd->MV, Ma = dd->Ma, Mad = dd->Mad, Mq = dd->Mq, Mde = dd->Mde;
+    const double Lb = dd->Lb, Lp = dd->Lp, Lr = dd->Lr, Ldr = dd->Ldr, Lda = dd->Lda;
+    const double Nb = dd->Nb, Np = dd->Np, Nr = dd->Nr, Ndr = dd->Ndr, Nda = dd->Nda;
+
     /* pitching moment, eq 2.17 / B85 */
     EE(Q_, Q_) = Iy;
     EE(Q_, A_) = -Mad;
@@ -201,30 +229,11 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     FF(Q_, R_) = pe * (Iz - Ix) + 2.0 * re * Ixz;
     GG(Q_, LHQ_U_DE) = Mde;
 
-    /* theta kinematics, eq 2.20 / B88 */
-    EE(T_, T_) = 1.0;
-    FF(T_, Q_) = cf;
-    FF(T_, R_) = -sf;
-    FF(T_, F_) = -(qe * sf + re * cf);
-
-    /* Y force, eq 2.14 / B82 (lines 2800-2900) */
-    EE(B_, V_) = m * sB;
-    EE(B_, B_) = m * V * cB;
-    FF(B_, V_) = d.YV + m * cB * (pe * sa - re * ca);
-    FF(B_, A_) = m * V * cB * (re * sa + pe * ca);
-    FF(B_, T_) = -mg * sf * sth;
-    FF(B_, B_) = Yb + m * V * sB * (re * ca - pe * sa);
-    FF(B_, P_) = Yp + m * V * sa * cB;
-    FF(B_, R_) = Yr - m * V * ca * cB;
-    FF(B_, F_) = mg * cf * cth;
-    GG(B_, LHQ_U_DR) = Ydr;
-    GG(B_, LHQ_U_DA) = Yda;
-
     /* rolling moment, eq 2.16 / B84 */
     EE(P_, P_) = Ix;
     EE(P_, R_) = -Ixz;
     FF(P_, Q_) = re * (Iy - Iz) + pe * Ixz;
-    FF(P_, V_) = d.LlV;
+    FF(P_, V_) = dd->LlV;
     FF(P_, B_) = Lb;
     FF(P_, P_) = Lp + qe * Ixz;
     FF(P_, R_) = Lr + qe * (Iy - Iz);
@@ -235,12 +244,25 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     EE(R_, R_) = Iz;
     EE(R_, P_) = -Ixz;
     FF(R_, Q_) = pe * (Ix - Iy) - re * Ixz;
-    FF(R_, V_) = d.NV;
+    FF(R_, V_) = dd->NV;
     FF(R_, B_) = Nb;
     FF(R_, P_) = qe * (Ix - Iy) + Np;
     FF(R_, R_) = -qe * Ixz + Nr;
     GG(R_, LHQ_U_DR) = Ndr;
     GG(R_, LHQ_U_DA) = Nda;
+}
+
+/* The Euler-angle kinematics: theta and phi. */
+static void kinematic_equations(const turn_point *pt, lin_equations *q)
+{
+    const double cth = pt->cth, tth = pt->tth, cf = pt->cf, sf = pt->sf;
+    const double qe = pt->qe, re = pt->re;
+
+    /* theta kinematics, eq 2.20 / B88 */
+    EE(T_, T_) = 1.0;
+    FF(T_, Q_) = cf;
+    FF(T_, R_) = -sf;
+    FF(T_, F_) = -(qe * sf + re * cf);
 
     /* phi kinematics, eq 2.19 / B87 */
     EE(F_, F_) = 1.0;
@@ -249,17 +271,14 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     FF(F_, P_) = 1.0;
     FF(F_, R_) = cf * tth;
     FF(F_, F_) = (qe * cf - re * sf) * tth;
+}
 #undef EE
 #undef FF
 #undef GG
 
-    lapack_int ipiv[NX];
-    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, NX, NX + NU, E, NX, ipiv, FG, NX);
-    if (info != 0)
-        return lhq_error_set(err, LHQ_ESINGULAR,
-                             "%s: linearize: the mass matrix of eqs B78-B88 is singular "
-                             "(LAPACK dgesv info %d) at n = %g", ac->source, (int)info, t->n);
-
+/* A = E^-1 F, B = E^-1 G in out (row-major), with the trim it is about. */
+static void state_space_matrices(const lhq_trim *t, const double *FG, lhq_ss *out)
+{
     memset(out, 0, sizeof *out);
     out->nx = NX;
     out->nu = NU;
@@ -274,12 +293,12 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
         for (int j = 0; j < NU; j++)
             out->B[i * NU + j] = FG[(NX + j) * NX + i];
     }
-    if (compat & LHQ_COMPAT_LR_IN_NDA) {
-        /* line 4150: B(7,3) = (N_da Ix + L_r Ixz)/I1, where eq B115 has L_da */
-        double I1 = Ix * Iz - Ixz * Ixz;
-        out->B[LHQ_X_R * NU + LHQ_U_DA] = (Nda * Ix + Lr * Ixz) / I1;
-    }
+}
 
+/* Names, units and the non-dimensional scales of the states and inputs. */
+static void name_signals(const lhq_aircraft *ac, lhq_ss *out)
+{
+    const double V = ac->V, cb = ac->cbar, b = ac->b;
     set_signal(&out->x[LHQ_X_V], "V", "ft/s");
     set_signal(&out->x[LHQ_X_ALPHA], "alpha", "rad");
     set_signal(&out->x[LHQ_X_Q], "q", "rad/s");
@@ -297,7 +316,11 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
     out->xscale[LHQ_X_Q] = cb / (2.0 * V);     /* eq 3.2 */
     out->xscale[LHQ_X_P] = b / (2.0 * V);      /* eq 3.3 */
     out->xscale[LHQ_X_R] = b / (2.0 * V);      /* eq 3.4 */
+}
 
+static lhq_status check_finite(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *out,
+                               lhq_error *err)
+{
     for (int i = 0; i < NX * NX; i++)
         if (!isfinite(out->A[i]))
             return lhq_error_set(err, LHQ_EVALUE, "%s: linearize: A has a non-finite element at "
@@ -307,6 +330,43 @@ lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat c
             return lhq_error_set(err, LHQ_EVALUE, "%s: linearize: B has a non-finite element at "
                                  "n = %g", ac->source, t->n);
     return LHQ_OK;
+}
+
+lhq_status lhq_linearize(const lhq_aircraft *ac, const lhq_trim *t, lhq_compat compat,
+                         lhq_ss *out, lhq_error *err)
+{
+    const double al = t->alpha, be = t->beta, th = t->theta;
+    turn_point pt = {.ac = ac,
+                     .ca = cos(al), .sa = sin(al),
+                     .cB = cos(be), .sB = sin(be),
+                     .cth = cos(th), .sth = sin(th), .tth = tan(th),
+                     .cf = cos(t->phi), .sf = sin(t->phi),
+                     .pe = t->p, .qe = t->q, .re = t->r};
+    /* riemer1984:partials holds when the trim or this call asks for it */
+    pt.exact = !((compat | t->compat) & LHQ_COMPAT_PARTIALS);
+    dimensional(ac, t, pt.exact, &pt.d);
+
+    lin_equations q = {{0}, {0}};
+    force_equations(&pt, &q);
+    moment_equations(&pt, &q);
+    kinematic_equations(&pt, &q);
+
+    lapack_int ipiv[NX];
+    lapack_int info = LAPACKE_dgesv_work(LAPACK_COL_MAJOR, NX, NX + NU, q.E, NX, ipiv, q.FG, NX);
+    if (info != 0)
+        return lhq_error_set(err, LHQ_ESINGULAR,
+                             "%s: linearize: the mass matrix of eqs B78-B88 is singular "
+                             "(LAPACK dgesv info %d) at n = %g", ac->source, (int)info, t->n);
+
+    state_space_matrices(t, q.FG, out);
+    if (compat & LHQ_COMPAT_LR_IN_NDA) {
+        /* line 4150: B(7,3) = (N_da Ix + L_r Ixz)/I1, where eq B115 has L_da */
+        const double Ix = ac->Ix, Iz = ac->Iz, Ixz = ac->Ixz;
+        double I1 = Ix * Iz - Ixz * Ixz;
+        out->B[LHQ_X_R * NU + LHQ_U_DA] = (pt.d.Nda * Ix + pt.d.Lr * Ixz) / I1;
+    }
+    name_signals(ac, out);
+    return check_finite(ac, t, out, err);
 }
 
 void lhq_ss_round(lhq_ss *ss, int decimals)
