@@ -290,30 +290,22 @@ static lhq_status read_open_while(rd *r, lhq_fcs *f, int i, struct fy_node *v)
     return LHQ_OK;
 }
 
-static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
+/* The block's name: present, not an aircraft signal, a pilot input, a sensor
+ * or an earlier block; field becomes flight_control.blocks.NAME. */
+static lhq_status block_name(rd *r, const lhq_fcs *f, struct fy_node *n, int idx,
+                             lhq_fcs_block *b, char *field, size_t fieldsz)
 {
-    char field[96];
-    snprintf(field, sizeof field, "flight_control.blocks[%d]", idx);
-    if (!n || !fy_node_is_mapping(n))
-        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a mapping", n);
-    static const char *const keys[] = {"name", "type", "k", "a", "in", "when", "A", "B", "C",
-                                       "D", "unit", "note", "limits", "limits_deg",
-                                       "gradient", "breakout", "gradient2", NULL};
-    lhq_status st = lhq_yr_check_keys(r, n, field, keys);
-    if (st)
-        return st;
-    lhq_fcs_block *b = &f->blocks[idx];
-    memset(b, 0, sizeof *b);
     char sub[128];
     snprintf(sub, sizeof sub, "%s.name", field);
     struct fy_node *nm = lhq_yr_lookup(n, "name");
     if (!nm)
         return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s: required field is missing", r->file,
                              sub);
+    lhq_status st;
     if ((st = name_of(r, nm, sub, b->name)))
         return st;
     /* from here on name the block in messages */
-    snprintf(field, sizeof field, "flight_control.blocks.%s", b->name);
+    snprintf(field, fieldsz, "flight_control.blocks.%s", b->name);
     if (is_aircraft_signal(b->name))
         return lhq_yr_fail(r, LHQ_EVALUE, field, "the name is an aircraft signal", nm);
     for (int i = 0; i < idx; i++)
@@ -325,22 +317,24 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     for (int i = 0; i < f->nsensors; i++)
         if (strcmp(f->sensors[i].name, b->name) == 0)
             return lhq_yr_fail(r, LHQ_EVALUE, field, "the name is a sensor", nm);
+    return LHQ_OK;
+}
 
-    if ((st = lhq_yr_get_string(r, n, field, "unit", OPTIONAL, b->unit, sizeof b->unit,
-                                "LHQ_NAME_MAX")))
-        return st;
-    if (!b->unit[0])
-        snprintf(b->unit, sizeof b->unit, "-");
-    char type[LHQ_NAME_MAX];
+/* The block's type: its kind, a spring or a saturation (limits wanted). */
+static lhq_status block_type(rd *r, struct fy_node *n, const char *field, lhq_fcs_block *b,
+                             char type[LHQ_NAME_MAX], int *want_limits)
+{
+    char sub[128];
     snprintf(sub, sizeof sub, "%s.type", field);
-    if ((st = lhq_yr_get_string(r, n, field, "type", REQUIRED, type, sizeof type,
+    lhq_status st;
+    if ((st = lhq_yr_get_string(r, n, field, "type", REQUIRED, type, LHQ_NAME_MAX,
                                 "LHQ_NAME_MAX")))
         return st;
-    int want_limits = 0;
+    *want_limits = 0;
     if (strcmp(type, "sum") == 0 || strcmp(type, "gain") == 0)
         b->kind = LHQ_BLK_SUM;
     else if (strcmp(type, "saturation") == 0)
-        b->kind = LHQ_BLK_SUM, want_limits = 1;
+        b->kind = LHQ_BLK_SUM, *want_limits = 1;
     else if (strcmp(type, "spring_lag") == 0)
         b->kind = LHQ_BLK_LAG, b->spring = 1;
     else if (strcmp(type, "lag") == 0)
@@ -354,36 +348,51 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     else
         return lhq_yr_fail(r, LHQ_EVALUE, sub, "expected sum, gain, saturation, lag, spring_lag, "
                            "washout, integrator or state_space", lhq_yr_lookup(n, "type"));
-    if ((st = read_nonlinear(r, n, field, type, want_limits, b)))
-        return st;
+    return LHQ_OK;
+}
 
+/* The gain k and the pole a of k/(s+a), as the kind allows. */
+static lhq_status block_gain_and_pole(rd *r, struct fy_node *n, const char *field,
+                                      const char *type, lhq_fcs_block *b, int *have_k,
+                                      int *have_a)
+{
+    lhq_status st;
     b->k = 1.0;
     b->a = 0.0;
-    int have_k = 0, have_a = 0;
-    if ((st = lhq_yr_get_number(r, n, field, "k", OPTIONAL, LHQ_Q_NONE, &b->k, &have_k)))
+    *have_k = 0, *have_a = 0;
+    if ((st = lhq_yr_get_number(r, n, field, "k", OPTIONAL, LHQ_Q_NONE, &b->k, have_k)))
         return st;
-    if ((st = lhq_yr_get_number(r, n, field, "a", OPTIONAL, LHQ_Q_NONE, &b->a, &have_a)))
+    if ((st = lhq_yr_get_number(r, n, field, "a", OPTIONAL, LHQ_Q_NONE, &b->a, have_a)))
         return st;
     if (b->spring) {
-        if (have_a)
+        if (*have_a)
             return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.a: a spring_lag takes its pole from "
                                  "k * gradient, not a", r->file, field);
-        if (!have_k || !(b->k > 0.0))
+        if (!*have_k || !(b->k > 0.0))
             return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.k: a spring_lag needs a positive k "
-                                 "(got %g)", r->file, field, have_k ? b->k : 0.0);
+                                 "(got %g)", r->file, field, *have_k ? b->k : 0.0);
         b->a = b->k * b->k1; /* the small-signal lag k/(s + k k1) */
     } else if (b->kind == LHQ_BLK_LAG || b->kind == LHQ_BLK_WASHOUT) {
-        if (!have_a)
+        if (!*have_a)
             return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.a: required for a %s (k/(s+a))",
                                  r->file, field, type);
         if (!(b->a > 0.0))
             return lhq_error_set(r->err, LHQ_EVALUE,
                                  "%s: %s.a: a %s k/(s+a) needs a positive pole a (got %g); use an "
                                  "integrator for a = 0", r->file, field, type, b->a);
-    } else if (have_a && b->kind != LHQ_BLK_STATE_SPACE) {
+    } else if (*have_a && b->kind != LHQ_BLK_STATE_SPACE) {
         return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.a: a %s has no pole", r->file, field,
                              type);
     }
+    return LHQ_OK;
+}
+
+/* The block's inputs: the optional when (a switch) and the in terms. */
+static lhq_status block_inputs(rd *r, lhq_fcs *f, struct fy_node *n, const char *field,
+                               lhq_fcs_block *b)
+{
+    char sub[128];
+    lhq_status st;
     b->when = -1;
     struct fy_node *w = lhq_yr_lookup(n, "when");
     if (w) {
@@ -401,46 +410,90 @@ static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
     if (b->nterms == 0)
         return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a block needs at least one input",
                              r->file, sub);
+    return LHQ_OK;
+}
+
+/* A state_space block's A, B, C, D (and not k or a). */
+static lhq_status block_state_space(rd *r, struct fy_node *n, const char *field,
+                                    lhq_fcs_block *b, int have_k, int have_a)
+{
+    char sub[128];
+    lhq_status st;
+    struct fy_node *A = lhq_yr_lookup(n, "A");
+    if (!A || !fy_node_is_sequence(A))
+        return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.A: required (a square matrix)",
+                             r->file, field);
+    b->ns = fy_node_sequence_item_count(A);
+    snprintf(sub, sizeof sub, "%s.A", field);
+    if ((st = lhq_yr_limit(r, sub, b->ns, "states", LHQ_FCS_MAX_SS, "LHQ_FCS_MAX_SS")))
+        return st;
+    if (b->ns < 1)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.A: 1 to %d states (got %d)", r->file,
+                             field, LHQ_FCS_MAX_SS, b->ns);
+    /* its states are NAME_1..NAME_n in the model (LHQ_NAME_MAX, linear/augmentation.c) */
+    if (strlen(b->name) + 2 >= LHQ_NAME_MAX)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.name: a state_space block's name "
+                             "takes at most %d bytes (its states are %s_1...; LHQ_NAME_MAX)",
+                             r->file, field, LHQ_NAME_MAX - 3, b->name);
+    snprintf(sub, sizeof sub, "%s.A", field);
+    if ((st = read_matrix(r, A, sub, b->ns, b->ns, b->ssA)))
+        return st;
+    snprintf(sub, sizeof sub, "%s.B", field);
+    if ((st = read_matrix(r, lhq_yr_lookup(n, "B"), sub, b->ns, b->nterms, b->ssB)))
+        return st;
+    snprintf(sub, sizeof sub, "%s.C", field);
+    if ((st = read_matrix(r, lhq_yr_lookup(n, "C"), sub, 1, b->ns, b->ssC)))
+        return st;
+    struct fy_node *D = lhq_yr_lookup(n, "D");
+    snprintf(sub, sizeof sub, "%s.D", field);
+    if (D && (st = read_matrix(r, D, sub, 1, b->nterms, b->ssD)))
+        return st;
+    if (have_k || have_a)
+        return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a state_space block takes A, B, "
+                             "C, D, not k or a", r->file, field);
+    return LHQ_OK;
+}
+
+static lhq_status read_block(rd *r, lhq_fcs *f, struct fy_node *n, int idx)
+{
+    char field[96];
+    snprintf(field, sizeof field, "flight_control.blocks[%d]", idx);
+    if (!n || !fy_node_is_mapping(n))
+        return lhq_yr_fail(r, LHQ_ETYPE, field, "expected a mapping", n);
+    static const char *const keys[] = {"name", "type", "k", "a", "in", "when", "A", "B", "C",
+                                       "D", "unit", "note", "limits", "limits_deg",
+                                       "gradient", "breakout", "gradient2", NULL};
+    lhq_status st = lhq_yr_check_keys(r, n, field, keys);
+    if (st)
+        return st;
+    lhq_fcs_block *b = &f->blocks[idx];
+    memset(b, 0, sizeof *b);
+    if ((st = block_name(r, f, n, idx, b, field, sizeof field)))
+        return st;
+
+    if ((st = lhq_yr_get_string(r, n, field, "unit", OPTIONAL, b->unit, sizeof b->unit,
+                                "LHQ_NAME_MAX")))
+        return st;
+    if (!b->unit[0])
+        snprintf(b->unit, sizeof b->unit, "-");
+    char type[LHQ_NAME_MAX];
+    int want_limits;
+    if ((st = block_type(r, n, field, b, type, &want_limits)))
+        return st;
+    if ((st = read_nonlinear(r, n, field, type, want_limits, b)))
+        return st;
+    int have_k, have_a;
+    if ((st = block_gain_and_pole(r, n, field, type, b, &have_k, &have_a)) ||
+        (st = block_inputs(r, f, n, field, b)))
+        return st;
 
     int has_ss = lhq_yr_lookup(n, "A") || lhq_yr_lookup(n, "B") || lhq_yr_lookup(n, "C") ||
                  lhq_yr_lookup(n, "D");
-    if (b->kind == LHQ_BLK_STATE_SPACE) {
-        struct fy_node *A = lhq_yr_lookup(n, "A");
-        if (!A || !fy_node_is_sequence(A))
-            return lhq_error_set(r->err, LHQ_EMISSING, "%s: %s.A: required (a square matrix)",
-                                 r->file, field);
-        b->ns = fy_node_sequence_item_count(A);
-        snprintf(sub, sizeof sub, "%s.A", field);
-        if ((st = lhq_yr_limit(r, sub, b->ns, "states", LHQ_FCS_MAX_SS, "LHQ_FCS_MAX_SS")))
-            return st;
-        if (b->ns < 1)
-            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.A: 1 to %d states (got %d)", r->file,
-                                 field, LHQ_FCS_MAX_SS, b->ns);
-        /* its states are NAME_1..NAME_n in the model (LHQ_NAME_MAX, linear/augmentation.c) */
-        if (strlen(b->name) + 2 >= LHQ_NAME_MAX)
-            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.name: a state_space block's name "
-                                 "takes at most %d bytes (its states are %s_1...; LHQ_NAME_MAX)",
-                                 r->file, field, LHQ_NAME_MAX - 3, b->name);
-        snprintf(sub, sizeof sub, "%s.A", field);
-        if ((st = read_matrix(r, A, sub, b->ns, b->ns, b->ssA)))
-            return st;
-        snprintf(sub, sizeof sub, "%s.B", field);
-        if ((st = read_matrix(r, lhq_yr_lookup(n, "B"), sub, b->ns, b->nterms, b->ssB)))
-            return st;
-        snprintf(sub, sizeof sub, "%s.C", field);
-        if ((st = read_matrix(r, lhq_yr_lookup(n, "C"), sub, 1, b->ns, b->ssC)))
-            return st;
-        struct fy_node *D = lhq_yr_lookup(n, "D");
-        snprintf(sub, sizeof sub, "%s.D", field);
-        if (D && (st = read_matrix(r, D, sub, 1, b->nterms, b->ssD)))
-            return st;
-        if (have_k || have_a)
-            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: a state_space block takes A, B, "
-                                 "C, D, not k or a", r->file, field);
-    } else if (has_ss) {
+    if (b->kind == LHQ_BLK_STATE_SPACE)
+        return block_state_space(r, n, field, b, have_k, have_a);
+    if (has_ss)
         return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s: A, B, C, D belong to state_space "
                              "blocks only", r->file, field);
-    }
     return LHQ_OK;
 }
 
