@@ -156,136 +156,196 @@ static lhq_status free_mode(fcs_ctx *c, const double *y, lhq_nlfcs_mode *m, doub
 
 #define NLSIM_MAX_EVENTS_PER_SAMPLE 200
 
+/* One run with the control system in the loop: the integrator, the state and
+ * the running statistics. */
+typedef struct {
+    const lhq_nlsim_spec *s;
+    const lhq_aircraft *ac;
+    int n;                        /* aircraft + control-system states */
+    fcs_ctx c;
+    gsl_odeiv2_system sys;
+    gsl_odeiv2_step *stp;
+    gsl_odeiv2_control *ctl;
+    gsl_odeiv2_evolve *evo;
+    double y[LHQ_MAX_X + LHQ_NL_NX], ysave[LHQ_MAX_X + LHQ_NL_NX], scratch[LHQ_MAX_X + LHQ_NL_NX];
+    double t, h;
+    lhq_nlsim_stats st;
+} fcs_run;
+
+static void integrator_free(fcs_run *r)
+{
+    if (r->evo)
+        gsl_odeiv2_evolve_free(r->evo);
+    if (r->ctl)
+        gsl_odeiv2_control_free(r->ctl);
+    if (r->stp)
+        gsl_odeiv2_step_free(r->stp);
+}
+
+static lhq_status integrator_alloc(fcs_run *r, lhq_error *err)
+{
+    const lhq_nlsim_spec *s = r->s;
+    double er = s->eps_rel > 0.0 ? s->eps_rel : 1e-10, ea = s->eps_abs > 0.0 ? s->eps_abs : 1e-12;
+    r->sys = (gsl_odeiv2_system){rhs_fcs, NULL, (size_t)r->n, &r->c};
+    r->stp = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)r->n);
+    r->ctl = gsl_odeiv2_control_y_new(ea, er);
+    r->evo = gsl_odeiv2_evolve_alloc((size_t)r->n);
+    if (!r->stp || !r->ctl || !r->evo) {
+        integrator_free(r);
+        return lhq_error_set(err, LHQ_ENOMEM, "nlsim: cannot allocate the GSL integrator");
+    }
+    return LHQ_OK;
+}
+
+/* Pilot inputs over [kT, (k+1)T). */
+static void pilot_inputs(const lhq_nlsim_spec *s, int k, int nu, double *u)
+{
+    memset(u, 0, sizeof(double) * LHQ_FCS_MAX_INPUTS);
+    if (excited(s, k)) {
+        double in[LHQ_MAX_U];
+        if (by_row(s)) {
+            if (table_row(s, k, nu, in))
+                for (int j = 0; j < nu; j++)
+                    u[j] = in[j];
+        } else if (s->exc->input >= 0 && s->exc->input < nu) {
+            u[s->exc->input] = lhq_exc_value(s->exc, s->dt, k);
+        }
+    }
+}
+
+/* The output row of sample k, with the surfaces applied; counts saturation. */
+static void fcs_sample_row(fcs_run *r, int k, const lhq_nl_eval *ev,
+                           const double app[LHQ_NU_AIRCRAFT], double *row)
+{
+    const lhq_aircraft *ac = r->ac;
+    row[LHQ_NLSIM_T] = k * r->s->dt;
+    memcpy(row + LHQ_NLSIM_X0, r->y, sizeof(double) * LHQ_NL_NX);
+    row[LHQ_NLSIM_NZ] = ev->n_z;
+    row[LHQ_NLSIM_AY] = ev->a_y;
+    row[LHQ_NLSIM_DE] = app[0];
+    row[LHQ_NLSIM_DR] = app[1];
+    row[LHQ_NLSIM_DA] = app[2];
+    for (int j = 0; j < 3; j++)
+        if (ac->limits.has[j] && (app[j] <= ac->limits.lo[j] || app[j] >= ac->limits.hi[j])) {
+            r->st.saturated_samples++;
+            break;
+        }
+    r->st.alpha_min = fmin(r->st.alpha_min, r->y[LHQ_NL_ALPHA]);
+    r->st.alpha_max = fmax(r->st.alpha_max, r->y[LHQ_NL_ALPHA]);
+}
+
+/* A limit was crossed inside the step from t0: bisect for the crossing with
+ * the old mode frozen; *hi is the step just past it. */
+static lhq_status bisect_crossing(fcs_run *r, double t0, double *hi, lhq_error *err)
+{
+    double app[LHQ_NU_AIRCRAFT];
+    double lo = 0.0;
+    for (int it = 0; it < 60 && *hi - lo > 1e-11 * (1.0 + t0); it++) {
+        double mid = 0.5 * (lo + *hi), tm = t0;
+        memcpy(r->y, r->ysave, sizeof(double) * (size_t)r->n);
+        if (gsl_odeiv2_evolve_apply_fixed_step(r->evo, NULL, r->stp, &r->sys, &tm, mid, r->y) !=
+            GSL_SUCCESS)
+            break;
+        lhq_nlfcs_mode mm;
+        lhq_status rc;
+        if ((rc = free_mode(&r->c, r->y, &mm, r->scratch, app, NULL, err)))
+            return rc;
+        if (lhq_nlfcs_mode_equal(&mm, &r->c.mode))
+            lo = mid;
+        else
+            *hi = mid;
+    }
+    return LHQ_OK;
+}
+
+/* Step just past the crossing and go on in the new mode. */
+static lhq_status step_past_crossing(fcs_run *r, double t0, double hi, lhq_error *err)
+{
+    double app[LHQ_NU_AIRCRAFT];
+    lhq_status rc;
+    r->t = t0;
+    memcpy(r->y, r->ysave, sizeof(double) * (size_t)r->n);
+    if (gsl_odeiv2_evolve_apply_fixed_step(r->evo, NULL, r->stp, &r->sys, &r->t, hi, r->y) !=
+        GSL_SUCCESS)
+        return lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: cannot step to a limit at t = "
+                             "%.6g s", r->ac->source, t0 + hi);
+    if ((rc = free_mode(&r->c, r->y, &r->c.mode, r->scratch, app, NULL, err)))
+        return rc;
+    gsl_odeiv2_evolve_reset(r->evo);
+    r->h = fmax(r->h, 1e-6);
+    return LHQ_OK;
+}
+
+/* Integrate to the sample time t1 under error control, stopping at every
+ * change of the loop's mode (a limit entered or left). */
+static lhq_status integrate_to_sample(fcs_run *r, double t1, lhq_error *err)
+{
+    const lhq_nlsim_spec *s = r->s;
+    double app[LHQ_NU_AIRCRAFT];
+    lhq_status rc = LHQ_OK;
+    int events = 0;
+    while (r->t < t1 - 1e-12 * s->dt && !rc) {
+        double t0 = r->t;
+        memcpy(r->ysave, r->y, sizeof(double) * (size_t)r->n);
+        int gs = gsl_odeiv2_evolve_apply(r->evo, r->ctl, r->stp, &r->sys, &r->t, t1, &r->h, r->y);
+        if (gs != GSL_SUCCESS)
+            return r->c.st ? lhq_error_set(err, r->c.st, "%s (nlsim at t = %.4g s)", r->c.err.msg,
+                                           r->t)
+                           : lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: the integrator failed "
+                                           "at t = %.4g s (%s)", r->ac->source, r->t,
+                                           gsl_strerror(gs));
+        lhq_nlfcs_mode now;
+        if ((rc = free_mode(&r->c, r->y, &now, r->scratch, app, NULL, err)))
+            return rc;
+        if (lhq_nlfcs_mode_equal(&now, &r->c.mode))
+            continue;
+        double hi = r->t - t0;
+        if ((rc = bisect_crossing(r, t0, &hi, err)) || (rc = step_past_crossing(r, t0, hi, err)))
+            return rc;
+        r->st.events++;
+        if (++events > NLSIM_MAX_EVENTS_PER_SAMPLE)
+            return lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: the limits switch more than %d "
+                                 "times in one output step near t = %.4g s (chatter)",
+                                 r->ac->source, NLSIM_MAX_EVENTS_PER_SAMPLE, r->t);
+    }
+    return rc;
+}
+
 static lhq_status run_fcs(const lhq_nlsim_spec *s, const double x0[LHQ_NL_NX],
                           lhq_nlsim_sample_fn fn, void *ctx, lhq_nlsim_stats *stats,
                           lhq_error *err)
 {
-    const lhq_nlfcs *fc = s->fcs;
-    const lhq_aircraft *ac = s->model.ac;
-    const int n = LHQ_NL_NX + fc->nxi, nu = fc->nu;
-    fcs_ctx c;
-    memset(&c, 0, sizeof c);
-    c.c = fc;
-    double er = s->eps_rel > 0.0 ? s->eps_rel : 1e-10, ea = s->eps_abs > 0.0 ? s->eps_abs : 1e-12;
-    gsl_odeiv2_system sys = {rhs_fcs, NULL, (size_t)n, &c};
-    gsl_odeiv2_step *stp = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, (size_t)n);
-    gsl_odeiv2_control *ctl = gsl_odeiv2_control_y_new(ea, er);
-    gsl_odeiv2_evolve *evo = gsl_odeiv2_evolve_alloc((size_t)n);
-    if (!stp || !ctl || !evo) {
-        if (stp)
-            gsl_odeiv2_step_free(stp);
-        if (ctl)
-            gsl_odeiv2_control_free(ctl);
-        if (evo)
-            gsl_odeiv2_evolve_free(evo);
-        return lhq_error_set(err, LHQ_ENOMEM, "nlsim: cannot allocate the GSL integrator");
-    }
-    double y[LHQ_MAX_X + LHQ_NL_NX], ysave[LHQ_MAX_X + LHQ_NL_NX], scratch[LHQ_MAX_X + LHQ_NL_NX];
-    memset(y, 0, sizeof y);
-    memcpy(y, x0, sizeof(double) * LHQ_NL_NX);
-    double t = 0.0, h = s->dt / 10.0;
-    lhq_nlsim_stats st = {0, 0, y[LHQ_NL_ALPHA], y[LHQ_NL_ALPHA], 0};
-    lhq_status rc = LHQ_OK;
+    fcs_run run = {0}, *r = &run;
+    r->s = s;
+    r->ac = s->model.ac;
+    r->n = LHQ_NL_NX + s->fcs->nxi;
+    r->c.c = s->fcs;
+    lhq_status rc = integrator_alloc(r, err);
+    if (rc)
+        return rc;
+    memcpy(r->y, x0, sizeof(double) * LHQ_NL_NX);
+    r->t = 0.0;
+    r->h = s->dt / 10.0;
+    r->st = (lhq_nlsim_stats){0, 0, r->y[LHQ_NL_ALPHA], r->y[LHQ_NL_ALPHA], 0};
     for (int k = 0; k <= s->nsteps && !rc; k++) {
-        /* pilot inputs over [kT, (k+1)T) */
-        memset(c.u, 0, sizeof c.u);
-        if (excited(s, k)) {
-            double in[LHQ_MAX_U];
-            if (by_row(s)) {
-                if (table_row(s, k, nu, in))
-                    for (int j = 0; j < nu; j++)
-                        c.u[j] = in[j];
-            } else if (s->exc->input >= 0 && s->exc->input < nu) {
-                c.u[s->exc->input] = lhq_exc_value(s->exc, s->dt, k);
-            }
-        }
+        pilot_inputs(s, k, s->fcs->nu, r->c.u);
         double app[LHQ_NU_AIRCRAFT];
         lhq_nl_eval ev;
-        if ((rc = free_mode(&c, y, &c.mode, scratch, app, &ev, err)))
+        if ((rc = free_mode(&r->c, r->y, &r->c.mode, r->scratch, app, &ev, err)))
             break;
         double row[LHQ_NLSIM_NCOL];
-        row[LHQ_NLSIM_T] = k * s->dt;
-        memcpy(row + LHQ_NLSIM_X0, y, sizeof(double) * LHQ_NL_NX);
-        row[LHQ_NLSIM_NZ] = ev.n_z;
-        row[LHQ_NLSIM_AY] = ev.a_y;
-        row[LHQ_NLSIM_DE] = app[0];
-        row[LHQ_NLSIM_DR] = app[1];
-        row[LHQ_NLSIM_DA] = app[2];
-        for (int j = 0; j < 3; j++)
-            if (ac->limits.has[j] && (app[j] <= ac->limits.lo[j] || app[j] >= ac->limits.hi[j])) {
-                st.saturated_samples++;
-                break;
-            }
-        st.alpha_min = fmin(st.alpha_min, y[LHQ_NL_ALPHA]);
-        st.alpha_max = fmax(st.alpha_max, y[LHQ_NL_ALPHA]);
+        fcs_sample_row(r, k, &ev, app, row);
         if (fn(ctx, k, row) || k == s->nsteps)
             break;
-        gsl_odeiv2_evolve_reset(evo); /* the input may have changed: restart here */
+        gsl_odeiv2_evolve_reset(r->evo); /* the input may have changed: restart here */
         const double t1 = (k + 1) * s->dt;
-        int events = 0;
-        while (t < t1 - 1e-12 * s->dt && !rc) {
-            double t0 = t;
-            memcpy(ysave, y, sizeof(double) * (size_t)n);
-            int gs = gsl_odeiv2_evolve_apply(evo, ctl, stp, &sys, &t, t1, &h, y);
-            if (gs != GSL_SUCCESS) {
-                rc = c.st ? lhq_error_set(err, c.st, "%s (nlsim at t = %.4g s)", c.err.msg, t)
-                          : lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: the integrator failed "
-                                          "at t = %.4g s (%s)", ac->source, t, gsl_strerror(gs));
-                break;
-            }
-            lhq_nlfcs_mode now;
-            if ((rc = free_mode(&c, y, &now, scratch, app, NULL, err)))
-                break;
-            if (lhq_nlfcs_mode_equal(&now, &c.mode))
-                continue;
-            /* a limit was crossed inside the step: bisect for the crossing with the
-             * old mode frozen, step just past it, and go on in the new mode */
-            double lo = 0.0, hi = t - t0;
-            for (int it = 0; it < 60 && hi - lo > 1e-11 * (1.0 + t0); it++) {
-                double mid = 0.5 * (lo + hi), tm = t0;
-                memcpy(y, ysave, sizeof(double) * (size_t)n);
-                if (gsl_odeiv2_evolve_apply_fixed_step(evo, NULL, stp, &sys, &tm, mid, y) !=
-                    GSL_SUCCESS)
-                    break;
-                lhq_nlfcs_mode mm;
-                if ((rc = free_mode(&c, y, &mm, scratch, app, NULL, err)))
-                    break;
-                if (lhq_nlfcs_mode_equal(&mm, &c.mode))
-                    lo = mid;
-                else
-                    hi = mid;
-            }
-            if (rc)
-                break;
-            t = t0;
-            memcpy(y, ysave, sizeof(double) * (size_t)n);
-            if (gsl_odeiv2_evolve_apply_fixed_step(evo, NULL, stp, &sys, &t, hi, y) !=
-                GSL_SUCCESS) {
-                rc = lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: cannot step to a limit at t = "
-                                   "%.6g s", ac->source, t0 + hi);
-                break;
-            }
-            if ((rc = free_mode(&c, y, &c.mode, scratch, app, NULL, err)))
-                break;
-            gsl_odeiv2_evolve_reset(evo);
-            h = fmax(h, 1e-6);
-            st.events++;
-            if (++events > NLSIM_MAX_EVENTS_PER_SAMPLE) {
-                rc = lhq_error_set(err, LHQ_ENOCONV, "%s: nlsim: the limits switch more than %d "
-                                   "times in one output step near t = %.4g s (chatter)",
-                                   ac->source, NLSIM_MAX_EVENTS_PER_SAMPLE, t);
-                break;
-            }
-        }
-        if (rc == LHQ_OK)
-            t = t1; /* land exactly on the sample */
+        if ((rc = integrate_to_sample(r, t1, err)) == LHQ_OK)
+            r->t = t1; /* land exactly on the sample */
     }
-    gsl_odeiv2_evolve_free(evo);
-    gsl_odeiv2_control_free(ctl);
-    gsl_odeiv2_step_free(stp);
-    st.evaluations = c.nev;
+    integrator_free(r);
+    r->st.evaluations = r->c.nev;
     if (stats)
-        *stats = st;
+        *stats = r->st;
     return rc;
 }
 
