@@ -157,23 +157,12 @@ static lhq_status lateral_trim(const lhq_aircraft *ac, const lhq_body_lateral *b
     return LHQ_OK;
 }
 
-lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
-                          lhq_trim *out, lhq_error *err)
+/* D24 with re-interpolated derivatives, iterated on alpha (D30); the
+ * elevator of D31.  Fills iterations, dalpha, dde, alpha and de. */
+static lhq_status longitudinal_trim(const lhq_aircraft *ac, double n, double CW, double qhat,
+                                    lhq_trim *out, lhq_error *err)
 {
-    memset(out, 0, sizeof *out);
-    out->compat = compat;
-    double n = 1.0, sign = 1.0;
-    lhq_status st = spec_to_n(ac, spec, &n, &sign, err);
-    if (st)
-        return st;
-    out->n = n;
-
-    const double V = ac->V, g = ac->g;
-    const double CW = ac->weight / (ac->qbar * ac->S);             /* line 2280 */
-    const double mu = 2.0 * ac->mass / (ac->rho * ac->S * ac->cbar); /* line 2270 */
-    const double qhat = (n - 1.0) * CW * (n + 1.0) / (2.0 * mu * n); /* q c/2V, eqs D28-D29 */
-
-    /* D24 with re-interpolated derivatives, iterated on alpha */
+    lhq_status st;
     double alpha = ac->alpha0, dalpha = 0.0, dde = 0.0;
     int it, converged = 0;
     for (it = 1; it <= TRIM_MAX_ITER; it++) {
@@ -219,8 +208,16 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
         return lhq_error_set(err, LHQ_ERANGE,
                              "%s: trim: at n = %g eq D31 gives delta_e = %.4g deg, beyond "
                              "+-90 deg", ac->source, n, out->de / LHQ_DEG);
+    return LHQ_OK;
+}
 
-    /* local derivatives at the trim alpha (for the linear model) */
+/* The local derivatives at the trim alpha (for the linear model), the trim
+ * lift and drag. */
+static lhq_status trim_coefficients(const lhq_aircraft *ac, double CW, lhq_compat compat,
+                                    lhq_trim *out, lhq_error *err)
+{
+    const double n = out->n, alpha = out->alpha;
+    lhq_status st;
     if ((st = lhq_aircraft_coeffs(ac, alpha, &out->coeffs, err)) != LHQ_OK) {
         if (!err)
             return st;
@@ -236,56 +233,95 @@ lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq
     if (!(compat & LHQ_COMPAT_PARTIALS) &&
         (st = lhq_aero_cd(ac, alpha, LHQ_TABLES_FILE, &out->CD_e, err)))
         return st;
+    return LHQ_OK;
+}
+
+/* The thesis's turn kinematics with theta_e = alpha_e. */
+static void riemer1984_kinematics(const lhq_aircraft *ac, double phis, lhq_trim *out)
+{
+    const double V = ac->V, g = ac->g, alpha = out->alpha;
+    const double ca = cos(alpha), sa = sin(alpha);
+    /* D42-D47 (lines 3060-3140) and D34 (lines 4010-4040), theta_e = alpha_e */
+    double C1 = tan(phis), C2 = ca, C3 = ca * ca, C4 = sa * sa;
+    double C5 = -C1 * C3;
+    double C = sqrt(C2 * C2 + C5 * C5);
+    double eta = atan(C5 / C2);
+    double phib = asin(C1 * C4 / C) - eta;
+    double cf = cos(phib), sf = sin(phib);
+    double ci = g * ca * sf / (V * (cf * C3 + C4)); /* line 4010 */
+    out->phi = phib;
+    out->theta = alpha;
+    out->p = -ci * sa;
+    out->q = ci * sf * ca;
+    out->r = ci * cf * ca;
+    out->n_body = ca * (C3 * (1.0 - cf) + cf) / (1.0 + C3 * (cf - 1.0)); /* D53 */
+}
+
+/* With the exact kinematics the attitude and rates depend on beta in turn:
+ * the two are iterated to a fixed point, and the attitude reported is level
+ * with the beta reported. */
+static lhq_status lateral_fixed_point(const lhq_aircraft *ac, const lhq_body_lateral *bl,
+                                      double phis, double psid, lhq_trim *out, lhq_error *err)
+{
+    const double alpha = out->alpha;
+    lhq_status st;
+    int settled = 0;
+    for (int k = 0; k < TRIM_MAX_ITER && !settled; k++) {
+        double prev = out->beta;
+        level_turn(alpha, prev, phis, psid, out);
+        if ((st = lateral_trim(ac, bl, out, err)))
+            return st;
+        settled = fabs(out->beta - prev) < TRIM_TOL;
+    }
+    if (!settled)
+        return lhq_error_set(err, LHQ_ENOCONV,
+                             "%s: trim: at n = %g beta and the attitude of the turn did not "
+                             "settle in %d iterations", ac->source, out->n, TRIM_MAX_ITER);
+    level_turn(alpha, out->beta, phis, psid, out);
+    return LHQ_OK;
+}
+
+lhq_status lhq_trim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_compat compat,
+                          lhq_trim *out, lhq_error *err)
+{
+    memset(out, 0, sizeof *out);
+    out->compat = compat;
+    double n = 1.0, sign = 1.0;
+    lhq_status st = spec_to_n(ac, spec, &n, &sign, err);
+    if (st)
+        return st;
+    out->n = n;
+
+    const double V = ac->V, g = ac->g;
+    const double CW = ac->weight / (ac->qbar * ac->S);             /* line 2280 */
+    const double mu = 2.0 * ac->mass / (ac->rho * ac->S * ac->cbar); /* line 2270 */
+    const double qhat = (n - 1.0) * CW * (n + 1.0) / (2.0 * mu * n); /* q c/2V, eqs D28-D29 */
+    if ((st = longitudinal_trim(ac, n, CW, qhat, out, err)) ||
+        (st = trim_coefficients(ac, CW, compat, out, err)))
+        return st;
+    const double alpha = out->alpha;
 
     /* kinematics */
-    const double ca = cos(alpha), sa = sin(alpha);
     const double phis = sign * acos(1.0 / n); /* D19 */
     const double psid = g * tan(phis) / V;   /* D16 */
     out->phi_s = phis;
     out->turn_rate = psid;
     if (compat & LHQ_COMPAT_THETA_ALPHA) {
-        /* D42-D47 (lines 3060-3140) and D34 (lines 4010-4040), theta_e = alpha_e */
-        double C1 = tan(phis), C2 = ca, C3 = ca * ca, C4 = sa * sa;
-        double C5 = -C1 * C3;
-        double C = sqrt(C2 * C2 + C5 * C5);
-        double eta = atan(C5 / C2);
-        double phib = asin(C1 * C4 / C) - eta;
-        double cf = cos(phib), sf = sin(phib);
-        double ci = g * ca * sf / (V * (cf * C3 + C4)); /* line 4010 */
-        out->phi = phib;
-        out->theta = alpha;
-        out->p = -ci * sa;
-        out->q = ci * sf * ca;
-        out->r = ci * cf * ca;
-        out->n_body = ca * (C3 * (1.0 - cf) + cf) / (1.0 + C3 * (cf - 1.0)); /* D53 */
+        riemer1984_kinematics(ac, phis, out);
     } else {
         level_turn(alpha, 0.0, phis, psid, out);
-        out->n_body = n * ca; /* lift n W along stability z, projected on body z */
+        out->n_body = n * cos(alpha); /* lift n W along stability z, projected on body z */
     }
 
-    /* lateral trim, D55, at the rates of the turn.  With the exact kinematics
-     * the attitude and rates depend on beta in turn: the two are iterated to
-     * a fixed point, and the attitude reported is level with the beta
-     * reported.  riemer1984:kinematics keeps the thesis's beta-free attitude. */
+    /* lateral trim, D55, at the rates of the turn, to a fixed point with the
+     * attitude; riemer1984:kinematics keeps the thesis's beta-free attitude. */
     lhq_body_lateral bl;
     lhq_lateral_to_body(&out->coeffs, alpha, &bl);
     if ((st = lateral_trim(ac, &bl, out, err)))
         return st;
-    if (!(compat & LHQ_COMPAT_THETA_ALPHA)) {
-        int settled = 0;
-        for (int k = 0; k < TRIM_MAX_ITER && !settled; k++) {
-            double prev = out->beta;
-            level_turn(alpha, prev, phis, psid, out);
-            if ((st = lateral_trim(ac, &bl, out, err)))
-                return st;
-            settled = fabs(out->beta - prev) < TRIM_TOL;
-        }
-        if (!settled)
-            return lhq_error_set(err, LHQ_ENOCONV,
-                                 "%s: trim: at n = %g beta and the attitude of the turn did not "
-                                 "settle in %d iterations", ac->source, n, TRIM_MAX_ITER);
-        level_turn(alpha, out->beta, phis, psid, out);
-    }
+    if (!(compat & LHQ_COMPAT_THETA_ALPHA) &&
+        (st = lateral_fixed_point(ac, &bl, phis, psid, out, err)))
+        return st;
     out->beyond = lhq_trim_beyond(ac, alpha, out->CL_e, out->de, out->dr, out->da);
     return LHQ_OK;
 }
