@@ -145,11 +145,9 @@ static void add_source(work *w, int rowF, int row, int kind, int idx, double g)
     }
 }
 
-/* Fill the signal and state equations.  with_aircraft = 0 leaves the
- * aircraft's signals at zero (the control system alone). */
-static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
-                        const lhq_accel_rows *acc, unsigned on, lhq_compat compat,
-                        int with_aircraft, work *w, lhq_error *err)
+/* The sizes of the network: the blocks' first states, the states, inputs,
+ * signals and columns; the equations cleared. */
+static lhq_status network_size(const lhq_aircraft *ac, work *w, lhq_error *err)
 {
     const lhq_fcs *f = &ac->fcs;
     w->nxi = 0;
@@ -169,6 +167,138 @@ static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss 
     memset(w->Mw, 0, sizeof w->Mw);
     memset(w->F, 0, sizeof w->F);
     memset(w->Fw, 0, sizeof w->Fw);
+    return LHQ_OK;
+}
+
+/* The aircraft's signals: state rates xdot = A x + B delta and the
+ * accelerations at the cg, eqs C13 and C46. */
+static void aircraft_rows(const lhq_ss *basic, const lhq_accel_rows *acc, const int surf[NU],
+                          work *w)
+{
+    for (int i = 0; i < NX; i++) {
+        for (int j = 0; j < NX; j++)
+            MIDX(w, W_RATES + i, j) = LHQ_A(basic, i, j);
+        for (int j = 0; j < NU; j++)
+            if (surf[j] >= 0)
+                MWIDX(w, W_RATES + i, surf[j]) += LHQ_B(basic, i, j);
+    }
+    for (int j = 0; j < NX; j++) {
+        MIDX(w, W_AZ, j) = acc->az_x[j];
+        MIDX(w, W_AY, j) = acc->ay_x[j];
+    }
+    MWIDX(w, W_AZ, W_RATES + LHQ_X_ALPHA) += acc->az_alphadot;
+    for (int j = 0; j < NU; j++)
+        if (surf[j] >= 0) {
+            MWIDX(w, W_AZ, surf[j]) += acc->az_u[j];
+            MWIDX(w, W_AY, surf[j]) += acc->ay_u[j];
+        }
+}
+
+/* Sensors: f = f_cg + omegadot x r + d[omega x (omega x r)]. */
+static void sensor_rows(const lhq_fcs *f, const lhq_trim *t, lhq_compat compat, work *w)
+{
+    const double we[3] = {t->p, t->q, t->r};
+    static const int wstate[3] = {LHQ_X_P, LHQ_X_Q, LHQ_X_R};
+    for (int s = 0; s < f->nsensors; s++) {
+        const lhq_fcs_sensor *se = &f->sensors[s];
+        const int row = W_SENSORS + s, k = se->kind == LHQ_SENSOR_AY ? 1 : 2;
+        const double *r = se->r;
+        MWIDX(w, row, k == 1 ? W_AY : W_AZ) += 1.0;
+        /* (omegadot x r)_k with omegadot = (pdot, qdot, rdot) */
+        double cr[3][3] = {{0, r[2], -r[1]}, {-r[2], 0, r[0]}, {r[1], -r[0], 0}};
+        /* cr[k][m]: coefficient of omegadot_m in (omegadot x r)_k */
+        for (int mm = 0; mm < 3; mm++)
+            MWIDX(w, row, W_RATES + wstate[mm]) += cr[k][mm];
+        if (!(compat & LHQ_COMPAT_SENSOR)) {
+            double wr = we[0] * r[0] + we[1] * r[1] + we[2] * r[2];
+            for (int mm = 0; mm < 3; mm++) {
+                double g = (mm == k ? wr : 0.0) + we[k] * r[mm] - 2.0 * r[k] * we[mm];
+                MIDX(w, row, wstate[mm]) += g;
+            }
+        }
+    }
+}
+
+/* A block's input terms: gain (0 when the block is switched off) and where
+ * each signal lives. */
+typedef struct {
+    double g[LHQ_FCS_MAX_TERMS];
+    int kind[LHQ_FCS_MAX_TERMS], idx[LHQ_FCS_MAX_TERMS];
+} block_terms;
+
+static lhq_status block_inputs(const lhq_aircraft *ac, const lhq_fcs_block *bl, unsigned on,
+                               const lhq_trim *t, block_terms *bt, lhq_error *err)
+{
+    const lhq_fcs *f = &ac->fcs;
+    const int live = bl->when < 0 || (on & (1u << bl->when));
+    for (int i = 0; i < bl->nterms; i++) {
+        lhq_status st = term_gain(ac, &bl->terms[i], on, t, &bt->g[i], err);
+        if (st)
+            return st;
+        if (!live)
+            bt->g[i] = 0.0; /* a block switched off keeps its state, loses its inputs */
+        if (locate(f, bl->terms[i].signal, &bt->kind[i], &bt->idx[i]))
+            return lhq_error_set(err, LHQ_EINVAL, "flight_control: signal %s vanished",
+                                 bl->terms[i].signal);
+    }
+    return LHQ_OK;
+}
+
+/* The block's output row and state equations by its kind. */
+static void block_equations(const lhq_fcs_block *bl, int row, int x0, const block_terms *bt,
+                            work *w)
+{
+    const double *g = bt->g;
+    const int *kind = bt->kind, *idx = bt->idx;
+    const int xcol = NX + x0; /* column of the block's first state */
+    switch (bl->kind) {
+    case LHQ_BLK_SUM:
+        for (int i = 0; i < bl->nterms; i++)
+            add_source(w, 0, row, kind[i], idx[i], g[i]);
+        break;
+    case LHQ_BLK_LAG: /* y = xi, xidot = -a xi + k u */
+        MIDX(w, row, xcol) = 1.0;
+        FIDX(w, x0, xcol) = -bl->a;
+        for (int i = 0; i < bl->nterms; i++)
+            add_source(w, 1, x0, kind[i], idx[i], bl->k * g[i]);
+        break;
+    case LHQ_BLK_INTEGRATOR: /* y = xi, xidot = k u */
+        MIDX(w, row, xcol) = 1.0;
+        for (int i = 0; i < bl->nterms; i++)
+            add_source(w, 1, x0, kind[i], idx[i], bl->k * g[i]);
+        break;
+    case LHQ_BLK_WASHOUT: /* xidot = -a xi + u, y = k (u - a xi) */
+        MIDX(w, row, xcol) = -bl->k * bl->a;
+        FIDX(w, x0, xcol) = -bl->a;
+        for (int i = 0; i < bl->nterms; i++) {
+            add_source(w, 0, row, kind[i], idx[i], bl->k * g[i]);
+            add_source(w, 1, x0, kind[i], idx[i], g[i]);
+        }
+        break;
+    case LHQ_BLK_STATE_SPACE:
+        for (int a = 0; a < bl->ns; a++) {
+            MIDX(w, row, xcol + a) = bl->ssC[a];
+            for (int c = 0; c < bl->ns; c++)
+                FIDX(w, x0 + a, xcol + c) = bl->ssA[a * bl->ns + c];
+            for (int i = 0; i < bl->nterms; i++)
+                add_source(w, 1, x0 + a, kind[i], idx[i], bl->ssB[a * bl->nterms + i] * g[i]);
+        }
+        for (int i = 0; i < bl->nterms; i++)
+            add_source(w, 0, row, kind[i], idx[i], bl->ssD[i] * g[i]);
+        break;
+    }
+}
+
+/* Fill the signal and state equations.  with_aircraft = 0 leaves the
+ * aircraft's signals at zero (the control system alone). */
+static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss *basic,
+                        const lhq_accel_rows *acc, unsigned on, lhq_compat compat,
+                        int with_aircraft, work *w, lhq_error *err)
+{
+    const lhq_fcs *f = &ac->fcs;
+    lhq_status st = network_size(ac, w, err);
+    if (st)
+        return st;
 
     int surf[NU];
     static const char *const surf_names[NU] = {"delta_e", "delta_r", "delta_a"};
@@ -178,102 +308,16 @@ static lhq_status build(const lhq_aircraft *ac, const lhq_trim *t, const lhq_ss 
     }
 
     if (with_aircraft) {
-        /* state rates: xdot = A x + B delta */
-        for (int i = 0; i < NX; i++) {
-            for (int j = 0; j < NX; j++)
-                MIDX(w, W_RATES + i, j) = LHQ_A(basic, i, j);
-            for (int j = 0; j < NU; j++)
-                if (surf[j] >= 0)
-                    MWIDX(w, W_RATES + i, surf[j]) += LHQ_B(basic, i, j);
-        }
-        /* accelerations at the cg, eqs C13 and C46 */
-        for (int j = 0; j < NX; j++) {
-            MIDX(w, W_AZ, j) = acc->az_x[j];
-            MIDX(w, W_AY, j) = acc->ay_x[j];
-        }
-        MWIDX(w, W_AZ, W_RATES + LHQ_X_ALPHA) += acc->az_alphadot;
-        for (int j = 0; j < NU; j++)
-            if (surf[j] >= 0) {
-                MWIDX(w, W_AZ, surf[j]) += acc->az_u[j];
-                MWIDX(w, W_AY, surf[j]) += acc->ay_u[j];
-            }
-        /* sensors: f = f_cg + omegadot x r + d[omega x (omega x r)] */
-        const double we[3] = {t->p, t->q, t->r};
-        static const int wstate[3] = {LHQ_X_P, LHQ_X_Q, LHQ_X_R};
-        for (int s = 0; s < f->nsensors; s++) {
-            const lhq_fcs_sensor *se = &f->sensors[s];
-            const int row = W_SENSORS + s, k = se->kind == LHQ_SENSOR_AY ? 1 : 2;
-            const double *r = se->r;
-            MWIDX(w, row, k == 1 ? W_AY : W_AZ) += 1.0;
-            /* (omegadot x r)_k with omegadot = (pdot, qdot, rdot) */
-            double cr[3][3] = {{0, r[2], -r[1]}, {-r[2], 0, r[0]}, {r[1], -r[0], 0}};
-            /* cr[k][m]: coefficient of omegadot_m in (omegadot x r)_k */
-            for (int mm = 0; mm < 3; mm++)
-                MWIDX(w, row, W_RATES + wstate[mm]) += cr[k][mm];
-            if (!(compat & LHQ_COMPAT_SENSOR)) {
-                double wr = we[0] * r[0] + we[1] * r[1] + we[2] * r[2];
-                for (int mm = 0; mm < 3; mm++) {
-                    double g = (mm == k ? wr : 0.0) + we[k] * r[mm] - 2.0 * r[k] * we[mm];
-                    MIDX(w, row, wstate[mm]) += g;
-                }
-            }
-        }
+        aircraft_rows(basic, acc, surf, w);
+        sensor_rows(f, t, compat, w);
     }
 
-    /* blocks */
     for (int b = 0; b < f->nblocks; b++) {
         const lhq_fcs_block *bl = &f->blocks[b];
-        const int row = W_SENSORS + f->nsensors + b, x0 = w->xi0[b];
-        const int live = bl->when < 0 || (on & (1u << bl->when));
-        double g[LHQ_FCS_MAX_TERMS];
-        int kind[LHQ_FCS_MAX_TERMS], idx[LHQ_FCS_MAX_TERMS];
-        for (int i = 0; i < bl->nterms; i++) {
-            lhq_status st = term_gain(ac, &bl->terms[i], on, t, &g[i], err);
-            if (st)
-                return st;
-            if (!live)
-                g[i] = 0.0; /* a block switched off keeps its state, loses its inputs */
-            if (locate(f, bl->terms[i].signal, &kind[i], &idx[i]))
-                return lhq_error_set(err, LHQ_EINVAL, "flight_control: signal %s vanished",
-                                     bl->terms[i].signal);
-        }
-        const int xcol = NX + x0; /* column of the block's first state */
-        switch (bl->kind) {
-        case LHQ_BLK_SUM:
-            for (int i = 0; i < bl->nterms; i++)
-                add_source(w, 0, row, kind[i], idx[i], g[i]);
-            break;
-        case LHQ_BLK_LAG: /* y = xi, xidot = -a xi + k u */
-            MIDX(w, row, xcol) = 1.0;
-            FIDX(w, x0, xcol) = -bl->a;
-            for (int i = 0; i < bl->nterms; i++)
-                add_source(w, 1, x0, kind[i], idx[i], bl->k * g[i]);
-            break;
-        case LHQ_BLK_INTEGRATOR: /* y = xi, xidot = k u */
-            MIDX(w, row, xcol) = 1.0;
-            for (int i = 0; i < bl->nterms; i++)
-                add_source(w, 1, x0, kind[i], idx[i], bl->k * g[i]);
-            break;
-        case LHQ_BLK_WASHOUT: /* xidot = -a xi + u, y = k (u - a xi) */
-            MIDX(w, row, xcol) = -bl->k * bl->a;
-            FIDX(w, x0, xcol) = -bl->a;
-            for (int i = 0; i < bl->nterms; i++) {
-                add_source(w, 0, row, kind[i], idx[i], bl->k * g[i]);
-                add_source(w, 1, x0, kind[i], idx[i], g[i]);
-            }
-            break;
-        case LHQ_BLK_STATE_SPACE:
-            for (int a = 0; a < bl->ns; a++) {
-                MIDX(w, row, xcol + a) = bl->ssC[a];
-                for (int c = 0; c < bl->ns; c++)
-                    FIDX(w, x0 + a, xcol + c) = bl->ssA[a * bl->ns + c];
-                for (int i = 0; i < bl->nterms; i++)
-                    add_source(w, 1, x0 + a, kind[i], idx[i], bl->ssB[a * bl->nterms + i] * g[i]);
-            }
-            for (int i = 0; i < bl->nterms; i++)
-                add_source(w, 0, row, kind[i], idx[i], bl->ssD[i] * g[i]);
-            break;
-        }
+        block_terms bt;
+        if ((st = block_inputs(ac, bl, on, t, &bt, err)))
+            return st;
+        block_equations(bl, W_SENSORS + f->nsensors + b, w->xi0[b], &bt, w);
     }
     return LHQ_OK;
 }
