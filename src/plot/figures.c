@@ -601,14 +601,10 @@ static void cap_line(double cap, double x0, double x1)
     plline(K, xs, ys);
 }
 
-lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart *ch,
-                        lhq_error *err)
+/* The chart's decades: Figures 1-3 span n/alpha 1-100 g/rad and omega
+ * 0.1-100 rad/s; widen for the data.  l[] = log10 x0, x1, y0, y1. */
+static void cap_range(const lhq_cap_chart *ch, double l[4])
 {
-    if (ch->nseries < 0 || ch->nseries > LHQ_PLOT_MAX_SERIES || ch->ncases < 0 ||
-        ch->ncases > LHQ_PLOT_MAX_CASES)
-        return lhq_error_set(err, LHQ_EINVAL, "plot: %d series of %d cases", ch->nseries,
-                             ch->ncases);
-    /* Figures 1-3 span n/alpha 1-100 g/rad and omega 0.1-100 rad/s; widen for the data */
     double xlo = 1.0, xhi = 100.0, ylo = 0.1, yhi = 100.0;
     for (int s = 0; s < ch->nseries; s++)
         for (int c = 0; c < ch->ncases; c++) {
@@ -620,24 +616,16 @@ lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart
             ylo = fmin(ylo, y / 1.5);
             yhi = fmax(yhi, y * 1.5);
         }
-    const double lx0 = floor(log10(xlo)), lx1 = ceil(log10(xhi));
-    const double ly0 = floor(log10(ylo)), ly1 = ceil(log10(yhi));
-    xlo = pow(10, lx0);
-    xhi = pow(10, lx1);
-    fig_out fo;
-    lhq_status st = begin(&fo, path, 900, 800, err);
-    if (st)
-        return st;
-    pladv(0);
-    plvpor(0.11, 0.95, 0.14, 0.9);
-    plwind(lx0, lx1, ly0, ly1);
-    plcol0(9);
-    plbox("g", 0, 0, "g", 0, 0);
-    plcol0(1);
-    plbox("bclnst", 0, 0, "bclnstv", 0, 0);
-    lab_title("n/#ga (g/rad)", "#gw#dn#u#dsp#u (rad/s)", title);
-    /* the level boundaries: Level 1 solid, Level 2 short dashes, Level 3 long
-     * dashes (a Level 3 bound equal to Level 2's is not drawn twice) */
+    l[0] = floor(log10(xlo));
+    l[1] = ceil(log10(xhi));
+    l[2] = floor(log10(ylo));
+    l[3] = ceil(log10(yhi));
+}
+
+/* The level boundaries: Level 1 solid, Level 2 short dashes, Level 3 long
+ * dashes (a Level 3 bound equal to Level 2's is not drawn twice). */
+static void cap_level_bounds(const lhq_cap_chart *ch, double xlo, double xhi)
+{
     for (int L = 0; L < 3; L++) {
         lhq_sp_region r3 = ch->level[L];
         if (L == 2) {
@@ -670,28 +658,34 @@ lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart
     }
     pllsty(1);
     plwidth(1.0);
-    /* region names, placed at a quarter of the n/alpha range */
-    {
-        const lhq_sp_region *r1 = &ch->level[0], *r2 = &ch->level[1];
-        const double lx = lx0 + 0.72 * (lx1 - lx0);
-        plschr(0, 0.8);
-        if (!isnan(r1->cap_min) && !isnan(r1->cap_max))
-            plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r1->cap_max)) + lx), 1, 0.5, 0.5,
-                   "Level 1");
-        if (!isnan(r1->cap_max) && !isnan(r2->cap_max))
-            plptex(lx, 0.5 * (0.5 * (log10(r1->cap_max) + log10(r2->cap_max)) + lx), 1, 0.5, 0.5,
-                   "Level 2");
-        if (!isnan(r1->cap_min) && !isnan(r2->cap_min))
-            plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r2->cap_min)) + lx), 1, 0.5, 0.5,
-                   "Level 2");
-        if (!isnan(r2->cap_min))
-            plptex(lx, 0.5 * (log10(r2->cap_min) - 0.5 + lx), 1, 0.5, 0.5, "Level 3");
-        if (!isnan(r2->cap_max))
-            plptex(lx - 0.12 * (lx1 - lx0), 0.5 * (log10(r2->cap_max) + 0.5 + lx - 0.12 * (lx1 - lx0)),
-                   1, 0.5, 0.5, "Level 3");
-        plschr(0, 1.0);
-    }
-    /* the computed points, joined in order of load factor */
+}
+
+/* Region names, placed at a quarter of the n/alpha range. */
+static void cap_region_names(const lhq_cap_chart *ch, double lx0, double lx1)
+{
+    const lhq_sp_region *r1 = &ch->level[0], *r2 = &ch->level[1];
+    const double lx = lx0 + 0.72 * (lx1 - lx0);
+    plschr(0, 0.8);
+    if (!isnan(r1->cap_min) && !isnan(r1->cap_max))
+        plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r1->cap_max)) + lx), 1, 0.5, 0.5,
+               "Level 1");
+    if (!isnan(r1->cap_max) && !isnan(r2->cap_max))
+        plptex(lx, 0.5 * (0.5 * (log10(r1->cap_max) + log10(r2->cap_max)) + lx), 1, 0.5, 0.5,
+               "Level 2");
+    if (!isnan(r1->cap_min) && !isnan(r2->cap_min))
+        plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r2->cap_min)) + lx), 1, 0.5, 0.5,
+               "Level 2");
+    if (!isnan(r2->cap_min))
+        plptex(lx, 0.5 * (log10(r2->cap_min) - 0.5 + lx), 1, 0.5, 0.5, "Level 3");
+    if (!isnan(r2->cap_max))
+        plptex(lx - 0.12 * (lx1 - lx0), 0.5 * (log10(r2->cap_max) + 0.5 + lx - 0.12 * (lx1 - lx0)),
+               1, 0.5, 0.5, "Level 3");
+    plschr(0, 1.0);
+}
+
+/* The computed points, joined in order of load factor. */
+static void cap_points(const lhq_cap_chart *ch)
+{
     static const PLINT sym[8] = {2, 5, 4, 6, 7, 11, 13, 3};
     for (int s = 0; s < ch->nseries; s++) {
         plcol0(2 + s % 9);
@@ -721,6 +715,34 @@ lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart
         }
     }
     plssym(0, 1.0);
+}
+
+lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart *ch,
+                        lhq_error *err)
+{
+    if (ch->nseries < 0 || ch->nseries > LHQ_PLOT_MAX_SERIES || ch->ncases < 0 ||
+        ch->ncases > LHQ_PLOT_MAX_CASES)
+        return lhq_error_set(err, LHQ_EINVAL, "plot: %d series of %d cases", ch->nseries,
+                             ch->ncases);
+    double l[4];
+    cap_range(ch, l);
+    const double lx0 = l[0], lx1 = l[1], ly0 = l[2], ly1 = l[3];
+    const double xlo = pow(10, lx0), xhi = pow(10, lx1);
+    fig_out fo;
+    lhq_status st = begin(&fo, path, 900, 800, err);
+    if (st)
+        return st;
+    pladv(0);
+    plvpor(0.11, 0.95, 0.14, 0.9);
+    plwind(lx0, lx1, ly0, ly1);
+    plcol0(9);
+    plbox("g", 0, 0, "g", 0, 0);
+    plcol0(1);
+    plbox("bclnst", 0, 0, "bclnstv", 0, 0);
+    lab_title("n/#ga (g/rad)", "#gw#dn#u#dsp#u (rad/s)", title);
+    cap_level_bounds(ch, xlo, xhi);
+    cap_region_names(ch, lx0, lx1);
+    cap_points(ch);
     legend(ch->nseries, ch->labels, 0.05, 0.95, 0.05);
     plcol0(1);
     plschr(0, 0.7);
