@@ -184,12 +184,10 @@ static int assign_best(lhq_mode *tmp, int cnt, int *taken, const lhq_mode_kind *
     return 1;
 }
 
-lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
+/* Eigenvalues and left/right eigenvectors of A (LAPACK dgeev). */
+static lhq_status eigen_decompose(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
 {
     int n = ss->nx;
-    if (n < 1 || n > LHQ_MAX_X)
-        return lhq_error_set(err, LHQ_EINVAL, "modes: model size %d outside 1..%d", n, LHQ_MAX_X);
-    m->n = n;
     for (int i = 0; i < n; i++)
         for (int j = 0; j < n; j++) {
             double a = ss->A[i * n + j];
@@ -203,9 +201,14 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
                                          m->wi, m->vl, n, m->vr, n, m->work, lwork);
     if (info != 0)
         return lhq_error_set(err, LHQ_ELAPACK, "modes: LAPACK dgeev failed (info %d)", (int)info);
+    return LHQ_OK;
+}
 
-    /* one entry per real root or per complex pair (upper member) */
-    lhq_mode tmp[LHQ_MAX_X];
+/* One entry per real root or per complex pair (upper member), with its
+ * participation factors; returns the count. */
+static int list_roots(const lhq_ss *ss, const lhq_modal *m, lhq_mode *tmp)
+{
+    const int n = ss->nx;
     int cnt = 0;
     stab_map smap;
     stab_map_init(ss, &smap);
@@ -226,60 +229,75 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
         if (pair)
             j++; /* skip the conjugate */
     }
+    return cnt;
+}
 
-    /* names: the oscillatory modes by the best score first (in loaded
-     * flight short period and dutch roll share a frequency, so root order
-     * says nothing), then the roll, then the spiral */
-    int taken[LHQ_MAX_X] = {0};
-    int named[LHQ_MODE_KIND_COUNT] = {0};
-    if (ss->n_aircraft >= LHQ_NX_AIRCRAFT) {
-        static const lhq_mode_kind osc[3] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
-                                             LHQ_MODE_DUTCH_ROLL};
-        static const lhq_mode_kind roll[1] = {LHQ_MODE_ROLL}, spiral[1] = {LHQ_MODE_SPIRAL};
-        while (assign_best(tmp, cnt, taken, osc, 3, named, NAME_THRESHOLD))
-            ;
-        assign_best(tmp, cnt, taken, roll, 1, named, NAME_THRESHOLD);
-        assign_best(tmp, cnt, taken, spiral, 1, named, SPIRAL_THRESHOLD);
-        if (!named[LHQ_MODE_SPIRAL] && ss->nx > ss->n_aircraft) {
-            /* the spiral may coalesce with a slow control-system root (the A-7D's
-             * yaw integrator delta_r8 at 3 g) into one complex pair: take the
-             * pair with the largest bank-and-speed participation */
-            int bj = -1;
-            double best = SPIRAL_THRESHOLD;
-            for (int j = 0; j < cnt; j++) {
-                const double *pf = tmp[j].participation;
-                double sc = pf[LHQ_X_PHI] + pf[LHQ_X_V];
-                if (!taken[j] && tmp[j].oscillatory && sc > best) {
-                    best = sc;
-                    bj = j;
-                }
-            }
-            if (bj >= 0) {
-                taken[bj] = 1;
-                named[LHQ_MODE_SPIRAL] = 1;
-                tmp[bj].kind = LHQ_MODE_SPIRAL;
-            }
-        }
-        if (ss->nx > ss->n_aircraft) {
-            static const lhq_mode_kind sf[1] = {LHQ_MODE_SPIRAL_FCS};
-            assign_best(tmp, cnt, taken, sf, 1, named, SPIRAL_THRESHOLD);
-            /* the spiral is the one the aircraft takes the larger part in */
-            int a = -1, b = -1;
-            for (int j = 0; j < cnt; j++) {
-                if (tmp[j].kind == LHQ_MODE_SPIRAL)
-                    a = j;
-                if (tmp[j].kind == LHQ_MODE_SPIRAL_FCS)
-                    b = j;
-            }
-            if (a >= 0 && b >= 0 &&
-                tmp[b].aircraft_participation > tmp[a].aircraft_participation) {
-                tmp[a].kind = LHQ_MODE_SPIRAL_FCS;
-                tmp[b].kind = LHQ_MODE_SPIRAL;
-            }
+/* The spiral may coalesce with a slow control-system root (the A-7D's yaw
+ * integrator delta_r8 at 3 g) into one complex pair: take the pair with the
+ * largest bank-and-speed participation. */
+static void spiral_pair(lhq_mode *tmp, int cnt, int *taken, int *named)
+{
+    int bj = -1;
+    double best = SPIRAL_THRESHOLD;
+    for (int j = 0; j < cnt; j++) {
+        const double *pf = tmp[j].participation;
+        double sc = pf[LHQ_X_PHI] + pf[LHQ_X_V];
+        if (!taken[j] && tmp[j].oscillatory && sc > best) {
+            best = sc;
+            bj = j;
         }
     }
+    if (bj >= 0) {
+        taken[bj] = 1;
+        named[LHQ_MODE_SPIRAL] = 1;
+        tmp[bj].kind = LHQ_MODE_SPIRAL;
+    }
+}
 
-    /* order: named modes, then the others by |lambda| */
+/* A second real root with spiral content is spiral_fcs; the spiral is the
+ * one the aircraft takes the larger part in. */
+static void spiral_fcs(lhq_mode *tmp, int cnt, int *taken, int *named)
+{
+    static const lhq_mode_kind sf[1] = {LHQ_MODE_SPIRAL_FCS};
+    assign_best(tmp, cnt, taken, sf, 1, named, SPIRAL_THRESHOLD);
+    int a = -1, b = -1;
+    for (int j = 0; j < cnt; j++) {
+        if (tmp[j].kind == LHQ_MODE_SPIRAL)
+            a = j;
+        if (tmp[j].kind == LHQ_MODE_SPIRAL_FCS)
+            b = j;
+    }
+    if (a >= 0 && b >= 0 && tmp[b].aircraft_participation > tmp[a].aircraft_participation) {
+        tmp[a].kind = LHQ_MODE_SPIRAL_FCS;
+        tmp[b].kind = LHQ_MODE_SPIRAL;
+    }
+}
+
+/* Names: the oscillatory modes by the best score first (in loaded flight
+ * short period and dutch roll share a frequency, so root order says
+ * nothing), then the roll, then the spiral. */
+static void name_modes(const lhq_ss *ss, lhq_mode *tmp, int cnt)
+{
+    int taken[LHQ_MAX_X] = {0};
+    int named[LHQ_MODE_KIND_COUNT] = {0};
+    if (ss->n_aircraft < LHQ_NX_AIRCRAFT)
+        return;
+    static const lhq_mode_kind osc[3] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
+                                         LHQ_MODE_DUTCH_ROLL};
+    static const lhq_mode_kind roll[1] = {LHQ_MODE_ROLL}, spiral[1] = {LHQ_MODE_SPIRAL};
+    while (assign_best(tmp, cnt, taken, osc, 3, named, NAME_THRESHOLD))
+        ;
+    assign_best(tmp, cnt, taken, roll, 1, named, NAME_THRESHOLD);
+    assign_best(tmp, cnt, taken, spiral, 1, named, SPIRAL_THRESHOLD);
+    if (!named[LHQ_MODE_SPIRAL] && ss->nx > ss->n_aircraft)
+        spiral_pair(tmp, cnt, taken, named);
+    if (ss->nx > ss->n_aircraft)
+        spiral_fcs(tmp, cnt, taken, named);
+}
+
+/* Order: named modes, then the others by |lambda|. */
+static void order_modes(const lhq_mode *tmp, int cnt, lhq_modal *m)
+{
     static const lhq_mode_kind order[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
                                           LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL,
                                           LHQ_MODE_SPIRAL_FCS, LHQ_MODE_ROLL};
@@ -300,6 +318,21 @@ lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
         used[bj] = 1;
         m->modes[m->nmodes++] = tmp[bj];
     }
+}
+
+lhq_status lhq_modes_analyze(const lhq_ss *ss, lhq_modal *m, lhq_error *err)
+{
+    int n = ss->nx;
+    if (n < 1 || n > LHQ_MAX_X)
+        return lhq_error_set(err, LHQ_EINVAL, "modes: model size %d outside 1..%d", n, LHQ_MAX_X);
+    m->n = n;
+    lhq_status st = eigen_decompose(ss, m, err);
+    if (st)
+        return st;
+    lhq_mode tmp[LHQ_MAX_X];
+    int cnt = list_roots(ss, m, tmp);
+    name_modes(ss, tmp, cnt);
+    order_modes(tmp, cnt, m);
     return LHQ_OK;
 }
 
