@@ -33,117 +33,157 @@ static lhq_status hq_finite(const lhq_aircraft *ac, const lhq_hqparams *h, lhq_e
     return LHQ_OK;
 }
 
+/* The heap scratch of one computation (an lhq_tf and an lhq_ss are large). */
+typedef struct {
+    lhq_tf *t;
+    lhq_freq_work *fw;
+    lhq_ss *r;
+} hq_scratch;
+
+/* 1/T_theta2: the real zero of theta/pitch input nearest the alpha
+ * damping -Z_alpha/(mV) ~ -A(alpha, alpha) (the short-period zero); n/alpha
+ * (eq 5.3) and CAP from it. */
+static lhq_status short_period_zero(const lhq_aircraft *ac, const lhq_point *p,
+                                    const lhq_mode *sp, lhq_tf *t, lhq_hqparams *h,
+                                    lhq_error *err)
+{
+    const lhq_ss *m = &p->model;
+    lhq_output y;
+    lhq_status st;
+    if ((st = lhq_output_row(ac, p, "theta", &y, err)) ||
+        (st = lhq_tf_compute(m, &y, h->pitch_in, t, err)))
+        return st;
+    double est = LHQ_A(m, LHQ_X_ALPHA, LHQ_X_ALPHA), best = NAN, bd = 1e300;
+    for (int i = 0; i < t->nzeros; i++)
+        if (!t->zero_cancels[i] && fabs(t->zero_im[i]) < 1e-9 * (1 + fabs(t->zero_re[i])) &&
+            t->zero_re[i] < 0 && fabs(t->zero_re[i] - est) < bd) {
+            bd = fabs(t->zero_re[i] - est);
+            best = -t->zero_re[i];
+        }
+    h->inv_t_theta2 = best;
+    h->n_alpha = ac->V / ac->g * best; /* eq 5.3 */
+    if (sp)
+        h->cap = sp->omega_n * sp->omega_n / h->n_alpha;
+    return LHQ_OK;
+}
+
+/* n_z/alpha at constant speed and attitude: alpha, q and the control-system
+ * states. */
+static lhq_status constant_speed_n_alpha(const lhq_aircraft *ac, const lhq_point *p, lhq_ss *r,
+                                         lhq_hqparams *h, lhq_error *err)
+{
+    const lhq_ss *m = &p->model;
+    lhq_output y;
+    lhq_status st;
+    int keep[LHQ_MAX_X], nk = 0;
+    for (int i = 0; i < m->nx; i++)
+        if (i == LHQ_X_ALPHA || i == LHQ_X_Q || i >= m->n_aircraft)
+            keep[nk++] = i;
+    memset(r, 0, sizeof *r);
+    r->nx = nk;
+    r->nu = m->nu;
+    r->n_aircraft = 0;
+    for (int a = 0; a < nk; a++) {
+        for (int b = 0; b < nk; b++)
+            r->A[a * nk + b] = LHQ_A(m, keep[a], keep[b]);
+        for (int k = 0; k < m->nu; k++)
+            r->B[a * m->nu + k] = LHQ_B(m, keep[a], k);
+    }
+    lhq_output nz, al;
+    if ((st = lhq_output_row(ac, p, "n_z", &y, err)))
+        return st;
+    memset(&nz, 0, sizeof nz);
+    memset(&al, 0, sizeof al);
+    for (int a = 0; a < nk; a++)
+        nz.c[a] = y.c[keep[a]];
+    memcpy(nz.d, y.d, sizeof nz.d);
+    for (int a = 0; a < nk; a++)
+        al.c[a] = keep[a] == LHQ_X_ALPHA;
+    lhq_tf tn, ta;
+    if (lhq_tf_compute(r, &nz, h->pitch_in, &tn, err) == LHQ_OK &&
+        lhq_tf_compute(r, &al, h->pitch_in, &ta, err) == LHQ_OK && isfinite(tn.static_gain) &&
+        isfinite(ta.static_gain) && ta.static_gain != 0.0)
+        h->n_alpha_tf = tn.static_gain / ta.static_gain;
+    return LHQ_OK;
+}
+
+/* |phi/beta| of the dutch roll: eigenvector, and Bode magnitudes at omega_d
+ * (eqs 3.5-3.7). */
+static void dutch_roll_phi_beta(const lhq_aircraft *ac, const lhq_point *p, const lhq_mode *dr,
+                                const hq_scratch *s, lhq_hqparams *h, lhq_error *err)
+{
+    const lhq_ss *m = &p->model;
+    lhq_output y;
+    lhq_eigvec ev;
+    if (lhq_eigvec_of(m, &p->modal, dr, &ev, err) == LHQ_OK)
+        h->phi_beta_eigvec = 1.0 / hypot(ev.re[LHQ_X_BETA], ev.im[LHQ_X_BETA]);
+    if (h->rudder_in >= 0) {
+        double mg[2], ph;
+        static const char *const o2[2] = {"phi", "beta"};
+        int ok = 1;
+        for (int k = 0; k < 2 && ok; k++) {
+            ok = lhq_output_row(ac, p, o2[k], &y, err) == LHQ_OK &&
+                 lhq_tf_compute(m, &y, h->rudder_in, s->t, err) == LHQ_OK &&
+                 lhq_freq_prepare(m, &y, h->rudder_in, s->fw, err) == LHQ_OK &&
+                 lhq_bode_point(s->fw, s->t, dr->im, &mg[k], &ph) == LHQ_OK;
+        }
+        if (ok)
+            h->phi_beta_bode = pow(10.0, (mg[0] - mg[1]) / 20.0);
+    }
+}
+
+/* omega_phi/omega_d: the complex zero pair of phi/aileron nearest the dutch
+ * roll over its frequency. */
+static void roll_zero_ratio(const lhq_aircraft *ac, const lhq_point *p, const lhq_mode *dr,
+                            lhq_tf *t, lhq_hqparams *h, lhq_error *err)
+{
+    lhq_output y;
+    if (h->aileron_in >= 0 && lhq_output_row(ac, p, "phi", &y, err) == LHQ_OK &&
+        lhq_tf_compute(&p->model, &y, h->aileron_in, t, err) == LHQ_OK) {
+        double bd = 1e300, wphi = NAN;
+        for (int i = 0; i < t->nzeros; i++) {
+            if (t->zero_im[i] <= 0 || t->zero_cancels[i])
+                continue;
+            double d = hypot(t->zero_re[i] - dr->re, t->zero_im[i] - dr->im);
+            if (d < bd) {
+                bd = d;
+                wphi = hypot(t->zero_re[i], t->zero_im[i]);
+            }
+        }
+        h->omega_phi_over_omega_d = wphi / dr->omega_n;
+    }
+}
+
 lhq_status lhq_hqparams_compute(const lhq_aircraft *ac, const lhq_point *p, int config,
                                 lhq_hqparams *h, lhq_error *err)
 {
-    const lhq_ss *m = &p->model;
     h->n_alpha = h->inv_t_theta2 = h->n_alpha_tf = h->cap = NAN;
     h->phi_beta_eigvec = h->phi_beta_bode = h->omega_phi_over_omega_d = NAN;
     h->pitch_in = input_for(ac, p, config, LHQ_U_DE);
     h->rudder_in = input_for(ac, p, config, LHQ_U_DR);
     h->aileron_in = input_for(ac, p, config, LHQ_U_DA);
     lhq_status st;
-    lhq_output y;
-    lhq_tf *t = malloc(sizeof *t);
-    lhq_freq_work *fw = malloc(sizeof *fw);
-    lhq_ss *r = malloc(sizeof *r);
-    if (!t || !fw || !r) {
-        free(t);
-        free(fw);
-        free(r);
+    hq_scratch s = {malloc(sizeof *s.t), malloc(sizeof *s.fw), malloc(sizeof *s.r)};
+    if (!s.t || !s.fw || !s.r) {
+        free(s.t);
+        free(s.fw);
+        free(s.r);
         return lhq_error_set(err, LHQ_ENOMEM, "hqparams: out of memory");
     }
     const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
     const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
 
-    /* 1/T_theta2: the real zero of theta/pitch input nearest the alpha
-     * damping -Z_alpha/(mV) ~ -A(alpha, alpha) (the short-period zero) */
-    if (h->pitch_in >= 0) {
-        if ((st = lhq_output_row(ac, p, "theta", &y, err)) ||
-            (st = lhq_tf_compute(m, &y, h->pitch_in, t, err)))
-            goto done;
-        double est = LHQ_A(m, LHQ_X_ALPHA, LHQ_X_ALPHA), best = NAN, bd = 1e300;
-        for (int i = 0; i < t->nzeros; i++)
-            if (!t->zero_cancels[i] && fabs(t->zero_im[i]) < 1e-9 * (1 + fabs(t->zero_re[i])) &&
-                t->zero_re[i] < 0 && fabs(t->zero_re[i] - est) < bd) {
-                bd = fabs(t->zero_re[i] - est);
-                best = -t->zero_re[i];
-            }
-        h->inv_t_theta2 = best;
-        h->n_alpha = ac->V / ac->g * best; /* eq 5.3 */
-        if (sp)
-            h->cap = sp->omega_n * sp->omega_n / h->n_alpha;
-
-        /* constant speed and attitude: alpha, q and the control-system states */
-        int keep[LHQ_MAX_X], nk = 0;
-        for (int i = 0; i < m->nx; i++)
-            if (i == LHQ_X_ALPHA || i == LHQ_X_Q || i >= m->n_aircraft)
-                keep[nk++] = i;
-        memset(r, 0, sizeof *r);
-        r->nx = nk;
-        r->nu = m->nu;
-        r->n_aircraft = 0;
-        for (int a = 0; a < nk; a++) {
-            for (int b = 0; b < nk; b++)
-                r->A[a * nk + b] = LHQ_A(m, keep[a], keep[b]);
-            for (int k = 0; k < m->nu; k++)
-                r->B[a * m->nu + k] = LHQ_B(m, keep[a], k);
-        }
-        lhq_output nz, al;
-        if ((st = lhq_output_row(ac, p, "n_z", &y, err)))
-            goto done;
-        memset(&nz, 0, sizeof nz);
-        memset(&al, 0, sizeof al);
-        for (int a = 0; a < nk; a++)
-            nz.c[a] = y.c[keep[a]];
-        memcpy(nz.d, y.d, sizeof nz.d);
-        for (int a = 0; a < nk; a++)
-            al.c[a] = keep[a] == LHQ_X_ALPHA;
-        lhq_tf tn, ta;
-        if (lhq_tf_compute(r, &nz, h->pitch_in, &tn, err) == LHQ_OK &&
-            lhq_tf_compute(r, &al, h->pitch_in, &ta, err) == LHQ_OK && isfinite(tn.static_gain) &&
-            isfinite(ta.static_gain) && ta.static_gain != 0.0)
-            h->n_alpha_tf = tn.static_gain / ta.static_gain;
-    }
-
-    /* |phi/beta|: eigenvector, and Bode magnitudes at omega_d (eqs 3.5-3.7) */
+    if (h->pitch_in >= 0 && ((st = short_period_zero(ac, p, sp, s.t, h, err)) ||
+                             (st = constant_speed_n_alpha(ac, p, s.r, h, err))))
+        goto done;
     if (dr) {
-        lhq_eigvec ev;
-        if (lhq_eigvec_of(m, &p->modal, dr, &ev, err) == LHQ_OK)
-            h->phi_beta_eigvec = 1.0 / hypot(ev.re[LHQ_X_BETA], ev.im[LHQ_X_BETA]);
-        if (h->rudder_in >= 0) {
-            double mg[2], ph;
-            static const char *const o2[2] = {"phi", "beta"};
-            int ok = 1;
-            for (int k = 0; k < 2 && ok; k++) {
-                ok = lhq_output_row(ac, p, o2[k], &y, err) == LHQ_OK &&
-                     lhq_tf_compute(m, &y, h->rudder_in, t, err) == LHQ_OK &&
-                     lhq_freq_prepare(m, &y, h->rudder_in, fw, err) == LHQ_OK &&
-                     lhq_bode_point(fw, t, dr->im, &mg[k], &ph) == LHQ_OK;
-            }
-            if (ok)
-                h->phi_beta_bode = pow(10.0, (mg[0] - mg[1]) / 20.0);
-        }
-        /* omega_phi: the complex zero pair of phi/aileron nearest the dutch roll */
-        if (h->aileron_in >= 0 && lhq_output_row(ac, p, "phi", &y, err) == LHQ_OK &&
-            lhq_tf_compute(m, &y, h->aileron_in, t, err) == LHQ_OK) {
-            double bd = 1e300, wphi = NAN;
-            for (int i = 0; i < t->nzeros; i++) {
-                if (t->zero_im[i] <= 0 || t->zero_cancels[i])
-                    continue;
-                double d = hypot(t->zero_re[i] - dr->re, t->zero_im[i] - dr->im);
-                if (d < bd) {
-                    bd = d;
-                    wphi = hypot(t->zero_re[i], t->zero_im[i]);
-                }
-            }
-            h->omega_phi_over_omega_d = wphi / dr->omega_n;
-        }
+        dutch_roll_phi_beta(ac, p, dr, &s, h, err);
+        roll_zero_ratio(ac, p, dr, s.t, h, err);
     }
     st = hq_finite(ac, h, err);
 done:
-    free(t);
-    free(fw);
-    free(r);
+    free(s.t);
+    free(s.fw);
+    free(s.r);
     return st;
 }
