@@ -227,46 +227,38 @@ static lhq_status trim_fail(const lhq_aircraft *ac, const char *why, double n,
                          gsl_vector_get(v, 4) / LHQ_DEG, gsl_vector_get(v, 5) * ac->weight, lim);
 }
 
-lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
-                            lhq_nltrim_lateral lateral, lhq_tables_mode tables,
-                            lhq_nltrim *out, lhq_error *err)
+/* The turn, and a starting point: the linear trim, or the 1 g trim banked when the
+ * linear trim has no answer (its simplifications may fail where this does not). */
+static lhq_status starting_point(const lhq_aircraft *ac, const lhq_turn_spec *spec, lhq_trim *lt,
+                                 double *n, double *turn_rate, lhq_error *err)
 {
-    memset(out, 0, sizeof *out);
-    /* the turn, and a starting point: the linear trim, or the 1 g trim banked when the
-     * linear trim has no answer (its simplifications may fail where this does not) */
     double n_, phis, psid;
     lhq_status st = lhq_turn_resolve(ac, spec, &n_, &phis, &psid, err);
     if (st)
         return st;
-    lhq_trim lt;
-    if (lhq_trim_solve(ac, spec, LHQ_COMPAT_NONE, &lt, NULL) != LHQ_OK) {
-        memset(&lt, 0, sizeof lt);
-        lt.n = n_;
-        lt.turn_rate = psid;
-        lt.alpha = ac->alpha0;
-        lt.de = ac->de0;
-        lt.phi = phis;
-        if (lhq_aero_cd(ac, ac->alpha0, LHQ_TABLES_CLAMP, &lt.CD_e, NULL) != LHQ_OK)
-            lt.CD_e = 0.0;
+    if (lhq_trim_solve(ac, spec, LHQ_COMPAT_NONE, lt, NULL) != LHQ_OK) {
+        memset(lt, 0, sizeof *lt);
+        lt->n = n_;
+        lt->turn_rate = psid;
+        lt->alpha = ac->alpha0;
+        lt->de = ac->de0;
+        lt->phi = phis;
+        if (lhq_aero_cd(ac, ac->alpha0, LHQ_TABLES_CLAMP, &lt->CD_e, NULL) != LHQ_OK)
+            lt->CD_e = 0.0;
     }
-    out->n = n_;
-    out->turn_rate = psid;
+    *n = n_;
+    *turn_rate = psid;
+    return LHQ_OK;
+}
 
-    trim_ctx c;
-    memset(&c, 0, sizeof c);
-    c.m.ac = ac;
-    /* iterate with the tables extended; the answer is checked under `tables` */
-    c.m.tables = tables == LHQ_TABLES_FILE ? LHQ_TABLES_EXTRAPOLATE : tables;
-    c.psid = lt.turn_rate;
-    c.lateral = lateral;
-    lhq_error scratch;
-    c.err = &scratch;
-
-    double x0[LHQ_NLTRIM_NU] = {lt.alpha, lt.beta, lt.de, lateral == LHQ_NLTRIM_COORDINATED ?
-                                lt.da : 0.0, lt.dr, lt.CD_e * ac->qbar * ac->S /
-                                ac->weight, lt.phi};
+/* The roots of the trim equations from x0 (gsl_multiroot hybrids): the
+ * unknowns, the residuals and the iterations in out. */
+static lhq_status solve_roots(const lhq_aircraft *ac, trim_ctx *c, double n, double *x0,
+                              double *al, double *be, double *ph, lhq_nl_controls *u,
+                              lhq_nltrim *out, lhq_error *err)
+{
     gsl_vector_view xv = gsl_vector_view_array(x0, LHQ_NLTRIM_NU);
-    gsl_multiroot_function fn = {trim_f, LHQ_NLTRIM_NU, &c};
+    gsl_multiroot_function fn = {trim_f, LHQ_NLTRIM_NU, c};
     gsl_multiroot_fsolver *s = gsl_multiroot_fsolver_alloc(gsl_multiroot_fsolver_hybrids,
                                                            LHQ_NLTRIM_NU);
     if (!s)
@@ -287,20 +279,77 @@ lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
     }
     if (!done) {
         lhq_status r;
-        if (c.st)
-            r = lhq_error_set(err, c.st, "%s (nltrim at n = %g)", scratch.msg, lt.n);
+        if (c->st)
+            r = lhq_error_set(err, c->st, "%s (nltrim at n = %g)", c->err->msg, n);
         else
             r = trim_fail(ac, gs == GSL_SUCCESS ? "the solver reached its iteration limit"
-                          : "the solver made no progress", lt.n, s->x, s->f, err);
+                          : "the solver made no progress", n, s->x, s->f, err);
         gsl_multiroot_fsolver_free(s);
         return r;
     }
-    double al, be, ph, x[LHQ_NL_NX];
-    lhq_nl_controls u;
-    unpack(ac, s->x, &al, &be, &ph, &u);
+    unpack(ac, s->x, al, be, ph, u);
     for (int i = 0; i < LHQ_NLTRIM_NU; i++)
         out->residual[i] = gsl_vector_get(s->f, i);
     gsl_multiroot_fsolver_free(s);
+    out->iterations = it;
+    return LHQ_OK;
+}
+
+/* The answer under the caller's table rule, and the limits of the file. */
+static lhq_status check_trim(const lhq_aircraft *ac, lhq_tables_mode tables, double n,
+                             const double *x, lhq_nltrim *out, lhq_error *scratch,
+                             lhq_error *err)
+{
+    const lhq_nl_controls u = out->u;
+    lhq_nl_model m = {ac, tables, out->alpha, 0, 0};
+    lhq_nl_eval e;
+    lhq_status st;
+    if ((st = lhq_nl_derivs(&m, x, &u, &e, scratch)) != LHQ_OK)
+        return lhq_error_set(err, st, "%s (the non-linear trim at n = %g)", scratch->msg, n);
+    out->a_y = e.a_y;
+    out->n_z = e.n_z;
+    const double val[3] = {u.de, u.dr, u.da};
+    for (int k = 0; k < 3 && !ac->allow_extrapolation; k++)
+        if (ac->limits.has[k] && (val[k] < ac->limits.lo[k] || val[k] > ac->limits.hi[k]))
+            return lhq_error_set(err, LHQ_ERANGE,
+                                 "%s: nltrim: at n = %g the trim needs %s = %.3g deg, beyond its "
+                                 "travel %.4g to %.4g deg (surface_limits)", ac->source, n,
+                                 unknown_names[k == 0 ? 2 : k == 1 ? 4 : 3], val[k] / LHQ_DEG,
+                                 ac->limits.lo[k] / LHQ_DEG, ac->limits.hi[k] / LHQ_DEG);
+    if (u.thrust < 0.0)
+        return lhq_error_set(err, LHQ_ERANGE, "%s: nltrim: at n = %g the trim needs negative "
+                             "thrust (%.4g lb): the turn cannot be held level", ac->source,
+                             n, u.thrust);
+    return LHQ_OK;
+}
+
+lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
+                            lhq_nltrim_lateral lateral, lhq_tables_mode tables,
+                            lhq_nltrim *out, lhq_error *err)
+{
+    memset(out, 0, sizeof *out);
+    lhq_trim lt;
+    lhq_status st = starting_point(ac, spec, &lt, &out->n, &out->turn_rate, err);
+    if (st)
+        return st;
+
+    trim_ctx c;
+    memset(&c, 0, sizeof c);
+    c.m.ac = ac;
+    /* iterate with the tables extended; the answer is checked under `tables` */
+    c.m.tables = tables == LHQ_TABLES_FILE ? LHQ_TABLES_EXTRAPOLATE : tables;
+    c.psid = lt.turn_rate;
+    c.lateral = lateral;
+    lhq_error scratch;
+    c.err = &scratch;
+
+    double x0[LHQ_NLTRIM_NU] = {lt.alpha, lt.beta, lt.de, lateral == LHQ_NLTRIM_COORDINATED ?
+                                lt.da : 0.0, lt.dr, lt.CD_e * ac->qbar * ac->S /
+                                ac->weight, lt.phi};
+    double al, be, ph, x[LHQ_NL_NX];
+    lhq_nl_controls u;
+    if ((st = solve_roots(ac, &c, lt.n, x0, &al, &be, &ph, &u, out, err)))
+        return st;
 
     turn_state(ac, c.psid, al, be, ph, x);
     out->alpha = al;
@@ -311,27 +360,7 @@ lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
     out->q = x[LHQ_NL_Q];
     out->r = x[LHQ_NL_R];
     out->u = u;
-    out->iterations = it;
-    /* the answer under the caller's table rule, and the limits of the file */
-    lhq_nl_model m = {ac, tables, al, 0, 0};
-    lhq_nl_eval e;
-    if ((st = lhq_nl_derivs(&m, x, &u, &e, &scratch)) != LHQ_OK)
-        return lhq_error_set(err, st, "%s (the non-linear trim at n = %g)", scratch.msg, lt.n);
-    out->a_y = e.a_y;
-    out->n_z = e.n_z;
-    const double val[3] = {u.de, u.dr, u.da};
-    for (int k = 0; k < 3 && !ac->allow_extrapolation; k++)
-        if (ac->limits.has[k] && (val[k] < ac->limits.lo[k] || val[k] > ac->limits.hi[k]))
-            return lhq_error_set(err, LHQ_ERANGE,
-                                 "%s: nltrim: at n = %g the trim needs %s = %.3g deg, beyond its "
-                                 "travel %.4g to %.4g deg (surface_limits)", ac->source, lt.n,
-                                 unknown_names[k == 0 ? 2 : k == 1 ? 4 : 3], val[k] / LHQ_DEG,
-                                 ac->limits.lo[k] / LHQ_DEG, ac->limits.hi[k] / LHQ_DEG);
-    if (u.thrust < 0.0)
-        return lhq_error_set(err, LHQ_ERANGE, "%s: nltrim: at n = %g the trim needs negative "
-                             "thrust (%.4g lb): the turn cannot be held level", ac->source,
-                             lt.n, u.thrust);
-    return LHQ_OK;
+    return check_trim(ac, tables, lt.n, x, out, &scratch, err);
 }
 
 void lhq_nltrim_state(const lhq_aircraft *ac, const lhq_nltrim *t, double x[LHQ_NL_NX])
