@@ -60,11 +60,13 @@ set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eige
                      src/analysis/transfer_functions.c src/analysis/hq_parameters.c
                      src/analysis/time_response.c src/analysis/input_history.c
                      src/analysis/flight_test.c src/analysis/figure_list.c
-                     src/analysis/input_selection.c src/analysis/roll_response.c)
+                     src/analysis/input_selection.c src/analysis/roll_response.c
+                     src/analysis/flight_test_compare.c src/analysis/sim_preset.c)
 set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs.c
-                     src/nonlinear/nonlinear_sim.c src/nonlinear/nonlinear_point.c)
-set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c)
-set(LOADHQ_PLOT      src/plot/figures.c)
+                     src/nonlinear/nonlinear_sim.c src/nonlinear/nonlinear_point.c
+                     src/nonlinear/nonlinear_roll_run.c)
+set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c src/criteria/hq_inputs.c)
+set(LOADHQ_PLOT      src/plot/figures.c src/plot/nlroll_figure.c)
 set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
                      src/report/report_sections.c src/report/report_eigvec.c
                      src/report/report_flighttest.c src/report/report_hq.c

@@ -17,72 +17,7 @@ static const char ft_help[] =
     "a7d-flight-test.yaml of the data directory (seed Tables 4-2, 4-3).  The\n"
     "predictions use the aircraft file's weight.";
 
-typedef struct {
-    const char *what;
-    double n;
-    const char *fcs;
-    double pred, meas;
-    int estimate;
-} row;
-
-/* the predicted trim beside each measured equilibrium (seed Table 4-2) */
-static int ft_equilibria(const cli_ctx *c, const lhq_flighttest *ft, row *rows, int *nr)
-{
-    for (int i = 0; i < ft->neq; i++) {
-        const lhq_ft_equilibrium *q = &ft->eq[i];
-        lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, q->n};
-        lhq_trim t;
-        lhq_error e;
-        if (lhq_trim_solve(c->ac, &s, c->o.compat, &t, &e) != LHQ_OK)
-            return cli_fail(&e);
-        const struct { const char *w; double pr, me; } v[4] = {
-            {"alpha (deg)", t.alpha / LHQ_DEG, q->alpha_deg}, {"p (deg/s)", t.p / LHQ_DEG, q->p_deg_s},
-            {"q (deg/s)", t.q / LHQ_DEG, q->q_deg_s}, {"r (deg/s)", t.r / LHQ_DEG, q->r_deg_s}};
-        for (int k = 0; k < 4; k++)
-            if (!isnan(v[k].me))
-                rows[(*nr)++] = (row){v[k].w, q->n, "trim", v[k].pr, v[k].me, 0};
-    }
-    return CLI_OK;
-}
-
-/* the predicted mode beside each measured one (seed Table 4-3) */
-static int ft_modes(const cli_ctx *c, const char *data, const lhq_flighttest *ft, lhq_point *p,
-                    row *rows, int *nr)
-{
-    for (int i = 0; i < ft->nmodes; i++) {
-        const lhq_ft_mode *q = &ft->modes[i];
-        int cfg = lhq_point_config(c->ac, q->fcs);
-        if (cfg < LHQ_FCS_BASIC) {
-            fprintf(stderr, "loadhq: %s: configuration '%s' is not defined in %s\n", data, q->fcs,
-                    c->o.file);
-            return CLI_EDATA;
-        }
-        lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, q->n};
-        lhq_hqparams h;
-        lhq_error e;
-        if (lhq_point_run(c->ac, &s, c->o.compat, cfg, p, &e) != LHQ_OK ||
-            lhq_hqparams_compute(c->ac, p, cfg, &h, &e) != LHQ_OK)
-            return cli_fail(&e);
-        int sp = strcmp(q->mode, "short_period") == 0;
-        const lhq_mode *md = lhq_modes_find(&p->modal, sp ? LHQ_MODE_SHORT_PERIOD
-                                                          : LHQ_MODE_DUTCH_ROLL);
-        if (!md)
-            continue;
-        const struct { const char *w; double pr, me; } v[5] = {
-            {sp ? "short period omega_n (rad/s)" : "dutch roll omega_n (rad/s)", md->omega_n, q->omega_n},
-            {sp ? "short period zeta" : "dutch roll zeta", md->zeta, q->zeta},
-            {sp ? "short period T_d (s)" : "dutch roll T_d (s)", md->period, q->t_d},
-            {"n/alpha (g/rad)", h.n_alpha, q->n_alpha},
-            {"dutch roll |phi/beta|", h.phi_beta_eigvec, q->phi_beta}};
-        for (int k = 0; k < 5; k++)
-            if (!isnan(v[k].me))
-                rows[(*nr)++] = (row){v[k].w, q->n, q->fcs, v[k].pr, v[k].me,
-                                      k == 1 && q->pilot_estimate};
-    }
-    return CLI_OK;
-}
-
-static int ft_json(const cli_ctx *c, const lhq_flighttest *ft, const row *rows, int nr)
+static int ft_json(const cli_ctx *c, const lhq_flighttest *ft, const lhq_ft_row *rows, int nr)
 {
     jout j;
     j_start(&j, stdout);
@@ -107,13 +42,13 @@ static int ft_json(const cli_ctx *c, const lhq_flighttest *ft, const row *rows, 
     return j_finish(&j) ? CLI_EDATA : CLI_OK;
 }
 
-static void ft_text(const cli_ctx *c, const lhq_flighttest *ft, const row *rows, int nr)
+static void ft_text(const cli_ctx *c, const lhq_flighttest *ft, const lhq_ft_row *rows, int nr)
 {
     printf("%s against %s (compat: %s)\n", c->ac->name, ft->name, lhq_compat_name(c->o.compat));
     printf("  %-30s %-6s %-11s %12s %12s %12s %9s\n", "QUANTITY", "N (G)", "FCS", "PREDICTED",
            "MEASURED", "DIFFERENCE", "DIFF (%)");
     for (int i = 0; i < nr; i++) {
-        const row *r = &rows[i];
+        const lhq_ft_row *r = &rows[i];
         double d = r->pred - r->meas;
         char pct[16] = "-";
         if (r->meas != 0.0)
@@ -128,16 +63,16 @@ static int ft_run(cli_ctx *c)
     const char *data = c->o.ftdata ? c->o.ftdata : cli_data_file("flighttest", "a7d-flight-test.yaml");
     lhq_flighttest *ft = malloc(sizeof *ft);
     lhq_point *p = malloc(sizeof *p);
-    row *rows = malloc(sizeof(row) * 8 * LHQ_FT_MAX);
+    lhq_ft_row *rows = malloc(sizeof *rows * LHQ_FT_ROWS_MAX);
     int nr = 0, rc = CLI_EDATA;
     lhq_error e;
     if (ft && p && rows) {
         if (lhq_flighttest_load(data, ft, &e) != LHQ_OK)
             rc = cli_fail(&e);
+        else if (lhq_flighttest_compare(c->ac, c->o.compat, ft, data, p, rows, &nr, &e))
+            rc = cli_fail(&e);
         else
-            rc = ft_equilibria(c, ft, rows, &nr);
-        if (rc == CLI_OK)
-            rc = ft_modes(c, data, ft, p, rows, &nr);
+            rc = CLI_OK;
         if (rc == CLI_OK && cli_format_is(c, "json"))
             rc = ft_json(c, ft, rows, nr);
         else if (rc == CLI_OK)

@@ -1,5 +1,6 @@
 /* loadhq hq — MIL-F-8785C levels of the modes at each case. */
 #include "verb.h"
+#include "loadhq/hqinputs.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -164,26 +165,6 @@ static lhq_status hq_roll(const cli_ctx *c, const hq_state *st, int i, const lhq
     return rs;
 }
 
-/* the MIL-F-8785C inputs of one point: its modes and handling-qualities parameters */
-static void hq_inputs(const lhq_point *p, const lhq_hqparams *h, lhq_hq_inputs *in)
-{
-    const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
-    const lhq_mode *ph = lhq_modes_find(&p->modal, LHQ_MODE_PHUGOID);
-    const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
-    const lhq_mode *ro = lhq_modes_find(&p->modal, LHQ_MODE_ROLL);
-    const lhq_mode *spi = lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL);
-    *in = (lhq_hq_inputs){
-        .sp_omega_n = sp ? sp->omega_n : NAN, .sp_zeta = sp ? sp->zeta : NAN,
-        .n_alpha = h->n_alpha, .cap = h->cap,
-        .ph_zeta = ph ? ph->zeta : NAN, .ph_re = ph ? ph->re : NAN,
-        .dr_omega_n = dr ? dr->omega_n : NAN, .dr_zeta = dr ? dr->zeta : NAN,
-        .phi_beta = h->phi_beta_eigvec,
-        .roll_tau = ro ? ro->time_constant : NAN, .spiral_re = spi ? spi->re : NAN,
-        .p_osc_ratio = NAN, .speed_range = -1};
-    for (int a = 0; a < LHQ_N_BANK; a++)
-        in->t_bank[a] = NAN;
-}
-
 /* case i (load factor i / nf, configuration i % nf): the criteria's inputs,
  * and its point of the short-period chart */
 static lhq_status hq_case(const cli_ctx *c, const hq_state *st, int i, lhq_point *p,
@@ -195,7 +176,7 @@ static lhq_status hq_case(const cli_ctx *c, const hq_state *st, int i, lhq_point
     if ((s = lhq_point_run(c->ac, &c->o.cases[i / nf], c->o.compat, cfg, p, e)) != LHQ_OK ||
         (s = lhq_hqparams_compute(c->ac, p, cfg, &h, e)) != LHQ_OK)
         return s;
-    hq_inputs(p, &h, in);
+    lhq_hq_inputs_at(p, &h, in);
     if (c->o.have_magnitude && h.aileron_in >= 0 &&
         (s = hq_roll(c, st, i, p, h.aileron_in, in, e)) != LHQ_OK)
         return s;

@@ -5,7 +5,10 @@
 #include "verb.h"
 #include "loadhq/inputs.h"
 #include "loadhq/nlpoint.h"
+#include "loadhq/nlroll.h"
+#include "loadhq/plot.h"
 #include "loadhq/presets.h"
+#include "loadhq/simpreset.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -363,189 +366,9 @@ static void col12(double v)
 }
 
 /* ---- nlsim's passes --------------------------------------------------
- * Nothing of the run is stored (issue 9 item 6): it is flown once to find
- * the summary, errors included, before anything is written; again, only
- * as far as needed, for the roll time constant (its 63 % level needs the
- * peak first); and once more to write the rows.  The integration is
- * deterministic, so every pass sees bit-identical samples.  The figure keeps
- * at most NL_PLOT_MAX decimated samples of its 15 curves (at most 12 MB). */
-#define NL_PLOT_MAX 100001
-
-typedef struct {
-    const lhq_aircraft *ac;
-    const lhq_point *pt;      /* the linear model at the linear trim */
-    lhq_nlsim_spec s;         /* its input is nl_input */
-    lhq_excitation ex;        /* the user's input, on ex.input */
-    lhq_expm_work *w;
-    double dt, release_at, t_end, trim_u[3], x0[LHQ_NL_NX];
-    int nsteps, nu, basic, sj;
-} nl_run;
-
-/* Row k of the input history both models fly (basic: surfaces saturated here). */
-static void nl_input(void *arg, int k, double *u)
-{
-    const nl_run *r = arg;
-    const lhq_aircraft *ac = r->ac;
-    double v = (r->release_at > 0 && k * r->dt >= r->release_at - 1e-9 * r->dt)
-                   ? 0.0 : lhq_exc_value(&r->ex, r->dt, k);
-    for (int j = 0; j < r->nu; j++) {
-        double uj = j == r->ex.input ? v : 0.0;
-        if (r->basic && ac->limits.has[j])
-            uj = fmin(fmax(r->trim_u[j] + uj, ac->limits.lo[j]), ac->limits.hi[j]) - r->trim_u[j];
-        u[j] = uj;
-    }
-}
-
-/* Sample k: the non-linear row, the linear model's state and input. */
-typedef int (*nl_sample_fn)(void *arg, int k, const double *row, const double *lx,
-                            const double *lu);
-
-typedef struct {
-    const nl_run *r;
-    nl_sample_fn fn;
-    void *arg;
-    lhq_sim_stepper ls;
-    double urow[LHQ_MAX_U];   /* the linear model's one-row input table, refilled */
-    lhq_excitation lex;
-    lhq_status lst;
-    lhq_error lerr;
-} nl_pass_ctx;
-
-static int nl_pass_row(void *ctx, int k, const double *row)
-{
-    nl_pass_ctx *c = ctx;
-    if (c->lst) /* the linear model failed: a non-linear error still comes first */
-        return 0;
-    if (c->fn(c->arg, k, row, c->ls.x, c->ls.u))
-        return 1;
-    if (k < c->r->nsteps) {
-        nl_input((void *)c->r, k + 1, c->urow);
-        c->lst = lhq_sim_step(&c->ls, &c->lerr);
-    }
-    return 0;
-}
-
-/* One flight of both models, sample by sample into fn (non-zero: stop). */
-static lhq_status nl_pass(const nl_run *r, nl_sample_fn fn, void *arg, lhq_nlsim_stats *st,
-                          lhq_error *e)
-{
-    nl_pass_ctx *c = malloc(sizeof *c);
-    if (!c)
-        return lhq_error_set(e, LHQ_ENOMEM, "nlsim: out of memory");
-    c->r = r;
-    c->fn = fn;
-    c->arg = arg;
-    nl_input((void *)r, 0, c->urow);
-    c->lex = (lhq_excitation){LHQ_EXC_TABLE, 0, 0.0, 0.0, c->urow, 1};
-    c->lst = lhq_sim_begin(&c->ls, &r->pt->model, &c->lex, NULL, r->dt, r->nsteps, r->w,
-                           &c->lerr);
-    lhq_status s = lhq_nlsim_each(&r->s, r->x0, nl_pass_row, c, st, e);
-    if (!s && c->lst) {
-        *e = c->lerr;
-        s = c->lst;
-    }
-    free(c);
-    return s;
-}
-
-/* Surface j of the linear model (absolute, rad): trim + C x + D u. */
-static double lin_surface(const lhq_point *pt, const double *xk, const double *uk, int j,
-                          double trim)
-{
-    const lhq_ss *ss = &pt->model;
-    double v = trim;
-    for (int i = 0; i < ss->nx; i++)
-        v += pt->surf.c[j][i] * xk[i];
-    for (int m = 0; m < ss->nu; m++)
-        v += pt->surf.d[j][m] * uk[m];
-    return v;
-}
-
-/* The strip chart's curves, decimated to every stride-th sample. */
-typedef struct {
-    int stride, npts;
-    double *t, *y[7], *y2[7];
-} nl_plot;
-
-/* What the summary prints, from the first pass (and the second for tau). */
-typedef struct {
-    const nl_run *r;
-    lhq_roll_acc n, l;               /* non-linear, linear */
-    int saturated, over;
-    double lin_peak_surf, lin_peak_dr, nl_peak_dr, peak_nl;
-    nl_plot *plot;               /* NULL: no figure */
-} nl_summary;
-
-static void plot_sample(nl_summary *sm, int k, const double *r, const double *xk,
-                        double lsurf, double ldr)
-{
-    static const int cols[5] = {LHQ_NL_PHI, LHQ_NL_P, LHQ_NL_R, LHQ_NL_BETA, LHQ_NL_ALPHA};
-    static const int lcols[5] = {LHQ_X_PHI, LHQ_X_P, LHQ_X_R, LHQ_X_BETA, LHQ_X_ALPHA};
-    nl_plot *pl = sm->plot;
-    if (k % pl->stride)
-        return;
-    const int i = k / pl->stride;
-    const lhq_trim *lt = &sm->r->pt->trim;
-    const double ltrim[5] = {lt->phi, lt->p, lt->r, lt->beta, lt->alpha};
-    pl->t[i] = r[LHQ_NLSIM_T];
-    for (int pnl = 0; pnl < 5; pnl++) {
-        pl->y[pnl][i] = r[LHQ_NLSIM_X0 + cols[pnl]] / LHQ_DEG;
-        pl->y2[pnl][i] = (ltrim[pnl] + xk[lcols[pnl]]) / LHQ_DEG;
-    }
-    pl->y[5][i] = r[LHQ_NLSIM_DE + sm->r->sj] / LHQ_DEG;
-    pl->y2[5][i] = lsurf / LHQ_DEG;
-    pl->y[6][i] = r[LHQ_NLSIM_DR] / LHQ_DEG;
-    pl->y2[6][i] = ldr / LHQ_DEG;
-}
-
-/* First pass: peaks, times to bank, surfaces at their limits, the figure. */
-static int scan_sample(void *arg, int k, const double *r, const double *xk, const double *uk)
-{
-    nl_summary *sm = arg;
-    const nl_run *run = sm->r;
-    const lhq_aircraft *ac = run->ac;
-    const double *x0 = run->x0;
-    lhq_roll_acc_rates(&sm->n, r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P],
-                       r[LHQ_NLSIM_X0 + LHQ_NL_Q] - x0[LHQ_NL_Q],
-                       r[LHQ_NLSIM_X0 + LHQ_NL_R] - x0[LHQ_NL_R]);
-    lhq_roll_acc_rates(&sm->l, xk[LHQ_X_P], xk[LHQ_X_Q], xk[LHQ_X_R]);
-    const double t = r[LHQ_NLSIM_T], dt = run->dt;
-    lhq_roll_acc_add(&sm->n, k, t, run->t_end, dt, r[LHQ_NLSIM_X0 + LHQ_NL_PHI] - x0[LHQ_NL_PHI],
-             r[LHQ_NLSIM_X0 + LHQ_NL_P] - x0[LHQ_NL_P],
-             r[LHQ_NLSIM_X0 + LHQ_NL_BETA] - x0[LHQ_NL_BETA]);
-    lhq_roll_acc_add(&sm->l, k, t, run->t_end, dt, xk[LHQ_X_PHI], xk[LHQ_X_P], xk[LHQ_X_BETA]);
-    int at = 0;
-    for (int j = 0; j < 3; j++)
-        if (ac->limits.has[j]) {
-            double a = r[LHQ_NLSIM_DE + j];
-            if (a < ac->limits.lo[j] - 1e-12 || a > ac->limits.hi[j] + 1e-12)
-                sm->over++;
-            if (a <= ac->limits.lo[j] + 1e-12 || a >= ac->limits.hi[j] - 1e-12)
-                at = 1;
-        }
-    sm->saturated += at;
-    const double lsurf = lin_surface(run->pt, xk, uk, run->sj, run->trim_u[run->sj]);
-    /* the rudder the linear model commands: no limit */
-    const double ldr = lin_surface(run->pt, xk, uk, LHQ_U_DR, run->trim_u[LHQ_U_DR]);
-    sm->lin_peak_surf = fmax(sm->lin_peak_surf, fabs(lsurf));
-    sm->lin_peak_dr = fmax(sm->lin_peak_dr, fabs(ldr));
-    sm->nl_peak_dr = fmax(sm->nl_peak_dr, fabs(r[LHQ_NLSIM_DR]));
-    sm->peak_nl = fmax(sm->peak_nl, fabs(r[LHQ_NLSIM_DE + run->sj]));
-    if (sm->plot)
-        plot_sample(sm, k, r, xk, lsurf, ldr);
-    return 0;
-}
-
-/* Second pass: stops once both roll time constants are found. */
-static int tau_sample(void *arg, int k, const double *r, const double *xk, const double *uk)
-{
-    (void)uk;
-    nl_summary *sm = arg;
-    const double t = r[LHQ_NLSIM_T];
-    lhq_roll_acc_tau(&sm->n, k, t, sm->r->t_end, r[LHQ_NLSIM_X0 + LHQ_NL_P] - sm->r->x0[LHQ_NL_P]);
-    lhq_roll_acc_tau(&sm->l, k, t, sm->r->t_end, xk[LHQ_X_P]);
-    return sm->n.tau_done && sm->l.tau_done;
-}
+ * Nothing of the run is stored (issue 9 item 6): lhq_nlroll_summarize flies
+ * it for the summary, errors included, before anything is written, and
+ * lhq_nlroll_pass once more to write the rows (include/loadhq/nlroll.h). */
 
 /* Third pass: the rows, CSV (arg NULL) or into the JSON array. */
 static int row_sample(void *arg, int k, const double *r, const double *xk, const double *uk)
@@ -565,84 +388,20 @@ static int row_sample(void *arg, int k, const double *r, const double *xk, const
     return 0;
 }
 
-static void plot_free(nl_plot *pl)
+/* Passes one and two: the summary and the figure, every error found before
+ * anything is written.  need_tau: the roll time constants are printed. */
+static lhq_status nl_summarize(const lhq_nlroll_run *r, const cli_opts *o, double n,
+                               const char *fname, int need_tau, lhq_nlroll_summary *sm,
+                               lhq_error *e)
 {
-    if (!pl)
-        return;
-    free(pl->t);
-    for (int pnl = 0; pnl < 7; pnl++) {
-        free(pl->y[pnl]);
-        free(pl->y2[pnl]);
-    }
-    free(pl);
-}
-
-/* The figure's history, decimated to at most NL_PLOT_MAX samples; NULL: out of memory. */
-static nl_plot *plot_alloc(int nsteps)
-{
-    nl_plot *pl = calloc(1, sizeof *pl);
-    if (!pl)
-        return NULL;
-    pl->stride = 1 + (nsteps - 1) / (NL_PLOT_MAX - 1);
-    pl->npts = nsteps / pl->stride + 1;
-    const size_t sz = sizeof(double) * (size_t)pl->npts;
-    int ok = (pl->t = malloc(sz)) != NULL;
-    for (int pnl = 0; pnl < 7; pnl++)
-        ok = (pl->y[pnl] = malloc(sz)) && (pl->y2[pnl] = malloc(sz)) && ok;
-    if (!ok) {
-        plot_free(pl);
-        return NULL;
-    }
-    return pl;
-}
-
-/* panels: phi, p, r, beta, alpha (deg, deg/s), a surface, and delta_r */
-static lhq_status plot_write(const nl_run *r, const nl_plot *pl, const cli_opts *o, double n,
-                             const char *fname, lhq_error *e)
-{
-    static const char *const names[7] = {"phi", "p", "r", "beta", "alpha", "surface",
-                                         "delta_r"};
-    static const char *const units[7] = {"deg", "deg/s", "deg/s", "deg", "deg", "deg", "deg"};
-    static const char *const snames[3] = {"delta_e", "delta_r", "delta_a"};
-    const int npan = r->sj == LHQ_U_DR ? 6 : 7;
-    const char *pn[7];
-    for (int pnl = 0; pnl < 7; pnl++)
-        pn[pnl] = pnl == 5 ? snames[r->sj] : names[pnl];
-    char title[320];
-    snprintf(title, sizeof title, "non-linear response, n = %g g, fcs %s, %s on %s", n, fname,
-             o->preset ? o->preset : o->input, r->pt->model.u[r->ex.input].name);
-    lhq_utf8_clip(title);
-    return lhq_plot_strip_overlay(o->plot, title, npan, pn, units, pl->npts, pl->t,
-                                  (const double *const *)pl->y,
-                                  o->overlay_linear ? (const double *const *)pl->y2 : NULL,
-                                  "non-linear", "linear model", e);
-}
-
-/* Passes one and two: the summary, st and the figure, every error found
- * before anything is written.  need_tau: the roll time constants are printed. */
-static lhq_status nl_summarize(const nl_run *r, const cli_opts *o, double n, const char *fname,
-                               int need_tau, nl_summary *sm, lhq_nlsim_stats *st, lhq_error *e)
-{
-    memset(sm, 0, sizeof *sm);
-    sm->r = r;
-    lhq_roll_acc_init(&sm->n);
-    lhq_roll_acc_init(&sm->l);
-    if (o->plot && !(sm->plot = plot_alloc(r->nsteps)))
+    lhq_nlroll_curves *cv = NULL;
+    if (o->plot && !(cv = lhq_nlroll_curves_alloc(r->nsteps)))
         return lhq_error_set(e, LHQ_ENOMEM, "out of memory");
-    lhq_status s = nl_pass(r, scan_sample, sm, st, e);
-    if (!s && sm->over)
-        s = lhq_error_set(e, LHQ_EVALUE, "nlsim: internal error: a surface exceeded its travel "
-                          "in %d samples", sm->over);
-    if (!s) {
-        lhq_roll_acc_settle(&sm->n);
-        lhq_roll_acc_settle(&sm->l);
-        if (need_tau && !(sm->n.tau_done && sm->l.tau_done))
-            s = nl_pass(r, tau_sample, sm, NULL, e);
-    }
-    if (!s && sm->plot)
-        s = plot_write(r, sm->plot, o, n, fname, e);
-    plot_free(sm->plot);
-    sm->plot = NULL;
+    lhq_status s = lhq_nlroll_summarize(r, need_tau, cv, sm, e);
+    if (!s && cv)
+        s = lhq_plot_nlroll(o->plot, r, cv, n, fname, o->preset ? o->preset : o->input,
+                            o->overlay_linear, e);
+    lhq_nlroll_curves_free(cv);
     return s;
 }
 
@@ -661,8 +420,8 @@ static void json_model(jout *j, const lhq_roll_acc *a)
 
 /* The JSON document: the summary, then the rows streamed by pass three.
  * Returns 0, 1 with e set, or -1 after a message. */
-static int nl_json(const nl_run *r, const cli_opts *o, double n, const char *fname,
-                   const nl_summary *sm, const lhq_nlsim_stats *st, lhq_error *e)
+static int nl_json(const lhq_nlroll_run *r, const cli_opts *o, double n, const char *fname,
+                   const lhq_nlroll_summary *sm, lhq_error *e)
 {
     jout j;
     j_start(&j, stdout);
@@ -676,7 +435,7 @@ static int nl_json(const nl_run *r, const cli_opts *o, double n, const char *fna
     j_kobj(&j, "summary");
     json_model(&j, &sm->n);
     j_kint(&j, "saturated_samples", sm->saturated);
-    j_kint(&j, "limit_events", st->events);
+    j_kint(&j, "limit_events", sm->st.events);
     j_knum(&j, "peak_delta_r_deg", sm->nl_peak_dr / LHQ_DEG);
     j_kobj(&j, "linear");
     json_model(&j, &sm->l);
@@ -689,7 +448,7 @@ static int nl_json(const nl_run *r, const cli_opts *o, double n, const char *fna
         j_str(&j, lhq_nlsim_column(c));
     j_end(&j);
     j_karr(&j, "rows");
-    if (nl_pass(r, row_sample, &j, NULL, e))
+    if (lhq_nlroll_pass(r, row_sample, &j, NULL, e))
         return 1;
     j_end(&j);
     j_end(&j);
@@ -697,8 +456,8 @@ static int nl_json(const nl_run *r, const cli_opts *o, double n, const char *fna
 }
 
 /* The text summary. */
-static void nl_text(const nl_run *r, const cli_opts *o, double n, const char *fname,
-                    const nl_summary *sm, const lhq_nlsim_stats *st)
+static void nl_text(const lhq_nlroll_run *r, const cli_opts *o, double n, const char *fname,
+                    const lhq_nlroll_summary *sm)
 {
     static const char *const snames[3] = {"delta_e", "delta_r", "delta_a"};
     const lhq_aircraft *ac = r->ac;
@@ -711,9 +470,9 @@ static void nl_text(const nl_run *r, const cli_opts *o, double n, const char *fn
            o->preset ? o->preset : o->input, in->name,
            r->basic ? r->ex.magnitude / LHQ_DEG : r->ex.magnitude, r->basic ? "deg" : in->unit,
            o->release_at > 0 ? " (released)" : "", o->dt, o->duration, sm->saturated,
-           st->events, st->evaluations);
-    printf("alpha visited %.2f to %.2f deg\n\n", st->alpha_min / LHQ_DEG,
-           st->alpha_max / LHQ_DEG);
+           sm->st.events, sm->st.evaluations);
+    printf("alpha visited %.2f to %.2f deg\n\n", sm->st.alpha_min / LHQ_DEG,
+           sm->st.alpha_max / LHQ_DEG);
     printf("  %-38s %12s %12s\n", "quantity (from the trim)", "non-linear", "linear");
     printf("  %-38s %12.3f %12.3f\n", "peak |beta| (deg)", sn->peak_beta / LHQ_DEG,
            sl->peak_beta / LHQ_DEG);
@@ -748,24 +507,23 @@ static void nl_text(const nl_run *r, const cli_opts *o, double n, const char *fn
 
 /* The summary, the figure and the output in o->format.  Returns 0, 1 with
  * e set, or -1 after a message. */
-static int nl_output(const nl_run *r, const cli_opts *o, double n, const char *fname,
+static int nl_output(const lhq_nlroll_run *r, const cli_opts *o, double n, const char *fname,
                      lhq_error *e)
 {
     const int csv = strcmp(o->format, "csv") == 0, json = strcmp(o->format, "json") == 0;
-    nl_summary sm;
-    lhq_nlsim_stats st;
-    if (nl_summarize(r, o, n, fname, !csv, &sm, &st, e))
+    lhq_nlroll_summary sm;
+    if (nl_summarize(r, o, n, fname, !csv, &sm, e))
         return 1;
     if (json)
-        return nl_json(r, o, n, fname, &sm, &st, e);
+        return nl_json(r, o, n, fname, &sm, e);
     if (!csv) {
-        nl_text(r, o, n, fname, &sm, &st);
+        nl_text(r, o, n, fname, &sm);
         return 0;
     }
     for (int c = 0; c < LHQ_NLSIM_NCOL; c++)
         printf("%s%s", c ? "," : "", lhq_nlsim_column(c));
     putchar('\n');
-    return nl_pass(r, row_sample, NULL, NULL, e) ? 1 : 0;
+    return lhq_nlroll_pass(r, row_sample, NULL, NULL, e) ? 1 : 0;
 }
 
 /* The run's context, set up by cmd_nlsim and its steps. */
@@ -906,11 +664,7 @@ static int nl_preset_input(nl_ctx *c)
     ex->magnitude = o->have_magnitude ? o->magnitude : def;
     ex->period = o->have_period ? o->period : pr->period;
     if (!(ex->period > 0) && ex->kind != LHQ_EXC_STEP) {
-        lhq_mode_kind mk = LHQ_MODE_KIND_COUNT;
-        for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
-            if (strcmp(lhq_mode_name((lhq_mode_kind)k), pr->period_mode) == 0)
-                mk = (lhq_mode_kind)k;
-        const lhq_mode *md = mk < LHQ_MODE_KIND_COUNT ? lhq_modes_find(&c->pt->modal, mk) : NULL;
+        const lhq_mode *md = lhq_modes_find_named(&c->pt->modal, pr->period_mode);
         if (!md) {
             fprintf(stderr, "loadhq: %s: --preset %s: no %s mode to take the period from; give "
                     "--period\n", o->file, pr->name, pr->period_mode);
@@ -994,32 +748,12 @@ static int nl_fly(nl_ctx *c)
 {
     const cli_opts *o = c->o;
     const lhq_nltrim *t = c->t;
-    const int nsteps = (int)floor(o->duration / o->dt + 0.5);
-    nl_run *run = calloc(1, sizeof *run);
+    lhq_nlroll_run *run = malloc(sizeof *run);
     if (!run)
         return CLI_EDATA;
-    run->ac = c->ac;
-    run->pt = c->pt;
-    run->ex = c->ex;
-    run->w = c->w;
-    run->dt = o->dt;
-    run->release_at = o->release_at;
-    run->t_end = o->release_at > 0 ? o->release_at : o->duration;
-    run->trim_u[0] = t->u.de;
-    run->trim_u[1] = t->u.dr;
-    run->trim_u[2] = t->u.da;
-    run->nsteps = nsteps;
-    run->nu = c->pt->model.nu;
-    run->basic = c->basic;
-    run->sj = c->pr ? c->pr->surface : c->basic ? c->ex.input : LHQ_U_DA;
-    run->s.model = (lhq_nl_model){c->ac, c->tm, t->alpha, 0, 0};
-    run->s.u0 = t->u;
-    run->s.input = nl_input;
-    run->s.input_ctx = run;
-    run->s.dt = o->dt;
-    run->s.nsteps = nsteps;
-    run->s.fcs = c->fc;
-    lhq_nltrim_state(c->ac, t, run->x0);
+    lhq_nlroll_init(run, c->ac, c->tm, t, c->pt, c->fc, c->w, &c->ex,
+                    c->pr ? c->pr->surface : c->basic ? c->ex.input : LHQ_U_DA, o->dt,
+                    o->duration, o->release_at);
     int orc = nl_output(run, o, t->n, c->fname, &c->e);
     free(run);
     return orc > 0 ? -1 : orc < 0 ? CLI_EDATA : CLI_OK;

@@ -1,5 +1,6 @@
 /* loadhq sim — linear time response (eqs D66-D68) to the seed's inputs. */
 #include "verb.h"
+#include "loadhq/simpreset.h"
 #include "loadhq/inputs.h"
 #include "loadhq/presets.h"
 
@@ -310,15 +311,6 @@ static const lhq_preset *sim_find_preset(const lhq_aircraft *ac, const cli_opts 
     return pr;
 }
 
-/* The mode named `name` (lhq_mode_name), -1 when no kind has that name. */
-static int mode_kind(const char *name)
-{
-    for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
-        if (strcmp(lhq_mode_name((lhq_mode_kind)k), name) == 0)
-            return k;
-    return -1;
-}
-
 /* "dutch_roll" as "dutch-roll" for a message. */
 static void mode_words(const char *name, char *buf, size_t len)
 {
@@ -328,22 +320,6 @@ static void mode_words(const char *name, char *buf, size_t len)
             *c = '-';
 }
 
-/* The configuration sim flies while a preset's input is in: the file's
- * flight_control.simulate_as of configuration cfg when that input opens one
- * of cfg's switches (open_while: the linear model cannot open it mid-run);
- * -1: cfg throughout. */
-static int sim_stand_in(const lhq_aircraft *ac, const lhq_ss *ss, int cfg, int input)
-{
-    const lhq_fcs *f = &ac->fcs;
-    if (cfg < 0 || input < 0 || !f->simulate_as[cfg])
-        return -1;
-    for (int i = 0; i < f->nswitches; i++)
-        if (f->open_while[i].active && (f->configs[cfg].switches & (1u << i)) &&
-            strcmp(f->inputs[f->open_while[i].input].name, ss->u[input].name) == 0)
-            return f->simulate_as[cfg] - 1;
-    return -1;
-}
-
 /* The spiral-like initial condition of a preset: the mode's eigenvector's real
  * part scaled so that the state has the value.  Returns CLI_OK or the exit code
  * after the message. */
@@ -351,7 +327,7 @@ static int sim_preset_initial(const cli_opts *o, const lhq_point *p, const lhq_p
                               double *x0)
 {
     const lhq_ss *ss = &p->model;
-    const int mk = mode_kind(pr->mode), si = state_index(ss, pr->state, strlen(pr->state));
+    const int mk = lhq_mode_kind_of(pr->mode), si = state_index(ss, pr->state, strlen(pr->state));
     if (mk < 0 || si < 0) {
         fprintf(stderr, "loadhq: %s: presets.%s: '%s' is not a %s\n", o->file, pr->name,
                 mk < 0 ? pr->mode : pr->state, mk < 0 ? "mode" : "state of the model");
@@ -399,7 +375,7 @@ typedef struct {
 } sim_ctx;
 
 /* --preset: ex (or x0) from the file's preset; with the configuration's
- * stand-in (sim_stand_in), p becomes that model and second the configuration
+ * stand-in (lhq_sim_stand_in), p becomes that model and second the configuration
  * after the input.  Returns CLI_OK, CLI_EDATA with e set (rc -1) or an exit code
  * after the message. */
 static int sim_preset(sim_ctx *c, const lhq_preset *pr)
@@ -420,8 +396,7 @@ static int sim_preset(sim_ctx *c, const lhq_preset *pr)
     if (ex->kind != LHQ_EXC_STEP) {
         ex->period = o->have_period ? o->period : pr->period;
         if (!o->have_period && !(pr->period > 0)) {
-            const int mk = mode_kind(pr->period_mode);
-            const lhq_mode *md = mk < 0 ? NULL : lhq_modes_find(&c->p->modal, (lhq_mode_kind)mk);
+            const lhq_mode *md = lhq_modes_find_named(&c->p->modal, pr->period_mode);
             char words[LHQ_NAME_MAX];
             mode_words(pr->period_mode, words, sizeof words);
             if (!md) {
@@ -450,7 +425,7 @@ static int sim_preset(sim_ctx *c, const lhq_preset *pr)
         cli_error("sim", "--preset %s: the model has no input %s", pr->name, pin);
         return CLI_EUSAGE;
     }
-    const int stand_in = sim_stand_in(c->ac, &c->p->model, c->cfg, ex->input);
+    const int stand_in = lhq_sim_stand_in(c->ac, &c->p->model, c->cfg, ex->input);
     if (stand_in >= 0) {
         c->second = c->cfg; /* the switch closes again after the input */
         if (lhq_point_run(c->ac, &o->cases[0], o->compat, stand_in, c->p, &c->e) != LHQ_OK)

@@ -12,6 +12,7 @@
 #include "loadhq/error.h"
 #include "loadhq/limits.h"
 #include "loadhq/milspec.h"
+#include "loadhq/nlroll.h"
 
 #include "loadhq/export.h"
 LHQ_BEGIN_DECLS
@@ -89,6 +90,15 @@ typedef struct {
 
 lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart *ch,
                         lhq_error *err);
+
+/* The strip chart of a non-linear step roll (lhq_nlroll_summarize's curves,
+ * src/plot/nlroll_figure.c): phi, p, r, beta, alpha (deg, deg/s), the
+ * surface r->sj, and delta_r (not repeated when sj is the rudder), titled
+ * with the load factor n, the configuration fname and the input's label;
+ * overlay: the linear prediction dashed. */
+lhq_status lhq_plot_nlroll(const char *path, const lhq_nlroll_run *r,
+                           const lhq_nlroll_curves *cv, double n, const char *fname,
+                           const char *label, int overlay, lhq_error *err);
 
 LHQ_END_DECLS
 #endif

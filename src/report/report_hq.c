@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "loadhq/hqinputs.h"
 #include "loadhq/hqparams.h"
 #include "loadhq/milspec.h"
 #include "loadhq/plot.h"
@@ -18,27 +19,6 @@ static lhq_status failed(const char *section, const lhq_error *e, lhq_error *err
 {
     return lhq_error_set(err, e->code, "section '%s' failed (no report written): %s", section,
                          e->msg);
-}
-
-/* The criteria's inputs at one point (no step roll: roll performance is
- * not rated here, as `loadhq hq` without --roll-input). */
-static void hq_inputs(const lhq_point *p, const lhq_hqparams *h, lhq_hq_inputs *in)
-{
-    const lhq_mode *sp = lhq_modes_find(&p->modal, LHQ_MODE_SHORT_PERIOD);
-    const lhq_mode *ph = lhq_modes_find(&p->modal, LHQ_MODE_PHUGOID);
-    const lhq_mode *dr = lhq_modes_find(&p->modal, LHQ_MODE_DUTCH_ROLL);
-    const lhq_mode *ro = lhq_modes_find(&p->modal, LHQ_MODE_ROLL);
-    const lhq_mode *spi = lhq_modes_find(&p->modal, LHQ_MODE_SPIRAL);
-    *in = (lhq_hq_inputs){
-        .sp_omega_n = sp ? sp->omega_n : NAN, .sp_zeta = sp ? sp->zeta : NAN,
-        .n_alpha = h->n_alpha, .cap = h->cap,
-        .ph_zeta = ph ? ph->zeta : NAN, .ph_re = ph ? ph->re : NAN,
-        .dr_omega_n = dr ? dr->omega_n : NAN, .dr_zeta = dr ? dr->zeta : NAN,
-        .phi_beta = h->phi_beta_eigvec,
-        .roll_tau = ro ? ro->time_constant : NAN, .spiral_re = spi ? spi->re : NAN,
-        .p_osc_ratio = NAN, .speed_range = -1};
-    for (int a = 0; a < LHQ_N_BANK; a++)
-        in->t_bank[a] = NAN;
 }
 
 static void levels_table(FILE *h, const lhq_hq_eval *ev, double n, const char *fname)
@@ -144,7 +124,7 @@ static lhq_status hq_body(lhq_report_page *pg, lhq_hqparams *hs, lhq_hq_eval *ev
         lhq_hq_inputs in;
         if (lhq_hqparams_compute(pg->ac, &pg->pts[i], o->cfg[i % o->nf], &hs[i], &e))
             return failed("MIL-F-8785C", &e, err);
-        hq_inputs(&pg->pts[i], &hs[i], &in);
+        lhq_hq_inputs_at(&pg->pts[i], &hs[i], &in);
         if (lhq_hq_evaluate(&in, cls, cat, &ev[i], &e))
             return failed("MIL-F-8785C", &e, err);
     }

@@ -6,6 +6,7 @@
  * each as a table and a figure. */
 #include "report/report_nl.h"
 
+#include "loadhq/simpreset.h"
 #include "loadhq/inputs.h"
 #include "loadhq/nlfcs.h"
 
@@ -128,10 +129,7 @@ static lhq_status preset_input(const lhq_aircraft *ac, const lhq_preset *pr, int
                              basic ? "surface_magnitude_deg" : "magnitude");
     ex->period = pr->period;
     if (!(ex->period > 0) && ex->kind != LHQ_EXC_STEP) {
-        const lhq_mode *md = NULL;
-        for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
-            if (strcmp(lhq_mode_name((lhq_mode_kind)k), pr->period_mode) == 0)
-                md = lhq_modes_find(&w->pt.modal, (lhq_mode_kind)k);
+        const lhq_mode *md = lhq_modes_find_named(&w->pt.modal, pr->period_mode);
         if (!md)
             return lhq_error_set(e, LHQ_EVALUE, "%s: presets.%s: no %s mode to take the period "
                                  "from", ac->source, pr->name, pr->period_mode);
@@ -159,36 +157,16 @@ static lhq_status roll_setup(lhq_report_page *pg, const lhq_preset *pr, int cfg,
         return st;
     lhq_rep_nlrun *r = &w->run;
     memset(r, 0, sizeof *r);
-    r->ex = (lhq_excitation){pr->kind == LHQ_PRESET_STEP    ? LHQ_EXC_STEP
-                             : pr->kind == LHQ_PRESET_PULSE ? LHQ_EXC_PULSE
-                                                            : LHQ_EXC_DOUBLET,
-                             -1, 0.0, 0.0, NULL, 0};
-    if ((st = preset_input(ac, pr, cfg, w, &r->ex, e)))
+    lhq_excitation ex = {pr->kind == LHQ_PRESET_STEP    ? LHQ_EXC_STEP
+                         : pr->kind == LHQ_PRESET_PULSE ? LHQ_EXC_PULSE
+                                                        : LHQ_EXC_DOUBLET,
+                         -1, 0.0, 0.0, NULL, 0};
+    if ((st = preset_input(ac, pr, cfg, w, &ex, e)))
         return st;
-    const double dur = ac->report.roll_duration;
-    r->ac = ac;
-    r->pt = &w->pt;
-    r->w = &w->w;
-    r->dt = NL_DT;
-    r->release_at = ac->report.roll_release;
-    r->t_end = r->release_at > 0 ? r->release_at : dur;
+    lhq_nlroll_init(&r->run, ac, tm, &w->t, &w->pt, cfg != LHQ_FCS_BASIC ? &w->fc : NULL, &w->w,
+                    &ex, pr->surface, NL_DT, ac->report.roll_duration, ac->report.roll_release);
     r->n = w->t.n;
-    r->trim_u[0] = w->t.u.de;
-    r->trim_u[1] = w->t.u.dr;
-    r->trim_u[2] = w->t.u.da;
-    r->nsteps = (int)floor(dur / NL_DT + 0.5);
-    r->nu = w->pt.model.nu;
-    r->basic = cfg == LHQ_FCS_BASIC;
-    r->sj = pr->surface;
     r->preset = pr->name;
-    r->s.model = m;
-    r->s.u0 = w->t.u;
-    r->s.input = lhq_rep_nl_input;
-    r->s.input_ctx = r;
-    r->s.dt = NL_DT;
-    r->s.nsteps = r->nsteps;
-    r->s.fcs = cfg != LHQ_FCS_BASIC ? &w->fc : NULL;
-    lhq_nltrim_state(ac, &w->t, r->x0);
     return LHQ_OK;
 }
 
@@ -218,23 +196,24 @@ static void roll_table(FILE *h, const lhq_rep_nlsum *sm, int k, int i)
     static const int bank_idx[3] = {0, 2, 4}; /* the 30, 50 and 90 deg of lhq_bank_angles */
     static const char *const bl[3] = {"time to bank 30 deg (s)", "time to bank 50 deg (s)",
                                       "time to bank 90 deg (s)"};
-    const lhq_rep_nlrun *r = sm->r;
+    const lhq_rep_nlrun *rr = sm->r;
+    const lhq_nlroll_run *r = &rr->run;
     const lhq_aircraft *ac = r->ac;
     const lhq_signal *in = &r->pt->model.u[r->ex.input];
     fputs("<p>", h);
     lhq_rep_esc(h, ac->name);
     fprintf(h, " — non-linear time response at n = %g g, fcs %s (surfaces within "
-               "surface_limits)<br>\ninput: %s on %s, %.4g ", r->n, r->fname, r->preset,
+               "surface_limits)<br>\ninput: %s on %s, %.4g ", rr->n, rr->fname, rr->preset,
             in->name, r->basic ? r->ex.magnitude / LHQ_DEG : r->ex.magnitude);
     lhq_rep_esc(h, r->basic ? "deg" : in->unit);
     fprintf(h, "%s; dt %g s, %g s; %d samples at a surface limit, %d limit events; %ld "
                "right-hand-side evaluations<br>\nalpha visited %.2f to %.2f deg</p>\n",
             r->release_at > 0 ? " (released)" : "", r->dt, ac->report.roll_duration,
-            sm->saturated, sm->st.events, sm->st.evaluations, sm->st.alpha_min / LHQ_DEG,
-            sm->st.alpha_max / LHQ_DEG);
+            sm->s.saturated, sm->s.st.events, sm->s.st.evaluations, sm->s.st.alpha_min / LHQ_DEG,
+            sm->s.st.alpha_max / LHQ_DEG);
     fprintf(h, "<table id=\"nlroll-%d-%d\"><tr><th>quantity (from the trim)</th>"
                "<th>non-linear</th><th>linear</th></tr>\n", k, i);
-    const lhq_roll_acc *sn = &sm->n, *sl = &sm->l;
+    const lhq_roll_acc *sn = &sm->s.n, *sl = &sm->s.l;
     row2(h, "peak |beta| (deg)", sn->peak_beta / LHQ_DEG, sl->peak_beta / LHQ_DEG);
     row2(h, "peak |p| (deg/s)", sn->peak_p / LHQ_DEG, sl->peak_p / LHQ_DEG);
     row2(h, "roll time constant, 63 % of p (s)", sn->tau, sl->tau);
@@ -242,9 +221,9 @@ static void roll_table(FILE *h, const lhq_rep_nlsum *sm, int k, int i)
         row2(h, bl[m], sn->t_bank[bank_idx[m]], sl->t_bank[bank_idx[m]]);
     char lab[64];
     snprintf(lab, sizeof lab, "peak |%s| (deg)", snames[r->sj]);
-    row2(h, lab, sm->peak_nl / LHQ_DEG, sm->lin_peak_surf / LHQ_DEG);
+    row2(h, lab, sm->s.peak_nl / LHQ_DEG, sm->s.lin_peak_surf / LHQ_DEG);
     if (r->sj != LHQ_U_DR)
-        row2(h, "peak |delta_r| (deg)", sm->nl_peak_dr / LHQ_DEG, sm->lin_peak_dr / LHQ_DEG);
+        row2(h, "peak |delta_r| (deg)", sm->s.nl_peak_dr / LHQ_DEG, sm->s.lin_peak_dr / LHQ_DEG);
     fputs("</table>\n", h);
     if (ac->limits.has[LHQ_U_DR])
         fprintf(h, "<p>(rudder travel %.3g to %.3g deg.  -: not reached or no roll.  The linear "

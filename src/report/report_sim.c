@@ -7,6 +7,7 @@
 #include "loadhq/inputs.h"
 #include "loadhq/plot.h"
 #include "loadhq/sim.h"
+#include "loadhq/simpreset.h"
 #include "loadhq/text.h"
 #include "loadhq/tf.h"
 
@@ -25,14 +26,6 @@ typedef struct {
     int second;             /* the configuration after the input (-1: none) */
 } sim_work;
 
-static int mode_kind(const char *name)
-{
-    for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
-        if (strcmp(lhq_mode_name((lhq_mode_kind)k), name) == 0)
-            return k;
-    return -1;
-}
-
 static int state_index(const lhq_ss *ss, const char *name)
 {
     for (int i = 0; i < ss->nx; i++)
@@ -47,7 +40,7 @@ static lhq_status initial(const lhq_aircraft *ac, const lhq_preset *pr, sim_work
                           lhq_error *err)
 {
     const lhq_ss *ss = &w->p.model;
-    const int mk = mode_kind(pr->mode), si = state_index(ss, pr->state);
+    const int mk = lhq_mode_kind_of(pr->mode), si = state_index(ss, pr->state);
     if (mk < 0 || si < 0)
         return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: '%s' is not a %s", ac->source,
                              pr->name, mk < 0 ? pr->mode : pr->state,
@@ -64,20 +57,6 @@ static lhq_status initial(const lhq_aircraft *ac, const lhq_preset *pr, sim_work
     return LHQ_OK;
 }
 
-/* The configuration flown while the input is in (sim_stand_in): the
- * package's flight_control.simulate_as when the input opens a switch. */
-static int stand_in(const lhq_aircraft *ac, const lhq_ss *ss, int cfg, int input)
-{
-    const lhq_fcs *f = &ac->fcs;
-    if (cfg < 0 || input < 0 || !f->simulate_as[cfg])
-        return -1;
-    for (int i = 0; i < f->nswitches; i++)
-        if (f->open_while[i].active && (f->configs[cfg].switches & (1u << i)) &&
-            strcmp(f->inputs[f->open_while[i].input].name, ss->u[input].name) == 0)
-            return f->simulate_as[cfg] - 1;
-    return -1;
-}
-
 /* A step, pulse or doublet of the preset (sim_preset). */
 static lhq_status excitation(const lhq_aircraft *ac, const lhq_preset *pr, int cfg,
                              const lhq_turn_spec *spec, lhq_compat compat, sim_work *w,
@@ -91,8 +70,7 @@ static lhq_status excitation(const lhq_aircraft *ac, const lhq_preset *pr, int c
     if (ex->kind != LHQ_EXC_STEP) {
         ex->period = pr->period;
         if (!(pr->period > 0)) {
-            const int mk = mode_kind(pr->period_mode);
-            const lhq_mode *md = mk < 0 ? NULL : lhq_modes_find(&w->p.modal, (lhq_mode_kind)mk);
+            const lhq_mode *md = lhq_modes_find_named(&w->p.modal, pr->period_mode);
             if (!md)
                 return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: no %s mode at n = %g to "
                                      "take the period from", ac->source, pr->name,
@@ -113,7 +91,7 @@ static lhq_status excitation(const lhq_aircraft *ac, const lhq_preset *pr, int c
     if (!st && ex->input < 0)
         st = lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: the model has no input %s",
                            ac->source, pr->name, pin);
-    const int si = st ? -1 : stand_in(ac, &w->p.model, cfg, ex->input);
+    const int si = st ? -1 : lhq_sim_stand_in(ac, &w->p.model, cfg, ex->input);
     if (si >= 0) {
         w->second = cfg; /* the switch closes again after the input */
         st = lhq_point_run(ac, spec, compat, si, &w->p, err);
