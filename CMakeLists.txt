@@ -61,7 +61,8 @@ set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eige
                      src/analysis/time_response.c src/analysis/input_history.c
                      src/analysis/flight_test.c src/analysis/figure_list.c
                      src/analysis/input_selection.c src/analysis/roll_response.c
-                     src/analysis/flight_test_compare.c src/analysis/sim_preset.c)
+                     src/analysis/flight_test_compare.c src/analysis/sim_preset.c
+                     src/analysis/point_modes.c)
 set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_model.c src/nonlinear/nonlinear_fcs.c
                      src/nonlinear/nonlinear_sim.c src/nonlinear/nonlinear_point.c
                      src/nonlinear/nonlinear_roll_run.c)

@@ -150,15 +150,7 @@ static void table_other(const cli_ctx *c, const lhq_point *pts)
 {
     const int nn = c->o.ncases, nf = c->nf;
     for (int k = 0; k < nf; k++) {
-        int nother = 0;
-        for (int i = 0; i < nn; i++) {
-            int cnt = 0;
-            const lhq_modal *md = &pts[i * nf + k].modal;
-            for (int j = 0; j < md->nmodes; j++)
-                cnt += md->modes[j].kind == LHQ_MODE_OTHER;
-            if (cnt > nother)
-                nother = cnt;
-        }
+        const int nother = lhq_points_max_kind(pts, nn, nf, k, LHQ_MODE_OTHER);
         if (!nother)
             continue;
         printf("OTHER ROOTS%s%s (not aircraft modes; dominant state)\n", nf > 1 ? ", " : "",

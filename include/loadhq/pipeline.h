@@ -61,5 +61,11 @@ lhq_status lhq_point_model(const lhq_aircraft *ac, const lhq_turn_spec *spec,
 lhq_status lhq_point_run(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                          lhq_compat compat, int config, lhq_point *out, lhq_error *err);
 
+/* The most roots of `kind` (e.g. LHQ_MODE_OTHER, the control system's) that
+ * configuration k has at any of nn load factors: pts[i * nf + k] is load
+ * factor i, configuration k (the tables of `loadhq modes` and the report;
+ * src/analysis/point_modes.c). */
+int lhq_points_max_kind(const lhq_point *pts, int nn, int nf, int k, lhq_mode_kind kind);
+
 LHQ_END_DECLS
 #endif

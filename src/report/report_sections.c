@@ -298,15 +298,7 @@ static void modes_table(lhq_report_page *pg)
         }
     }
     for (int k = 0; k < nf; k++) {
-        int nother = 0;
-        for (int i = 0; i < nn; i++) {
-            int c = 0;
-            const lhq_modal *md = &pg->pts[i * nf + k].modal;
-            for (int j = 0; j < md->nmodes; j++)
-                c += md->modes[j].kind == LHQ_MODE_OTHER;
-            if (c > nother)
-                nother = c;
-        }
+        const int nother = lhq_points_max_kind(pg->pts, nn, nf, k, LHQ_MODE_OTHER);
         if (!nother)
             continue;
         char t[96];
