@@ -323,39 +323,27 @@ static void mode_words(const char *name, char *buf, size_t len)
 /* The spiral-like initial condition of a preset: the mode's eigenvector's real
  * part scaled so that the state has the value.  Returns CLI_OK or the exit code
  * after the message. */
-static int sim_preset_initial(const cli_opts *o, const lhq_point *p, const lhq_preset *pr,
-                              double *x0)
+static int sim_preset_initial(const cli_opts *o, const lhq_aircraft *ac, const lhq_point *p,
+                              const lhq_preset *pr, double *x0)
 {
-    const lhq_ss *ss = &p->model;
-    const int mk = lhq_mode_kind_of(pr->mode), si = state_index(ss, pr->state, strlen(pr->state));
-    if (mk < 0 || si < 0) {
-        fprintf(stderr, "loadhq: %s: presets.%s: '%s' is not a %s\n", o->file, pr->name,
-                mk < 0 ? pr->mode : pr->state, mk < 0 ? "mode" : "state of the model");
-        return CLI_EDATA;
-    }
-    const lhq_mode *md = lhq_modes_find(&p->modal, (lhq_mode_kind)mk);
-    lhq_eigvec ev;
+    const double value = o->have_magnitude ? o->magnitude : pr->value_deg;
+    lhq_preset_x0_fail why;
     lhq_error e;
-    if (!md || lhq_eigvec_of(ss, &p->modal, md, &ev, &e) != LHQ_OK) {
+    if (!lhq_preset_x0(ac, p, pr, value, x0, &why, &e))
+        return CLI_OK;
+    const lhq_ss *ss = &p->model;
+    if (why == LHQ_PRESET_X0_NO_MODE_KIND || why == LHQ_PRESET_X0_NO_STATE)
+        fprintf(stderr, "loadhq: %s: presets.%s: '%s' is not a %s\n", o->file, pr->name,
+                why == LHQ_PRESET_X0_NO_MODE_KIND ? pr->mode : pr->state,
+                why == LHQ_PRESET_X0_NO_MODE_KIND ? "mode" : "state of the model");
+    else if (why == LHQ_PRESET_X0_NO_MODE)
         fprintf(stderr, "loadhq: %s: no %s mode to start from\n", o->file, pr->mode);
-        return CLI_EDATA;
-    }
-    const double scale = strncmp(ss->x[si].unit, "rad", 3) == 0 ? LHQ_DEG : 1.0;
-    const double value = (o->have_magnitude ? o->magnitude : pr->value_deg) * scale;
-    const int n = ss->nx, j = md->index;
-    const double ref = p->modal.vr[j * n + si];
-    if (ref == 0.0) {
-        if (si == LHQ_X_PHI)
-            fprintf(stderr, "loadhq: %s: the %s does not move the bank angle\n", o->file,
-                    pr->mode);
-        else
-            fprintf(stderr, "loadhq: %s: the %s does not move %s\n", o->file, pr->mode,
-                    ss->x[si].name);
-        return CLI_EDATA;
-    }
-    for (int i = 0; i < n; i++)
-        x0[i] = p->modal.vr[j * n + i] / ref * value;
-    return CLI_OK;
+    else if (strcmp(pr->state, ss->x[LHQ_X_PHI].name) == 0)
+        fprintf(stderr, "loadhq: %s: the %s does not move the bank angle\n", o->file,
+                pr->mode);
+    else
+        fprintf(stderr, "loadhq: %s: the %s does not move %s\n", o->file, pr->mode, pr->state);
+    return CLI_EDATA;
 }
 
 /* The run's context, set up by cmd_sim and its steps. */
@@ -384,7 +372,7 @@ static int sim_preset(sim_ctx *c, const lhq_preset *pr)
     const cli_opts *o = c->o;
     const int basic = c->cfg == LHQ_FCS_BASIC;
     if (pr->kind == LHQ_PRESET_INITIAL)
-        return sim_preset_initial(o, c->p, pr, c->x0);
+        return sim_preset_initial(o, c->ac, c->p, pr, c->x0);
     if (pr->travel_fraction > 0) {
         cli_error("sim", "--preset %s: a step of a fraction of the travel is an nlsim preset",
                   pr->name);

@@ -26,35 +26,12 @@ typedef struct {
     int second;             /* the configuration after the input (-1: none) */
 } sim_work;
 
-static int state_index(const lhq_ss *ss, const char *name)
-{
-    for (int i = 0; i < ss->nx; i++)
-        if (strcmp(ss->x[i].name, name) == 0)
-            return i;
-    return -1;
-}
-
 /* An initial condition: the real part of the mode's eigenvector scaled so
  * that the state has the preset's value (sim_preset_initial). */
 static lhq_status initial(const lhq_aircraft *ac, const lhq_preset *pr, sim_work *w,
                           lhq_error *err)
 {
-    const lhq_ss *ss = &w->p.model;
-    const int mk = lhq_mode_kind_of(pr->mode), si = state_index(ss, pr->state);
-    if (mk < 0 || si < 0)
-        return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: '%s' is not a %s", ac->source,
-                             pr->name, mk < 0 ? pr->mode : pr->state,
-                             mk < 0 ? "mode" : "state of the model");
-    const lhq_mode *md = lhq_modes_find(&w->p.modal, (lhq_mode_kind)mk);
-    const int n = ss->nx;
-    const double ref = md ? w->p.modal.vr[md->index * n + si] : 0.0;
-    if (!md || ref == 0.0)
-        return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: no %s mode that moves %s",
-                             ac->source, pr->name, pr->mode, pr->state);
-    const double scale = strncmp(ss->x[si].unit, "rad", 3) == 0 ? LHQ_DEG : 1.0;
-    for (int i = 0; i < n; i++)
-        w->x0[i] = w->p.modal.vr[md->index * n + i] / ref * pr->value_deg * scale;
-    return LHQ_OK;
+    return lhq_preset_x0(ac, &w->p, pr, pr->value_deg, w->x0, NULL, err);
 }
 
 /* A step, pulse or doublet of the preset (sim_preset). */
