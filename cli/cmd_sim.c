@@ -589,8 +589,7 @@ static int sim_fly(sim_ctx *c)
     }
     int k1 = nsteps;
     if (c->second >= 0) /* first phase: while the input is in */
-        k1 = 2 * lhq_exc_samples(ex->period, o->dt) < nsteps ? 2 * lhq_exc_samples(ex->period, o->dt)
-                                                            : nsteps;
+        k1 = lhq_sim_first_phase(ex->period, o->dt, nsteps);
     sim_run run = {&p->model, NULL, c->outs, c->outs + nout, nout, k1, nsteps, ex, c->x0, o->dt,
                    c->w};
     if (c->second >= 0 && k1 < nsteps) {

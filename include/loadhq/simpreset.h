@@ -43,6 +43,12 @@ typedef enum {
 lhq_status lhq_preset_x0(const lhq_aircraft *ac, const lhq_point *p, const lhq_preset *pr,
                          double value, double *x0, lhq_preset_x0_fail *why, lhq_error *e);
 
+/* The last sample of a run's first phase when a stand-in configuration
+ * flies while the input is in (lhq_sim_stand_in): two of the input's
+ * periods (a doublet's length, lhq_exc_samples at step dt), at most nsteps;
+ * the configuration itself flies the rest. */
+int lhq_sim_first_phase(double period, double dt, int nsteps);
+
 LHQ_END_DECLS
 
 #endif

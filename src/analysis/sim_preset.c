@@ -2,6 +2,7 @@
  * (include/loadhq/simpreset.h). */
 #include "loadhq/simpreset.h"
 #include "loadhq/eigvec.h"
+#include "loadhq/sim.h"
 #include "loadhq/units.h"
 
 #include <string.h>
@@ -72,4 +73,10 @@ lhq_status lhq_preset_x0(const lhq_aircraft *ac, const lhq_point *p, const lhq_p
     for (int i = 0; i < n; i++)
         x0[i] = p->modal.vr[md->index * n + i] / ref * (value * scale);
     return LHQ_OK;
+}
+
+int lhq_sim_first_phase(double period, double dt, int nsteps)
+{
+    const int ks = 2 * lhq_exc_samples(period, dt);
+    return ks < nsteps ? ks : nsteps;
 }

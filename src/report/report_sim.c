@@ -137,12 +137,16 @@ static lhq_status output_rows(const lhq_aircraft *ac, const lhq_point *p, lhq_ou
     return st;
 }
 
-/* The model, its input and the second phase of one run. */
-static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int cfg,
-                          const lhq_turn_spec *spec, int nsteps, int *k1, sim_work *w,
+/* The model, its input and the second phase of one run: configuration fi at
+ * load factor n, duration s in *nsteps_out steps of SIM_DT. */
+static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int fi, double n,
+                          double duration, int *nsteps_out, int *k1, sim_work *w,
                           lhq_error *err)
 {
     const lhq_aircraft *ac = pg->ac;
+    const int cfg = pg->o->cfg[fi];
+    const lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n}, *spec = &sp;
+    const int nsteps = *nsteps_out = (int)floor(duration / SIM_DT + 1e-9);
     w->ex = (lhq_excitation){LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
     memset(w->x0, 0, sizeof w->x0);
     w->second = -1;
@@ -158,10 +162,8 @@ static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int cfg,
     if (!st)
         st = output_rows(ac, &w->p, w->outs[0], err);
     *k1 = nsteps;
-    if (!st && w->second >= 0) {
-        const int ks = 2 * lhq_exc_samples(w->ex.period, SIM_DT);
-        *k1 = ks < nsteps ? ks : nsteps;
-    }
+    if (!st && w->second >= 0) /* first phase: while the input is in */
+        *k1 = lhq_sim_first_phase(w->ex.period, SIM_DT, nsteps);
     if (!st && w->second >= 0 && *k1 < nsteps) {
         st = lhq_point_run(ac, spec, pg->o->compat, w->second, &w->p2, err);
         if (!st)
@@ -178,10 +180,8 @@ static lhq_status one_run(lhq_report_page *pg, const lhq_preset *pr, int fi, dou
     static const char *const du[LHQ_NX_AIRCRAFT] = {"ft/s", "deg", "deg/s", "deg", "deg",
                                                     "deg/s", "deg/s", "deg"};
     const char *fname = pg->o->fnames[fi];
-    const lhq_turn_spec spec = {LHQ_TURN_LOAD_FACTOR, n};
-    const int nsteps = (int)floor(duration / SIM_DT + 1e-9);
-    int k1;
-    lhq_status st = prepare(pg, pr, pg->o->cfg[fi], &spec, nsteps, &k1, w, err);
+    int nsteps, k1;
+    lhq_status st = prepare(pg, pr, fi, n, duration, &nsteps, &k1, w, err);
     if (st)
         return st;
     sim_plot sp = {nsteps + 1, malloc(sizeof(double) * (size_t)(nsteps + 1)),
@@ -240,10 +240,8 @@ static void cell(FILE *h, const char *fmt, double v)
 static lhq_status input_row(lhq_report_page *pg, const lhq_preset *pr, int fi, double n,
                             double duration, sim_work *w, lhq_error *err)
 {
-    const lhq_turn_spec spec = {LHQ_TURN_LOAD_FACTOR, n};
-    const int nsteps = (int)floor(duration / SIM_DT + 1e-9);
-    int k1;
-    lhq_status st = prepare(pg, pr, pg->o->cfg[fi], &spec, nsteps, &k1, w, err);
+    int nsteps, k1;
+    lhq_status st = prepare(pg, pr, fi, n, duration, &nsteps, &k1, w, err);
     if (st)
         return st;
     FILE *h = pg->html;
