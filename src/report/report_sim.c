@@ -7,6 +7,7 @@
 #include "loadhq/inputs.h"
 #include "loadhq/plot.h"
 #include "loadhq/sim.h"
+#include "loadhq/simpreset.h"
 #include "loadhq/text.h"
 #include "loadhq/tf.h"
 
@@ -25,57 +26,12 @@ typedef struct {
     int second;             /* the configuration after the input (-1: none) */
 } sim_work;
 
-static int mode_kind(const char *name)
-{
-    for (int k = 1; k < LHQ_MODE_KIND_COUNT; k++)
-        if (strcmp(lhq_mode_name((lhq_mode_kind)k), name) == 0)
-            return k;
-    return -1;
-}
-
-static int state_index(const lhq_ss *ss, const char *name)
-{
-    for (int i = 0; i < ss->nx; i++)
-        if (strcmp(ss->x[i].name, name) == 0)
-            return i;
-    return -1;
-}
-
 /* An initial condition: the real part of the mode's eigenvector scaled so
  * that the state has the preset's value (sim_preset_initial). */
 static lhq_status initial(const lhq_aircraft *ac, const lhq_preset *pr, sim_work *w,
                           lhq_error *err)
 {
-    const lhq_ss *ss = &w->p.model;
-    const int mk = mode_kind(pr->mode), si = state_index(ss, pr->state);
-    if (mk < 0 || si < 0)
-        return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: '%s' is not a %s", ac->source,
-                             pr->name, mk < 0 ? pr->mode : pr->state,
-                             mk < 0 ? "mode" : "state of the model");
-    const lhq_mode *md = lhq_modes_find(&w->p.modal, (lhq_mode_kind)mk);
-    const int n = ss->nx;
-    const double ref = md ? w->p.modal.vr[md->index * n + si] : 0.0;
-    if (!md || ref == 0.0)
-        return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: no %s mode that moves %s",
-                             ac->source, pr->name, pr->mode, pr->state);
-    const double scale = strncmp(ss->x[si].unit, "rad", 3) == 0 ? LHQ_DEG : 1.0;
-    for (int i = 0; i < n; i++)
-        w->x0[i] = w->p.modal.vr[md->index * n + i] / ref * pr->value_deg * scale;
-    return LHQ_OK;
-}
-
-/* The configuration flown while the input is in (sim_stand_in): the
- * package's flight_control.simulate_as when the input opens a switch. */
-static int stand_in(const lhq_aircraft *ac, const lhq_ss *ss, int cfg, int input)
-{
-    const lhq_fcs *f = &ac->fcs;
-    if (cfg < 0 || input < 0 || !f->simulate_as[cfg])
-        return -1;
-    for (int i = 0; i < f->nswitches; i++)
-        if (f->open_while[i].active && (f->configs[cfg].switches & (1u << i)) &&
-            strcmp(f->inputs[f->open_while[i].input].name, ss->u[input].name) == 0)
-            return f->simulate_as[cfg] - 1;
-    return -1;
+    return lhq_preset_x0(ac, &w->p, pr, pr->value_deg, w->x0, NULL, err);
 }
 
 /* A step, pulse or doublet of the preset (sim_preset). */
@@ -91,8 +47,7 @@ static lhq_status excitation(const lhq_aircraft *ac, const lhq_preset *pr, int c
     if (ex->kind != LHQ_EXC_STEP) {
         ex->period = pr->period;
         if (!(pr->period > 0)) {
-            const int mk = mode_kind(pr->period_mode);
-            const lhq_mode *md = mk < 0 ? NULL : lhq_modes_find(&w->p.modal, (lhq_mode_kind)mk);
+            const lhq_mode *md = lhq_modes_find_named(&w->p.modal, pr->period_mode);
             if (!md)
                 return lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: no %s mode at n = %g to "
                                      "take the period from", ac->source, pr->name,
@@ -113,7 +68,7 @@ static lhq_status excitation(const lhq_aircraft *ac, const lhq_preset *pr, int c
     if (!st && ex->input < 0)
         st = lhq_error_set(err, LHQ_EVALUE, "%s: presets.%s: the model has no input %s",
                            ac->source, pr->name, pin);
-    const int si = st ? -1 : stand_in(ac, &w->p.model, cfg, ex->input);
+    const int si = st ? -1 : lhq_sim_stand_in(ac, &w->p.model, cfg, ex->input);
     if (si >= 0) {
         w->second = cfg; /* the switch closes again after the input */
         st = lhq_point_run(ac, spec, compat, si, &w->p, err);
@@ -182,12 +137,16 @@ static lhq_status output_rows(const lhq_aircraft *ac, const lhq_point *p, lhq_ou
     return st;
 }
 
-/* The model, its input and the second phase of one run. */
-static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int cfg,
-                          const lhq_turn_spec *spec, int nsteps, int *k1, sim_work *w,
+/* The model, its input and the second phase of one run: configuration fi at
+ * load factor n, duration s in *nsteps_out steps of SIM_DT. */
+static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int fi, double n,
+                          double duration, int *nsteps_out, int *k1, sim_work *w,
                           lhq_error *err)
 {
     const lhq_aircraft *ac = pg->ac;
+    const int cfg = pg->o->cfg[fi];
+    const lhq_turn_spec sp = {LHQ_TURN_LOAD_FACTOR, n}, *spec = &sp;
+    const int nsteps = *nsteps_out = (int)floor(duration / SIM_DT + 1e-9);
     w->ex = (lhq_excitation){LHQ_EXC_NONE, -1, 0.0, 0.0, NULL, 0};
     memset(w->x0, 0, sizeof w->x0);
     w->second = -1;
@@ -203,10 +162,8 @@ static lhq_status prepare(lhq_report_page *pg, const lhq_preset *pr, int cfg,
     if (!st)
         st = output_rows(ac, &w->p, w->outs[0], err);
     *k1 = nsteps;
-    if (!st && w->second >= 0) {
-        const int ks = 2 * lhq_exc_samples(w->ex.period, SIM_DT);
-        *k1 = ks < nsteps ? ks : nsteps;
-    }
+    if (!st && w->second >= 0) /* first phase: while the input is in */
+        *k1 = lhq_sim_first_phase(w->ex.period, SIM_DT, nsteps);
     if (!st && w->second >= 0 && *k1 < nsteps) {
         st = lhq_point_run(ac, spec, pg->o->compat, w->second, &w->p2, err);
         if (!st)
@@ -223,10 +180,8 @@ static lhq_status one_run(lhq_report_page *pg, const lhq_preset *pr, int fi, dou
     static const char *const du[LHQ_NX_AIRCRAFT] = {"ft/s", "deg", "deg/s", "deg", "deg",
                                                     "deg/s", "deg/s", "deg"};
     const char *fname = pg->o->fnames[fi];
-    const lhq_turn_spec spec = {LHQ_TURN_LOAD_FACTOR, n};
-    const int nsteps = (int)floor(duration / SIM_DT + 1e-9);
-    int k1;
-    lhq_status st = prepare(pg, pr, pg->o->cfg[fi], &spec, nsteps, &k1, w, err);
+    int nsteps, k1;
+    lhq_status st = prepare(pg, pr, fi, n, duration, &nsteps, &k1, w, err);
     if (st)
         return st;
     sim_plot sp = {nsteps + 1, malloc(sizeof(double) * (size_t)(nsteps + 1)),
@@ -285,10 +240,8 @@ static void cell(FILE *h, const char *fmt, double v)
 static lhq_status input_row(lhq_report_page *pg, const lhq_preset *pr, int fi, double n,
                             double duration, sim_work *w, lhq_error *err)
 {
-    const lhq_turn_spec spec = {LHQ_TURN_LOAD_FACTOR, n};
-    const int nsteps = (int)floor(duration / SIM_DT + 1e-9);
-    int k1;
-    lhq_status st = prepare(pg, pr, pg->o->cfg[fi], &spec, nsteps, &k1, w, err);
+    int nsteps, k1;
+    lhq_status st = prepare(pg, pr, fi, n, duration, &nsteps, &k1, w, err);
     if (st)
         return st;
     FILE *h = pg->html;
