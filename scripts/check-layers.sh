@@ -34,6 +34,12 @@ for h in "$root"/include/loadhq/*.h; do
   grep -q '^LHQ_BEGIN_DECLS' "$h" && grep -q '^LHQ_END_DECLS' "$h" ||
     fail "include/loadhq/$(basename "$h") lacks LHQ_BEGIN_DECLS ... LHQ_END_DECLS (export.h)"
 done
+# loadhq.h includes every public header (it is "the whole API" of the README)
+for h in "$root"/include/loadhq/*.h; do
+  case $(basename "$h") in loadhq.h|export.h) continue ;; esac
+  grep -q "^#include \"loadhq/$(basename "$h")\"" "$root/include/loadhq/loadhq.h" ||
+    fail "include/loadhq/loadhq.h does not include loadhq/$(basename "$h")"
+done
 for d in "$root"/src/*/; do
   l=$(basename "$d")
   [ -n "${rank[$l]:-}" ] || fail "src/$l/ is not a layer of scripts/layers.txt"

@@ -28,6 +28,13 @@
 #include "loadhq/nlmodel.h"
 #include "loadhq/nlfcs.h"
 #include "loadhq/nlsim.h"
+#include "loadhq/nlpoint.h"
+#include "loadhq/nlroll.h"
+#include "loadhq/inputs.h"
+#include "loadhq/presets.h"
+#include "loadhq/simpreset.h"
+#include "loadhq/hqinputs.h"
+#include "loadhq/report.h"
 
 #define LOADHQ_VERSION "0.1.0"
 
