@@ -40,6 +40,10 @@ typedef struct {
  * file defines no such configuration. */
 int lhq_point_config(const lhq_aircraft *ac, const char *name);
 
+/* The model analysed is the bare aircraft (LHQ_FCS_BASIC): p->model = p->basic,
+ * whose inputs are the surfaces themselves (p->surf the identity). */
+void lhq_point_use_basic(lhq_point *p);
+
 /* Trim, linearize and, for a configuration >= 0, close the control
  * system's loop.  A trim beyond the data (lhq_trim_check_data) is refused
  * unless ac->allow_extrapolation.  Under riemer1984:round the 8-state A and B are rounded to

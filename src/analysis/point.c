@@ -11,6 +11,14 @@ int lhq_point_config(const lhq_aircraft *ac, const char *name)
     return i >= 0 ? i : -2;
 }
 
+void lhq_point_use_basic(lhq_point *p)
+{
+    p->model = p->basic;
+    memset(&p->surf, 0, sizeof p->surf);
+    for (int j = 0; j < LHQ_NU_AIRCRAFT; j++)
+        p->surf.d[j][j] = 1.0; /* the inputs are the surfaces */
+}
+
 lhq_status lhq_point_model_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
                               lhq_compat compat, int config, lhq_point_work *ws,
                               lhq_point *out, lhq_error *err)
@@ -24,10 +32,7 @@ lhq_status lhq_point_model_ws(const lhq_aircraft *ac, const lhq_turn_spec *spec,
     if (compat & LHQ_COMPAT_ROUND5)
         lhq_ss_round(&out->basic, 5); /* the printed matrices fed Table 3-1 */
     if (config == LHQ_FCS_BASIC) {
-        out->model = out->basic;
-        memset(&out->surf, 0, sizeof out->surf);
-        for (int j = 0; j < LHQ_NU_AIRCRAFT; j++)
-            out->surf.d[j][j] = 1.0; /* the inputs are the surfaces */
+        lhq_point_use_basic(out);
         return LHQ_OK;
     }
     lhq_accel_rows acc;

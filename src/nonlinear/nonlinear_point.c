@@ -24,10 +24,7 @@ lhq_status lhq_point_model_nltrim(const lhq_aircraft *ac, const lhq_turn_spec *s
             return st;
     }
     if (config == LHQ_FCS_BASIC) {
-        out->model = out->basic;
-        memset(&out->surf, 0, sizeof out->surf);
-        for (int j = 0; j < LHQ_NU_AIRCRAFT; j++)
-            out->surf.d[j][j] = 1.0; /* the inputs are the surfaces */
+        lhq_point_use_basic(out);
         return LHQ_OK;
     }
     if (kind == LHQ_NLPOINT_NUMERICAL) {
