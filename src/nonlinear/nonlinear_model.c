@@ -346,7 +346,7 @@ lhq_status lhq_nltrim_solve(const lhq_aircraft *ac, const lhq_turn_spec *spec,
     double x0[LHQ_NLTRIM_NU] = {lt.alpha, lt.beta, lt.de, lateral == LHQ_NLTRIM_COORDINATED ?
                                 lt.da : 0.0, lt.dr, lt.CD_e * ac->qbar * ac->S /
                                 ac->weight, lt.phi};
-    double al, be, ph, x[LHQ_NL_NX];
+    double al = 0.0, be = 0.0, ph = 0.0, x[LHQ_NL_NX]; /* set on success; for gcc -O3 */
     lhq_nl_controls u;
     if ((st = solve_roots(ac, &c, lt.n, x0, &al, &be, &ph, &u, out, err)))
         return st;
