@@ -15,28 +15,39 @@ import os
 import re
 import subprocess
 import sys
+import threading
+import concurrent.futures
 
 ROOT = "."
 CLI = "build/loadhq"
 DATA = "data/a7d.yaml"
 MINUS = "\u2212"
-_cache = {}
+# one BLAS thread per CLI run: the runs themselves go in parallel (main)
+CLI_ENV = dict(os.environ, OPENBLAS_NUM_THREADS="1")
+_cache = {}                      # args -> Future of the CLI's JSON (or its error)
+_cache_lock = threading.Lock()
 
 
 def run(*args):
-    """The CLI's JSON output for args (run from the repository root), cached."""
+    """The CLI's JSON output for args (run from the repository root), cached.
+
+    Blocks are generated on several threads (main); the first to ask for a command
+    runs it, the others wait for its result, so that no command runs twice."""
     key = tuple(args)
-    if key not in _cache:
+    with _cache_lock:
+        fut = _cache.get(key)
+        owner = fut is None
+        if owner:
+            fut = _cache[key] = concurrent.futures.Future()
+    if owner:
         fmt = ["--format", "json"] if args[0] in ("linearize", "nllinearize") else ["--json"]
         try:
             out = subprocess.run([CLI] + list(args) + fmt, cwd=ROOT, check=True,
-                                 stdout=subprocess.PIPE).stdout
-            _cache[key] = json.loads(out)
+                                 stdout=subprocess.PIPE, env=CLI_ENV).stdout
+            fut.set_result(json.loads(out))
         except (subprocess.CalledProcessError, ValueError) as e:
-            _cache[key] = e   # a failed command is run once, every block using it fails
-    if isinstance(_cache[key], Exception):
-        raise _cache[key]
-    return _cache[key]
+            fut.set_exception(e)   # a failed command is run once, every block using it fails
+    return fut.result()
 
 
 def modes(compat, fcs="basic,mechanical,full", n="1,2,3"):
@@ -673,9 +684,15 @@ def main(argv):
         BLOCKS.update(ns["BLOCKS"])
         for check_fn in ns.get("CHECKS", []):
             errors += check_fn()
+    # every block's text first, on a few threads: the CLI runs (the non-linear ones take
+    # about a second each) overlap instead of adding up
+    texts = {f: open(os.path.join(ROOT, f), encoding="utf-8").read() for f in doc_files()}
+    names = sorted({m.group(1) for t in texts.values() for m in MARK.finditer(t)} & set(BLOCKS))
+    with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+        bodies = dict(zip(names, [pool.submit(BLOCKS[n]) for n in names]))
     for f in doc_files():
         path = os.path.join(ROOT, f)
-        text = open(path, encoding="utf-8").read()
+        text = texts[f]
 
         def repl(m):
             name = m.group(1)
@@ -684,7 +701,7 @@ def main(argv):
                 return m.group(0)
             seen.add(name)
             try:
-                body = BLOCKS[name]()
+                body = bodies[name].result()
             except (subprocess.CalledProcessError, KeyError, IndexError, ValueError,
                     TypeError) as e:
                 # the CLI failed or its JSON changed shape: name the block, keep the text

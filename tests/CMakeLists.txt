@@ -33,9 +33,11 @@ add_test(NAME cli_errors
 add_test(NAME cli_milspec
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_milspec.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
-add_test(NAME cli_outputs
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:loadhq_cli>
-          ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
+foreach(part linear nonlinear)
+  add_test(NAME cli_outputs_${part}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:loadhq_cli>
+            ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${part})
+endforeach()
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_errors.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/a7d-flight-test.yaml)

@@ -1,10 +1,13 @@
 #!/usr/bin/env bash
 # CLI outputs: --help on every verb, JSON that parses and carries the
-# documented fields (docs/json.md), CSV headers.  Usage: cli_outputs.sh LOADHQ A7D
+# documented fields (docs/json.md), CSV headers.  Usage: cli_outputs.sh LOADHQ A7D [linear|nonlinear]
 set -u
 bin=$1; a7d=$2
+# PART (optional): linear or nonlinear runs only that half (two ctests, each well
+# inside a per-test timeout); without it, everything
+part=${3:-all}; section=linear
 fails=0; n=0
-check() { n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
+check() { [ "$part" = all ] || [ "$part" = "$section" ] || return 0; n=$((n+1)); if ! eval "$2"; then echo "FAIL: $1"; fails=$((fails+1)); fi; }
 
 for v in trim linearize modes gains eigvec tf bode hqparams sim hq flighttest report nltrim nllinearize nlsim; do
   check "$v --help" "\"$bin\" $v --help | grep -q usage"
@@ -78,6 +81,7 @@ assert p.h2==10 and len(p.imgs)>=64, (p.h2,len(p.imgs))
 missing=[i for i in p.imgs if not os.path.getsize(sys.argv[1]+'/'+i)]
 assert not missing, missing
 \" $tmp/rep"
+section=nonlinear
 # non-linear verbs (issue 6)
 check "nltrim --json fields" "\"$bin\" nltrim \"$a7d\" --n 1,3 --json | pyjson \"c=d['cases']; assert len(c)==2; [c[1][k] for k in ['alpha_deg','beta_deg','theta_deg','phi_deg','p_deg_s','q_deg_s','r_deg_s','delta_e_deg','delta_r_deg','delta_a_deg','thrust_lb','a_y_ft_s2','n_z_g','residuals']]; assert abs(c[1]['alpha_deg']-c[1]['linear']['alpha_deg'])<0.02*c[1]['linear']['alpha_deg']; assert max(abs(r) for r in c[1]['residuals'])<1e-10; assert d['lateral']=='coordinated'\""
 check "nltrim zero-aileron has delta_a 0" "\"$bin\" nltrim \"$a7d\" --n 2 --lateral zero-aileron --json | pyjson \"c=d['cases'][0]; assert abs(c['delta_a_deg'])<1e-9 and abs(c['a_y_ft_s2'])>1e-6\""
