@@ -1,6 +1,5 @@
 /* loadhq flighttest — predictions beside the measured values of a flight test. */
 #include "verb.h"
-#include "datadir.h"
 
 #include <math.h>
 #include <stdlib.h>
@@ -13,8 +12,8 @@ static const char ft_help[] =
     "\n"
     "Predicted against measured, with differences: equilibrium alpha, p, q, r in the\n"
     "steady turns, and short-period / dutch-roll omega_n, zeta, T_d, n/alpha, |phi/beta|\n"
-    "at the measured load factor and configuration.  --data defaults to\n"
-    "a7d-flight-test.yaml of the data directory (seed Tables 4-2, 4-3).  The\n"
+    "at the measured load factor and configuration.  --data defaults to the\n"
+    "flight test the aircraft file names (report.flight_test).  The\n"
     "predictions use the aircraft file's weight.";
 
 static int ft_json(const cli_ctx *c, const lhq_flighttest *ft, const lhq_ft_row *rows, int nr)
@@ -60,7 +59,11 @@ static void ft_text(const cli_ctx *c, const lhq_flighttest *ft, const lhq_ft_row
 
 static int ft_run(cli_ctx *c)
 {
-    const char *data = c->o.ftdata ? c->o.ftdata : cli_data_file("flighttest", "a7d-flight-test.yaml");
+    /* the measured data belong to the aircraft: its package names them */
+    const char *data = c->o.ftdata ? c->o.ftdata : c->ac->report.flight_test;
+    if (!data[0])
+        return cli_usage(c, "--data: %s names no flight test (report.flight_test); give --data FILE",
+                         c->o.file);
     lhq_flighttest *ft = malloc(sizeof *ft);
     lhq_point *p = malloc(sizeof *p);
     lhq_ft_row *rows = malloc(sizeof *rows * LHQ_FT_ROWS_MAX);

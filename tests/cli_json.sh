@@ -16,6 +16,7 @@ pyjson() { python3 -c "import json,sys; d=json.load(sys.stdin); $1"; }
 # a copy of the A-7D under a Latin-1 name: caf<E9>.yaml, not valid UTF-8
 lat="$tmp/$(printf 'caf\xe9').yaml"
 cp "$a7d" "$lat"
+cp "$(dirname "$a7d")/a7d-flight-test.yaml" "$tmp/" # the flight test the package names
 export LHQ_LATIN1_PATH="$lat"
 check "trim: a Latin-1 path becomes U+FFFD" "\"$bin\" trim \"$lat\" --n 1,2 --json | pyjson \"import os; w=os.environb[b'LHQ_LATIN1_PATH'].decode('utf-8','replace'); assert d['file']==w and w.endswith('caf\\ufffd.yaml') and len(d['cases'])==2, d['file']\""
 # ill-formed sequences of every kind (overlong, surrogate, beyond U+10FFFF, truncated,
