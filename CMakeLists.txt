@@ -98,7 +98,7 @@ set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/r
                      src/report/report_flighttest.c src/report/report_hq.c
                      src/report/report_bode.c src/report/report_sim.c
                      src/report/report_nonlinear.c src/report/report_nlsim.c
-                     src/report/report_sweep.c)
+                     src/report/report_sweep.c src/report/report_glance.c)
 # libloadhq is compiled once (position-independent, symbols hidden unless a
 # public header exports them: include/loadhq/export.h) and linked twice: the
 # shared library that is installed and that the CLI uses, and a static one

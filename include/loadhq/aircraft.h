@@ -202,6 +202,13 @@ typedef struct {
         char sweep_configs[LHQ_REPORT_MAX_CONFIGS + 1][LHQ_NAME_MAX];
         long sweep_samples;  /* Monte Carlo samples per grid point (0: none) */
         unsigned long long sweep_seed; /* their seed (1) */
+        /* issue 14: report.riemer1984 (default false): the thesis reproduction
+         * (riemer1984 trim tables, seed figures F1-F46, differences from the
+         * thesis) appears only for a package that asks for it */
+        int thesis_reproduction;
+        /* issue 14: report.class, report.category override handling_qualities
+         * for the report's levels ("": the package's) */
+        char hq_class[LHQ_NAME_MAX], hq_category[LHQ_NAME_MAX];
     } report;
 } lhq_aircraft;
 

@@ -19,7 +19,7 @@ static int safe_name(const char *s)
 
 /* the page's order (the table of contents of lhq_rep_head) */
 static lhq_status (*const sections[])(lhq_report_page *, lhq_error *) = {
-    lhq_rep_sec_trim, lhq_rep_sec_matrices, lhq_rep_sec_modes, lhq_rep_sec_eigvec,
+    lhq_rep_sec_glance, lhq_rep_sec_trim, lhq_rep_sec_matrices, lhq_rep_sec_modes, lhq_rep_sec_eigvec,
     lhq_rep_sec_bode, lhq_rep_sec_sim, lhq_rep_sec_hq, lhq_rep_sec_flighttest, lhq_rep_sec_nl,
     lhq_rep_sec_sweep, lhq_rep_sec_diff};
 
@@ -62,6 +62,7 @@ lhq_status lhq_report_write(const lhq_aircraft *ac, const lhq_report_opts *o,
         return lhq_error_set(err, LHQ_ENOMEM, "out of memory");
     pg->ac = ac;
     pg->o = o;
+    pg->thesis = ac->report.thesis_reproduction;
     pg->f.t = t;
     pg->f.force = o->force;
     pg->f.tmpfd = -1;

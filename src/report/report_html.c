@@ -120,3 +120,14 @@ lhq_status lhq_rep_img(lhq_report_page *pg, const char *name, const char *alt, c
     fputs("\">\n", h);
     return LHQ_OK;
 }
+
+/* STUB (issue 14, H1b): the figure grid's container */
+void lhq_rep_grid_begin(lhq_report_page *pg)
+{
+    (void)pg;
+}
+
+void lhq_rep_grid_end(lhq_report_page *pg)
+{
+    (void)pg;
+}

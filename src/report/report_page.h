@@ -15,6 +15,8 @@ struct lhq_report_page {
     const lhq_report_opts *o;
     lhq_point *pts;  /* o->ncases x o->nf points (modes, pole map) */
     lhq_point *work; /* three points of scratch (matrices, differences) */
+    int thesis;      /* issue 14: the package asks for the riemer1984 reproduction
+                      * (report.riemer1984): thesis tables, F1-F46, differences */
 };
 
 /* report_html.c */
@@ -56,5 +58,12 @@ lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err);
 lhq_status lhq_rep_sec_nl(lhq_report_page *pg, lhq_error *err);
 /* report_sweep.c: the envelope sweep report.sweep asks for (issue 13) */
 lhq_status lhq_rep_sec_sweep(lhq_report_page *pg, lhq_error *err);
+/* report_glance.c: "handling qualities at a glance", first after the head
+ * (issue 14 item 2): worst level per criterion x n x configuration, the
+ * modes' omega_n / zeta trends with n */
+lhq_status lhq_rep_sec_glance(lhq_report_page *pg, lhq_error *err);
+/* report_html.c: a grid of figures (lhq_rep_img inside it) */
+void lhq_rep_grid_begin(lhq_report_page *pg);
+void lhq_rep_grid_end(lhq_report_page *pg);
 
 #endif
