@@ -220,6 +220,8 @@ static const struct {
     {"--unlimit", offsetof(cli_opts, unlimit)},
     {"--alpha-tables", offsetof(cli_opts, alpha_tables)},
     {"--seed-figure", offsetof(cli_opts, seed_figure)},
+    {"--nichols", offsetof(cli_opts, nichols)},
+    {"--phase-branch", offsetof(cli_opts, phase_branch)},
     {"--form", offsetof(cli_opts, form)},
     {"--axes", offsetof(cli_opts, axes)},
     {"--manoeuvre", offsetof(cli_opts, manoeuvre_arg)},

@@ -24,6 +24,8 @@ typedef struct {
     const char *w;        /* frequency range lo:hi:count, rad/s */
     const char *plot;     /* figure file (.svg, .png, .pdf) */
     const char *seed_figure;
+    const char *nichols;      /* bode: Nichols chart file (.svg, .png, .pdf) */
+    const char *phase_branch; /* bode: conventional | seed */
     const char *mode;     /* a mode name (eigvec --plot) */
     const char *input, *on, *preset; /* sim: excitation kind, input name, preset */
     const char *input_csv, *x0, *ic; /* sim: input history file, initial state, mode IC */

@@ -9,7 +9,7 @@
 
 static const char *const bode_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                         "--out", "--in", "--w", "--plot", "--csv", "--json",
-                                        "--seed-figure", NULL};
+                                        "--seed-figure", "--nichols", "--phase-branch", NULL};
 
 /* The figure list of --seed-figure: the seed's Appendix F (docs/figures.md). */
 
@@ -38,6 +38,7 @@ typedef struct {
     char unit_out[LHQ_NAME_MAX], unit_in[LHQ_NAME_MAX];
     lhq_figure_case fig;             /* --seed-figure: its case, and the aircraft file */
     char aircraft[LHQ_PATH_MAX];
+    lhq_phase_branch branch;         /* --phase-branch (bode_run: its default) */
 } bode_state;
 
 /* The figure list of --seed-figure: the one the package (FILE, or the shipped
@@ -114,6 +115,17 @@ static int bode_check(cli_ctx *c)
         return cli_missing_file(c);
     if (!o->out || !o->in)
         return cli_usage(c, "give --out and --in (or --seed-figure)");
+    if (o->phase_branch && strcmp(o->phase_branch, "seed") == 0)
+        st->branch = LHQ_PHASE_SEED;
+    else if (o->phase_branch && strcmp(o->phase_branch, "conventional") == 0)
+        st->branch = LHQ_PHASE_CONVENTIONAL;
+    else if (o->phase_branch)
+        return cli_usage(c, "--phase-branch: expected conventional or seed (got '%s')",
+                         o->phase_branch);
+    lhq_fig_format ff;
+    lhq_error fe;
+    if (o->nichols && lhq_fig_format_of(o->nichols, &ff, &fe) != LHQ_OK)
+        return cli_usage(c, "--nichols: %s", fe.msg + strlen("plot: "));
     st->lo = 0.01;
     st->hi = 100.0;
     st->npts = 500;
@@ -159,19 +171,16 @@ static int bode_curve(cli_ctx *c, bode_state *st, int k, lhq_point *p, lhq_freq_
     if (!mag || !ph)
         return CLI_EDATA;
     st->ncurve = k + 1;
-    for (int i = 0; i < npts; i++) {
-        lhq_status bs = lhq_bode_point(fw, &t, st->om[i], &mag[i], &ph[i]);
-        if (bs == LHQ_ESINGULAR) {
-            mag[i] = ph[i] = NAN; /* a pole on the j omega axis: a gap */
-        } else if (bs != LHQ_OK) {
-            lhq_error_set(&e, bs, "%s: bode: the response of %s to %s at %g rad/s is not "
-                          "finite (the model overflows double precision)", c->ac->source,
-                          o->out, o->in, st->om[i]);
-            return cli_fail(&e);
-        }
-        if (fy != 1.0)
-            mag[i] += 20.0 * log10(fy);
+    int bad; /* a pole on the j omega axis: NaN, a gap */
+    lhq_status bs = lhq_bode_curve(fw, &t, st->branch, npts, st->om, mag, ph, &bad);
+    if (bs != LHQ_OK) {
+        lhq_error_set(&e, bs, "%s: bode: the response of %s to %s at %g rad/s is not "
+                      "finite (the model overflows double precision)", c->ac->source,
+                      o->out, o->in, st->om[bad >= 0 ? bad : 0]);
+        return cli_fail(&e);
     }
+    for (int i = 0; fy != 1.0 && i < npts; i++)
+        mag[i] += 20.0 * log10(fy);
     snprintf(st->labels[k], sizeof st->labels[k], "%g/%s", p->trim.n, c->fnames[k % nf]);
     return CLI_OK;
 }
@@ -191,7 +200,13 @@ static int bode_plot(const cli_ctx *c, const bode_state *st)
         pp[k] = st->ph[k];
     }
     lhq_error e;
-    if (lhq_plot_bode(c->o.plot, title, st->ncurve, lp, st->npts, st->om, mp, pp, &e) != LHQ_OK)
+    if (c->o.plot &&
+        lhq_plot_bode(c->o.plot, title, st->ncurve, lp, st->npts, st->om, mp, pp, &e) != LHQ_OK)
+        return cli_fail(&e);
+    char ntitle[440];
+    snprintf(ntitle, sizeof ntitle, "Nichols chart, %s", title);
+    if (c->o.nichols && lhq_plot_nichols(c->o.nichols, ntitle, st->ncurve, lp, st->npts, st->om,
+                                         mp, pp, &e) != LHQ_OK)
         return cli_fail(&e);
     return CLI_OK;
 }
@@ -286,15 +301,21 @@ static int bode_run(cli_ctx *c)
     if (c->o.seed_figure && c->ac->aero_kind == LHQ_AERO_TABLES) /* issue 12 */
         return cli_refuse_tables(c, "a seed figure reproduces the A-7D of riemer1984");
     bode_state *st = c->state;
+    /* the phase's default branch (docs/figures.md, "Phase"), once the profile is
+     * resolved: the seed's for its figures and its whole profile, so that the
+     * thesis reproduction is unchanged */
+    if (!c->o.phase_branch)
+        st->branch = c->o.seed_figure || c->o.compat == LHQ_COMPAT_RIEMER1984
+                         ? LHQ_PHASE_SEED : LHQ_PHASE_CONVENTIONAL;
     st->om = malloc(sizeof(double) * (size_t)st->npts);
     int rc = st->om ? bode_curves(c, st) : CLI_EDATA;
-    if (rc == CLI_OK && c->o.plot)
+    if (rc == CLI_OK && (c->o.plot || c->o.nichols))
         rc = bode_plot(c, st);
     if (rc == CLI_OK && cli_format_is(c, "csv"))
         bode_csv(st);
     else if (rc == CLI_OK && cli_format_is(c, "json"))
         rc = bode_json(c, st);
-    else if (rc == CLI_OK && !c->o.plot)
+    else if (rc == CLI_OK && !c->o.plot && !c->o.nichols)
         bode_text(c, st);
     for (int k = 0; k < LHQ_PLOT_MAX_SERIES; k++) {
         free(st->mag[k]);

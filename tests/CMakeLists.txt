@@ -44,8 +44,11 @@ foreach(t
     test_sweep_figures)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE lhq_testref)
-  if(t STREQUAL "test_report" OR t STREQUAL "test_sweep_figures")
+  if(t STREQUAL "test_report" OR t STREQUAL "test_sweep_figures" OR t STREQUAL "test_figures")
     target_link_libraries(${t} PRIVATE loadhq_plot_static) # the report layer draws figures
+  endif()
+  if(t STREQUAL "test_figures")
+    target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src) # plot/fig_layout.h
   endif()
   if(t STREQUAL "test_mach_tables" OR t STREQUAL "test_trimroute")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src) # model/mach_tables.h

@@ -144,5 +144,19 @@ typedef struct {
 lhq_status lhq_plot_cloud(const char *path, const char *title, const lhq_cloud_chart *c,
                           lhq_error *err);
 
+/* Nichols chart (src/plot/nichols.c, issue 14 item 4): gain (dB) against
+ * phase (deg) of the same curves as lhq_plot_bode (the phase on the branch
+ * the caller computed it), the grid on the labelled ticks of both axes, each
+ * curve marked at the decades of frequency it passes (and at 2 and 5 times
+ * them when it spans fewer than three), labelled in rad/s beside the
+ * marker where a label fits without covering another (lhq_fig_place_labels);
+ * the critical points (-180 + 360 k deg, 0 dB) inside the axes marked.  A
+ * NaN point (a pole on the j omega axis) is a gap.  Refused as lhq_plot_bode
+ * (series, points, nothing finite) and for omega not positive and increasing. */
+lhq_status lhq_plot_nichols(const char *path, const char *title, int nseries,
+                            const char *const *labels, int npts, const double *omega,
+                            const double *const *mag_db, const double *const *phase_deg,
+                            lhq_error *err);
+
 LHQ_END_DECLS
 #endif

@@ -83,5 +83,24 @@ lhq_status lhq_freq_eval(lhq_freq_work *w, double omega, double *re, double *im)
 lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
                           double *phase_deg);
 
+/* The branch of a phase curve (issue 14 item 4; docs/figures.md, "Phase"). */
+typedef enum {
+    /* each factor's argument continuous in omega, the curve shifted by the
+     * multiple of 360 deg that puts its phase at its lowest frequency in
+     * (-180, 180] */
+    LHQ_PHASE_CONVENTIONAL = 0,
+    /* lhq_bode_point's, as the seed drew its Figures F1-F46 (riemer1984) */
+    LHQ_PHASE_SEED
+} lhq_phase_branch;
+
+/* A curve: magnitude (dB) and phase (deg) at omega[0 .. n-1] on `branch`
+ * (the seed branch: lhq_bode_point's values bit for bit).  A pole on the
+ * j omega axis at omega[i]: mag_db[i] and phase_deg[i] NaN (a gap), and the
+ * lowest frequency is that of the finite points.  LHQ_EVALUE when the
+ * response at a point is not finite, *bad its index (-1 otherwise).  No
+ * allocation. */
+lhq_status lhq_bode_curve(lhq_freq_work *w, const lhq_tf *tf, lhq_phase_branch branch, int n,
+                          const double *omega, double *mag_db, double *phase_deg, int *bad);
+
 LHQ_END_DECLS
 #endif

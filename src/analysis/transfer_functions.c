@@ -452,22 +452,76 @@ lhq_status lhq_freq_eval(lhq_freq_work *w, double omega, double *re, double *im)
     return isfinite(*re) && isfinite(*im) ? LHQ_OK : LHQ_EVALUE;
 }
 
-lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
-                          double *phase_deg)
+/* The phase of the factors at omega (rad): arg K + sum arg(j omega - z) -
+ * sum arg(j omega - p).  seed: each argument atan2's, in (-pi, pi], as
+ * lhq_bode_point has always drawn it (the seed's figures), which jumps by
+ * 2 pi where omega passes the imaginary part of a root right of the axis;
+ * continuous: the argument of such a root (-re < 0) taken in (pi/2, 3 pi/2)
+ * instead, where j omega - r moves on a vertical line left of the origin
+ * and never meets the cut, so every factor is continuous in omega (a root
+ * on the axis keeps its genuine 180-degree step). */
+static double factor_phase(const lhq_tf *tf, double omega, int continuous)
+{
+    double ph = tf->gain < 0 ? LHQ_PI : 0.0;
+    for (int i = 0; i < tf->nzeros; i++) {
+        double a = atan2(omega - tf->zero_im[i], -tf->zero_re[i]);
+        ph += continuous && -tf->zero_re[i] < 0 && a < 0 ? a + 2.0 * LHQ_PI : a;
+    }
+    for (int i = 0; i < tf->npoles; i++) {
+        double a = atan2(omega - tf->pole_im[i], -tf->pole_re[i]);
+        ph -= continuous && -tf->pole_re[i] < 0 && a < 0 ? a + 2.0 * LHQ_PI : a;
+    }
+    return ph;
+}
+
+static lhq_status bode_point_on(lhq_freq_work *w, const lhq_tf *tf, double omega,
+                                int continuous, double *mag_db, double *phase_deg)
 {
     double re, im;
     lhq_status st = lhq_freq_eval(w, omega, &re, &im);
     if (st)
         return st;
     *mag_db = 20.0 * log10(hypot(re, im));
-    /* branch from the factors: arg K + sum arg(jw - z) - sum arg(jw - p) */
-    double ph = tf->gain < 0 ? LHQ_PI : 0.0;
-    for (int i = 0; i < tf->nzeros; i++)
-        ph += atan2(omega - tf->zero_im[i], -tf->zero_re[i]);
-    for (int i = 0; i < tf->npoles; i++)
-        ph -= atan2(omega - tf->pole_im[i], -tf->pole_re[i]);
+    /* the branch from the factors, the value from G itself */
+    double ph = factor_phase(tf, omega, continuous);
     double meas = atan2(im, re), dlt = remainder(meas - ph, 2.0 * LHQ_PI);
     *phase_deg = (ph + dlt) / LHQ_DEG;
     /* |G| = 0 exactly (-inf dB) or a non-finite phase: no point to report */
     return isfinite(*mag_db) && isfinite(*phase_deg) ? LHQ_OK : LHQ_EVALUE;
+}
+
+lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
+                          double *phase_deg)
+{
+    return bode_point_on(w, tf, omega, 0, mag_db, phase_deg);
+}
+
+lhq_status lhq_bode_curve(lhq_freq_work *w, const lhq_tf *tf, lhq_phase_branch branch, int n,
+                          const double *omega, double *mag_db, double *phase_deg, int *bad)
+{
+    const int cont = branch == LHQ_PHASE_CONVENTIONAL;
+    int lowest = -1;
+    *bad = -1;
+    for (int i = 0; i < n; i++) {
+        lhq_status st = bode_point_on(w, tf, omega[i], cont, &mag_db[i], &phase_deg[i]);
+        if (st == LHQ_ESINGULAR) {
+            mag_db[i] = phase_deg[i] = NAN; /* a pole on the j omega axis: a gap */
+            continue;
+        }
+        if (st) {
+            *bad = i;
+            return st;
+        }
+        if (lowest < 0 || omega[i] < omega[lowest])
+            lowest = i;
+    }
+    if (!cont || lowest < 0)
+        return LHQ_OK;
+    /* the multiple of 360 deg that puts the lowest frequency's phase in
+     * (-180, 180]; a phase within 1e-9 deg of +180 (a negative gain alone,
+     * rounding) counts as 180, not as -180 */
+    const double shift = 360.0 * floor((180.0 + 1e-9 - phase_deg[lowest]) / 360.0);
+    for (int i = 0; shift != 0.0 && i < n; i++)
+        phase_deg[i] += shift; /* NaN gaps stay NaN */
+    return LHQ_OK;
 }

@@ -5,6 +5,7 @@
 #include "loadhq/units.h"
 #include "io/file_io.h"
 #include "plot/fig_internal.h"
+#include "plot/fig_layout.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -313,6 +314,55 @@ static void legend(int n, const char *const *labels, double x0, double y0, doubl
     }
 }
 
+/* A legend on a white, slightly transparent box (the curves beneath show
+ * through faintly, the names read), in the current viewport's normalized
+ * coordinates: x0, y0 the first line's start, dy the spacing. */
+static void legend_boxed(int n, const char *const *labels, double x0, double y0, double dy)
+{
+    int wmax = 0;
+    for (int i = 0; i < n; i++)
+        if (lhq_fig_text_chars(labels[i]) > wmax)
+            wmax = lhq_fig_text_chars(labels[i]);
+    PLFLT lx, ly, vx0, vx1, vy0, vy1;
+    lhq_fig_line_size(&lx, &ly, NULL);
+    plgvpd(&vx0, &vx1, &vy0, &vy1);
+    /* the text's width in the viewport's normalized x, from lines of the page */
+    const double tw = lhq_fig_text_lines(wmax) * lx / (vx1 - vx0);
+    const double hy = 0.8 * ly / (vy1 - vy0);
+    plwind(0, 1, 0, 1);
+    PLFLT bx[4] = {x0 - 0.015, x0 + 0.075 + tw, x0 + 0.075 + tw, x0 - 0.015};
+    PLFLT by[4] = {y0 + hy, y0 + hy, y0 - (n - 1) * dy - hy, y0 - (n - 1) * dy - hy};
+    plscol0a(15, 255, 255, 255, 0.85);
+    plcol0(15);
+    plfill(4, bx, by);
+    plcol0(9);
+    PLFLT cx[5] = {bx[0], bx[1], bx[2], bx[3], bx[0]}, cy[5] = {by[0], by[1], by[2], by[3], by[0]};
+    plline(5, cx, cy);
+    legend(n, labels, x0, y0, dy);
+}
+
+/* Minor ticks between the labelled ones: 15 deg for 30, 45 and 90-degree
+ * steps, quarters of 180 and 360; halves or fifths of a dB step. */
+static int minor_ticks(double step, int phase)
+{
+    if (phase)
+        return step <= 90 ? (int)(step / 15 + 0.5) : 4;
+    return step == 10 || step == 40 ? 2 : step == 20 || step == 200 ? 4 : 5;
+}
+
+/* A panel's axes: x log10 frequency (decades) or linear, y linear, the grid
+ * on the labelled ticks of both (xstep 0: decades). */
+static void grid_box(double x0, double x1, double xstep, int xlog, int xnum, double y0,
+                     double y1, double ystep, int ysub)
+{
+    plwind(x0, x1, y0, y1);
+    plcol0(9);
+    plbox(xlog ? "gl" : "g", xstep, 0, "g", ystep, 0);
+    plcol0(1);
+    plbox(xlog ? (xnum ? "bclnst" : "bclst") : (xnum ? "bcnst" : "bcst"), xstep, 0, "bcnstv",
+          ystep, ysub);
+}
+
 lhq_status lhq_plot_bode(const char *path, const char *title, int ns, const char *const *labels,
                          int npts, const double *omega, const double *const *mag,
                          const double *const *phase, lhq_error *err)
@@ -335,10 +385,9 @@ lhq_status lhq_plot_bode(const char *path, const char *title, int ns, const char
         }
     if (!(mmax >= mmin) || !(pmax >= pmin))
         return lhq_error_set(err, LHQ_EVALUE, "plot: no finite points to draw");
-    mmin = 10 * floor(mmin / 10 - 0.05);
-    mmax = 10 * ceil(mmax / 10 + 0.05);
-    pmin = 45 * floor(pmin / 45 - 0.05);
-    pmax = 45 * ceil(pmax / 45 + 0.05);
+    /* the limits multiples of the tick step, so grid lines sit on the ticks */
+    const double mstep = lhq_fig_db_axis(&mmin, &mmax);
+    const double pstep = lhq_fig_phase_axis(&pmin, &pmax);
     fig_out fo;
     lhq_status st = begin(&fo, path, 900, 800, err);
     if (st)
@@ -346,15 +395,29 @@ lhq_status lhq_plot_bode(const char *path, const char *title, int ns, const char
     PLFLT x[4096], y[4096];
     int n = npts > 4096 ? 4096 : npts;
     pladv(0);
+    /* margins in lines of text (pllab: title 2 lines above the box, x label
+     * 3.2 below, y label 5 left; each glyph about 1.3 lines tall), so the
+     * labels fit whatever the page */
+    double lx, ly;
+    lhq_fig_line_size(&lx, &ly, NULL);
+    const double left = 7.0 * lx, right = 1.0 - 2.5 * lx, top = 1.0 - 4.0 * ly,
+                 bottom = 5.2 * ly, gap = 3.6 * ly, ph = 0.5 * (top - bottom - gap);
+    const double tscale = lhq_fig_fit_scale(lhq_fig_text_chars(title), 0.96);
     for (int panel = 0; panel < 2; panel++) {
-        plvpor(0.12, 0.95, panel ? 0.08 : 0.55, panel ? 0.45 : 0.90);
-        plwind(lo, hi, panel ? pmin : mmin, panel ? pmax : mmax);
-        plcol0(9);
-        plbox("g", 0, 0, "g", 0, 0);
-        plcol0(1);
-        plbox("bclnst", 0, 0, "bcnstv", panel ? 45 : 0, 0);
-        lab_title(panel ? "frequency #gw (rad/s)" : "", panel ? "phase (deg)" : "magnitude (dB)",
-                  panel ? "" : title);
+        if (panel)
+            plvpor(left, right, bottom, bottom + ph);
+        else
+            plvpor(left, right, top - ph, top);
+        grid_box(lo, hi, 0, 1, 1, panel ? pmin : mmin, panel ? pmax : mmax,
+                 panel ? pstep : mstep, minor_ticks(panel ? pstep : mstep, panel));
+        if (panel) {
+            lab_title("frequency #gw (rad/s)", "phase (deg)", "");
+        } else {
+            lab_title("", "magnitude (dB)", "");
+            plschr(0, tscale);
+            mtex_plain("t", 1.5 / tscale, 0.5, 0.5, title);
+            plschr(0, 1.0);
+        }
         for (int s = 0; s < ns; s++) {
             for (int i = 0; i < n; i++) {
                 x[i] = log10(omega[i]);
@@ -365,10 +428,8 @@ lhq_status lhq_plot_bode(const char *path, const char *title, int ns, const char
             plline(n, x, y);
             plwidth(1.0);
         }
-        if (panel == 0 && ns > 1)
-            legend(ns, labels, 0.72, 0.92, 0.07);
-        else if (panel == 0)
-            legend(1, labels, 0.72, 0.92, 0.07);
+        if (panel == 0)
+            legend_boxed(ns, labels, 0.72, 0.92, 0.07);
     }
     return finish(&fo, err);
 }

@@ -1,0 +1,128 @@
+/* loadhq — layout helpers of the plot layer (see fig_layout.h). */
+#include "plot/fig_layout.h"
+
+#include <math.h>
+#include <plplot/plplot.h>
+
+int lhq_fig_boxes_overlap(const lhq_fig_box *a, const lhq_fig_box *b)
+{
+    return a->x0 < b->x1 && b->x0 < a->x1 && a->y0 < b->y1 && b->y0 < a->y1;
+}
+
+static int inside(const lhq_fig_box *b, const lhq_fig_box *frame)
+{
+    return b->x0 >= frame->x0 && b->x1 <= frame->x1 && b->y0 >= frame->y0 &&
+           b->y1 <= frame->y1;
+}
+
+int lhq_fig_place_labels(int n, const double *x, const double *y, const double *w,
+                         const double *h, double r, double gap, const lhq_fig_box *frame,
+                         lhq_fig_box *box, int *ring)
+{
+    /* right first (where a reader looks for a point's name), then round the
+     * point counter-clockwise */
+    static const int dir[8][2] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
+                                  {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
+    static const double far[3] = {1.0, 2.0, 4.0};
+    int placed = 0;
+    for (int i = 0; i < n; i++) {
+        ring[i] = 0;
+        for (int k = 0; k < 3 && !ring[i]; k++)
+            for (int c = 0; c < 8 && !ring[i]; c++) {
+                const double d = far[k] * (r + gap);
+                const int dx = dir[c][0], dy = dir[c][1];
+                lhq_fig_box b;
+                b.x0 = dx > 0 ? x[i] + d : dx < 0 ? x[i] - d - w[i] : x[i] - 0.5 * w[i];
+                b.y0 = dy > 0 ? y[i] + d : dy < 0 ? y[i] - d - h[i] : y[i] - 0.5 * h[i];
+                b.x1 = b.x0 + w[i];
+                b.y1 = b.y0 + h[i];
+                int ok = inside(&b, frame);
+                for (int j = 0; ok && j < i; j++)
+                    ok = !(ring[j] && lhq_fig_boxes_overlap(&b, &box[j]));
+                for (int j = 0; ok && j < n; j++) {
+                    const lhq_fig_box m = {x[j] - r, y[j] - r, x[j] + r, y[j] + r};
+                    ok = !lhq_fig_boxes_overlap(&b, &m);
+                }
+                if (ok) {
+                    box[i] = b;
+                    ring[i] = k + 1;
+                    placed++;
+                }
+            }
+    }
+    return placed;
+}
+
+double lhq_fig_tick_step(double lo, double hi, const double *steps, int nsteps, int max_ticks)
+{
+    for (int k = 0; k < nsteps; k++) {
+        const double s = steps[k];
+        if (ceil(hi / s) - floor(lo / s) <= max_ticks)
+            return s;
+    }
+    return steps[nsteps - 1];
+}
+
+static double axis(double *lo, double *hi, const double *steps, int nsteps)
+{
+    const double s = lhq_fig_tick_step(*lo, *hi, steps, nsteps, 8);
+    double a = floor(*lo / s) * s, b = ceil(*hi / s) * s;
+    if (b - a < s) { /* a flat curve (a constant, or a single multiple of the step) */
+        a -= s;
+        b += s;
+    }
+    *lo = a;
+    *hi = b;
+    return s;
+}
+
+double lhq_fig_phase_axis(double *lo, double *hi)
+{
+    static const double steps[5] = {30, 45, 90, 180, 360};
+    return axis(lo, hi, steps, 5);
+}
+
+double lhq_fig_db_axis(double *lo, double *hi)
+{
+    static const double steps[7] = {5, 10, 20, 40, 50, 100, 200};
+    return axis(lo, hi, steps, 7);
+}
+
+int lhq_fig_text_chars(const char *s)
+{
+    int n = 0;
+    for (; *s; s++) {
+        if (((unsigned char)*s & 0xC0) == 0x80)
+            continue; /* a continuation byte of a UTF-8 character */
+        if (s[0] == '#' && s[1] == '#')
+            s++;
+        n++;
+    }
+    return n;
+}
+
+void lhq_fig_line_size(double *lx, double *ly, double *ht_mm)
+{
+    PLFLT def, ht, x0, x1, y0, y1;
+    plgchr(&def, &ht);
+    plgspa(&x0, &x1, &y0, &y1);
+    *lx = ht / (x1 - x0);
+    *ly = ht / (y1 - y0);
+    if (ht_mm)
+        *ht_mm = ht;
+}
+
+double lhq_fig_text_lines(int nchars)
+{
+    return 0.82 * nchars;
+}
+
+double lhq_fig_fit_scale(int nchars, double avail)
+{
+    double lx, ly;
+    lhq_fig_line_size(&lx, &ly, NULL);
+    const double need = lhq_fig_text_lines(nchars) * lx;
+    if (need <= avail)
+        return 1.0;
+    return fmax(0.5, avail / need);
+}

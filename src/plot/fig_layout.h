@@ -1,0 +1,66 @@
+/* loadhq — layout helpers of the plot layer (issue 14 item 4): margins from
+ * the character height, tick steps on which grid and labels coincide, and
+ * the greedy placement of point labels that do not overlap.  The placement
+ * and the steps are plain geometry (no PLplot), so they are tested alone
+ * (tests/test_figures.c).  Internal to the plot layer. */
+#ifndef LOADHQ_FIG_LAYOUT_H
+#define LOADHQ_FIG_LAYOUT_H
+
+/* A box, x0 <= x1, y0 <= y1, in any one coordinate system. */
+typedef struct {
+    double x0, y0, x1, y1;
+} lhq_fig_box;
+
+/* Whether two boxes overlap (touching edges do not). */
+int lhq_fig_boxes_overlap(const lhq_fig_box *a, const lhq_fig_box *b);
+
+/* Greedy label placement: label i, w[i] x h[i], beside the point (x[i], y[i])
+ * whose marker is a box of half-size r.  Candidate positions, in order: right,
+ * above right, above, above left, left, below left, below, below right of the
+ * marker, at a gap `gap`, then the same eight twice and four times as far.
+ * Each label takes the first candidate that lies inside `frame`, overlaps no
+ * label placed before it and no marker (every point's, the label's own
+ * included), else it is left out.  box[i] the box taken, ring[i] 1, 2 or 3
+ * (the distance; a caller may draw a leader line beyond the first), 0 when
+ * left out.  Returns the number placed.  Labels go in the order given, so
+ * the first ones are never left out for later ones. */
+int lhq_fig_place_labels(int n, const double *x, const double *y, const double *w,
+                         const double *h, double r, double gap, const lhq_fig_box *frame,
+                         lhq_fig_box *box, int *ring);
+
+/* The tick step of a linear axis over [lo, hi] from steps[0 .. nsteps-1]
+ * (increasing): the smallest that gives at most max_ticks intervals (the
+ * largest if none does); the axis limits are then floor(lo / step) * step
+ * and ceil(hi / step) * step, so that grid lines, ticks and labels coincide. */
+double lhq_fig_tick_step(double lo, double hi, const double *steps, int nsteps, int max_ticks);
+
+/* The phase axis (deg): steps 30, 45, 90, 180 or 360, at most 8 intervals;
+ * *lo and *hi widened to multiples of the step (an empty range by one step
+ * each side). */
+double lhq_fig_phase_axis(double *lo, double *hi);
+
+/* The decibel axis: steps 5, 10, 20, 40, 50, 100, 200, at most 8 intervals,
+ * the limits widened as lhq_fig_phase_axis's. */
+double lhq_fig_db_axis(double *lo, double *hi);
+
+/* Characters of a UTF-8 string as drawn (a PLplot escape "##" one glyph). */
+int lhq_fig_text_chars(const char *s);
+
+/* What follows needs PLplot and an open figure (after pladv). */
+
+/* One line of text at the current character height, as a fraction of the
+ * page's width (*lx) and height (*ly): margins in lines fit the labels
+ * whatever the page size.  *ht_mm the character height in mm. */
+void lhq_fig_line_size(double *lx, double *ly, double *ht_mm);
+
+/* The width of `nchars` characters in lines (DejaVu Sans, cairo's default
+ * face: digits 0.82 of PLplot's character height, measured from the SVG;
+ * capitals up to 1.2, so long capitalised text is under-estimated). */
+double lhq_fig_text_lines(int nchars);
+
+/* The character scale (plschr) that fits `nchars` characters across a
+ * fraction `avail` of the page: 1 if they fit, else smaller, never below
+ * 0.5. */
+double lhq_fig_fit_scale(int nchars, double avail);
+
+#endif
