@@ -306,14 +306,14 @@ static void test_branches_a7d(void **state)
 
 /* ---- layout (src/plot/fig_layout.c) ---- */
 
-/* Greedy placement: no two placed boxes overlap, none covers a marker, all
- * lie in the frame; points far apart all get the first position (right). */
+/* Greedy placement: no two placed boxes overlap, none covers a marker or the
+ * box to avoid, all lie in the frame; points far apart all get the first position (right). */
 static void test_label_placement(void **state)
 {
     (void)state;
     enum { N = 60 };
     double x[N], y[N], w[N], h[N];
-    lhq_fig_box box[N], frame = {0, 0, 100, 80};
+    lhq_fig_box box[N], frame = {0, 0, 100, 80}, legend = {60, 60, 100, 80};
     int ring[N];
     unsigned long r = 12345;
     for (int i = 0; i < N; i++) { /* a dense cluster and a spread, deterministic */
@@ -327,7 +327,7 @@ static void test_label_placement(void **state)
         h[i] = 2.5;
     }
     const double rm = 0.8;
-    int placed = lhq_fig_place_labels(N, x, y, w, h, rm, 0.5, &frame, box, ring);
+    int placed = lhq_fig_place_labels(N, x, y, w, h, rm, 0.5, &frame, 1, &legend, box, ring);
     int count = 0;
     for (int i = 0; i < N; i++) {
         if (!ring[i])
@@ -335,6 +335,8 @@ static void test_label_placement(void **state)
         count++;
         assert_true(box[i].x0 >= 0 && box[i].x1 <= 100 && box[i].y0 >= 0 && box[i].y1 <= 80);
         check_close("box width", box[i].x1 - box[i].x0, w[i], 1e-12);
+        assert_false(fmin(box[i].x1, legend.x1) > fmax(box[i].x0, legend.x0) &&
+                     fmin(box[i].y1, legend.y1) > fmax(box[i].y0, legend.y0));
         for (int j = 0; j < N; j++) {
             /* an independent overlap test: the intervals' intersection */
             const lhq_fig_box m = {x[j] - rm, y[j] - rm, x[j] + rm, y[j] + rm};
@@ -349,7 +351,7 @@ static void test_label_placement(void **state)
     assert_true(placed > N / 2); /* most find a place, even in the cluster */
     /* three points far apart: each to the right of its marker, at the gap */
     double fx[3] = {10, 50, 10}, fy[3] = {10, 40, 70}, fw[3] = {5, 5, 5}, fh[3] = {2, 2, 2};
-    assert_int_equal(lhq_fig_place_labels(3, fx, fy, fw, fh, rm, 0.5, &frame, box, ring), 3);
+    assert_int_equal(lhq_fig_place_labels(3, fx, fy, fw, fh, rm, 0.5, &frame, 0, NULL, box, ring), 3);
     for (int i = 0; i < 3; i++) {
         assert_int_equal(ring[i], 1);
         check_close("right of the marker", box[i].x0, fx[i] + rm + 0.5, 1e-12);
@@ -357,7 +359,7 @@ static void test_label_placement(void **state)
     }
     /* at the frame's right edge the label goes elsewhere, still inside */
     fx[0] = 99;
-    assert_int_equal(lhq_fig_place_labels(1, fx, fy, fw, fh, rm, 0.5, &frame, box, ring), 1);
+    assert_int_equal(lhq_fig_place_labels(1, fx, fy, fw, fh, rm, 0.5, &frame, 0, NULL, box, ring), 1);
     assert_true(box[0].x1 <= 100 && box[0].x1 <= 99);
 }
 

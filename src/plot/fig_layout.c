@@ -1,8 +1,10 @@
 /* loadhq — layout helpers of the plot layer (see fig_layout.h). */
 #include "plot/fig_layout.h"
+#include "plot/fig_internal.h"
 
 #include <math.h>
 #include <plplot/plplot.h>
+#include <stdlib.h>
 
 int lhq_fig_boxes_overlap(const lhq_fig_box *a, const lhq_fig_box *b)
 {
@@ -17,7 +19,7 @@ static int inside(const lhq_fig_box *b, const lhq_fig_box *frame)
 
 int lhq_fig_place_labels(int n, const double *x, const double *y, const double *w,
                          const double *h, double r, double gap, const lhq_fig_box *frame,
-                         lhq_fig_box *box, int *ring)
+                         int navoid, const lhq_fig_box *avoid, lhq_fig_box *box, int *ring)
 {
     /* right first (where a reader looks for a point's name), then round the
      * point counter-clockwise */
@@ -39,6 +41,8 @@ int lhq_fig_place_labels(int n, const double *x, const double *y, const double *
                 int ok = inside(&b, frame);
                 for (int j = 0; ok && j < i; j++)
                     ok = !(ring[j] && lhq_fig_boxes_overlap(&b, &box[j]));
+                for (int j = 0; ok && j < navoid; j++)
+                    ok = !lhq_fig_boxes_overlap(&b, &avoid[j]);
                 for (int j = 0; ok && j < n; j++) {
                     const lhq_fig_box m = {x[j] - r, y[j] - r, x[j] + r, y[j] + r};
                     ok = !lhq_fig_boxes_overlap(&b, &m);
@@ -125,4 +129,105 @@ double lhq_fig_fit_scale(int nchars, double avail)
     if (need <= avail)
         return 1.0;
     return fmax(0.5, avail / need);
+}
+
+void lhq_fig_map_get(lhq_fig_map *m)
+{
+    PLFLT a, b, c, d;
+    plgvpd(&a, &b, &c, &d);
+    m->vx0 = a;
+    m->vx1 = b;
+    m->vy0 = c;
+    m->vy1 = d;
+    plgvpw(&a, &b, &c, &d);
+    m->wx0 = a;
+    m->wx1 = b;
+    m->wy0 = c;
+    m->wy1 = d;
+    plgspa(&a, &b, &c, &d);
+    m->pw = b - a;
+    m->ph = d - c;
+}
+
+double lhq_fig_xmm(const lhq_fig_map *m, double wx)
+{
+    return (m->vx0 + (wx - m->wx0) / (m->wx1 - m->wx0) * (m->vx1 - m->vx0)) * m->pw;
+}
+
+double lhq_fig_ymm(const lhq_fig_map *m, double wy)
+{
+    return (m->vy0 + (wy - m->wy0) / (m->wy1 - m->wy0) * (m->vy1 - m->vy0)) * m->ph;
+}
+
+double lhq_fig_xw(const lhq_fig_map *m, double xmm)
+{
+    return m->wx0 + (xmm / m->pw - m->vx0) / (m->vx1 - m->vx0) * (m->wx1 - m->wx0);
+}
+
+double lhq_fig_yw(const lhq_fig_map *m, double ymm)
+{
+    return m->wy0 + (ymm / m->ph - m->vy0) / (m->vy1 - m->vy0) * (m->wy1 - m->wy0);
+}
+
+lhq_fig_box lhq_fig_vp_box(const lhq_fig_map *m, double x0, double y0, double x1, double y1)
+{
+    const double ax = m->vx1 - m->vx0, ay = m->vy1 - m->vy0;
+    lhq_fig_box b = {(m->vx0 + x0 * ax) * m->pw, (m->vy0 + y0 * ay) * m->ph,
+                     (m->vx0 + x1 * ax) * m->pw, (m->vy0 + y1 * ay) * m->ph};
+    return b;
+}
+
+int lhq_fig_point_labels(int n, const double *wx, const double *wy, const char *const *text,
+                         const int *col, double scale, double r_mm, int navoid,
+                         const lhq_fig_box *avoid)
+{
+    if (n > LHQ_FIG_LABELS_MAX)
+        n = LHQ_FIG_LABELS_MAX;
+    if (n <= 0)
+        return 0;
+    double *buf = malloc(sizeof(double) * 4 * (size_t)n);
+    lhq_fig_box *box = malloc(sizeof *box * (size_t)n);
+    int *ring = malloc(sizeof *ring * (size_t)n);
+    if (!buf || !box || !ring) { /* out of memory: the figure without its labels */
+        free(buf);
+        free(box);
+        free(ring);
+        return 0;
+    }
+    double *mx = buf, *my = buf + n, *w = buf + 2 * n, *h = buf + 3 * n;
+    lhq_fig_map m;
+    lhq_fig_map_get(&m);
+    PLFLT def, ht;
+    plgchr(&def, &ht);
+    const double cht = def * scale; /* the labels' character height, mm */
+    for (int i = 0; i < n; i++) {
+        mx[i] = lhq_fig_xmm(&m, wx[i]);
+        my[i] = lhq_fig_ymm(&m, wy[i]);
+        w[i] = cht * (lhq_fig_text_lines(lhq_fig_text_chars(text[i])) + 0.4);
+        h[i] = 1.5 * cht; /* ascenders and descenders, centred on the reference */
+    }
+    const lhq_fig_box frame = lhq_fig_vp_box(&m, 0, 0, 1, 1);
+    const int placed =
+        lhq_fig_place_labels(n, mx, my, w, h, r_mm, 0.4 * cht, &frame, navoid, avoid, box, ring);
+    plschr(0, scale);
+    for (int i = 0; i < n; i++) {
+        if (!ring[i])
+            continue;
+        plcol0(col[i]);
+        if (ring[i] > 1) { /* far from its point: a leader to the box's nearest edge */
+            PLFLT lx[2] = {wx[i], lhq_fig_xw(&m, fmin(fmax(mx[i], box[i].x0), box[i].x1))};
+            PLFLT ly[2] = {wy[i], lhq_fig_yw(&m, fmin(fmax(my[i], box[i].y0), box[i].y1))};
+            plwidth(0.5);
+            plline(2, lx, ly);
+            plwidth(1.0);
+        }
+        /* plptex's reference point is the middle of the text's height */
+        lhq_fig_ptex(lhq_fig_xw(&m, 0.5 * (box[i].x0 + box[i].x1)),
+                     lhq_fig_yw(&m, 0.5 * (box[i].y0 + box[i].y1)), 1, 0, 0.5, text[i]);
+    }
+    plschr(0, ht / def); /* the scale as found */
+    free(buf);
+    free(box);
+    free(ring);
+    return placed;
 }

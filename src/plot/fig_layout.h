@@ -19,14 +19,15 @@ int lhq_fig_boxes_overlap(const lhq_fig_box *a, const lhq_fig_box *b);
  * above right, above, above left, left, below left, below, below right of the
  * marker, at a gap `gap`, then the same eight twice and four times as far.
  * Each label takes the first candidate that lies inside `frame`, overlaps no
- * label placed before it and no marker (every point's, the label's own
- * included), else it is left out.  box[i] the box taken, ring[i] 1, 2 or 3
+ * label placed before it, no marker (every point's, the label's own
+ * included) and none of the navoid boxes `avoid` (a legend; may be NULL),
+ * else it is left out.  box[i] the box taken, ring[i] 1, 2 or 3
  * (the distance; a caller may draw a leader line beyond the first), 0 when
  * left out.  Returns the number placed.  Labels go in the order given, so
  * the first ones are never left out for later ones. */
 int lhq_fig_place_labels(int n, const double *x, const double *y, const double *w,
                          const double *h, double r, double gap, const lhq_fig_box *frame,
-                         lhq_fig_box *box, int *ring);
+                         int navoid, const lhq_fig_box *avoid, lhq_fig_box *box, int *ring);
 
 /* The tick step of a linear axis over [lo, hi] from steps[0 .. nsteps-1]
  * (increasing): the smallest that gives at most max_ticks intervals (the
@@ -62,5 +63,33 @@ double lhq_fig_text_lines(int nchars);
  * fraction `avail` of the page: 1 if they fit, else smaller, never below
  * 0.5. */
 double lhq_fig_fit_scale(int nchars, double avail);
+
+/* The current viewport and window as a map between world coordinates and
+ * mm on the page (plgvpd, plgvpw, plgspa). */
+typedef struct {
+    double vx0, vx1, vy0, vy1; /* viewport, normalized */
+    double wx0, wx1, wy0, wy1; /* window, world */
+    double pw, ph;             /* page, mm */
+} lhq_fig_map;
+
+void lhq_fig_map_get(lhq_fig_map *m);
+double lhq_fig_xmm(const lhq_fig_map *m, double wx);
+double lhq_fig_ymm(const lhq_fig_map *m, double wy);
+double lhq_fig_xw(const lhq_fig_map *m, double xmm);
+double lhq_fig_yw(const lhq_fig_map *m, double ymm);
+/* The box of the viewport's normalized coordinates [x0, x1] x [y0, y1] in mm. */
+lhq_fig_box lhq_fig_vp_box(const lhq_fig_map *m, double x0, double y0, double x1, double y1);
+
+/* Labels text[i] beside the points (wx[i], wy[i]) of the current window,
+ * whose markers are r_mm in half size, drawn at character scale `scale` in
+ * colour col[i] (cmap0) where lhq_fig_place_labels finds them room inside the
+ * viewport, clear of the navoid boxes `avoid` (mm); a label placed beyond the
+ * first ring gets a thin leader line to its point.  Plain text (as
+ * lhq_fig_ptex).  Returns the number placed; at most LHQ_FIG_LABELS_MAX
+ * labels (the rest are left out). */
+#define LHQ_FIG_LABELS_MAX 512
+int lhq_fig_point_labels(int n, const double *wx, const double *wy, const char *const *text,
+                         const int *col, double scale, double r_mm, int navoid,
+                         const lhq_fig_box *avoid);
 
 #endif

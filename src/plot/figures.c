@@ -501,6 +501,9 @@ lhq_status lhq_plot_polemap(const char *path, const char *title, const lhq_polem
     return finish(&fo, err);
 }
 
+/* The shortest arrow drawn on an Argand panel (a twentieth of its width) */
+#define ARROW_MIN 0.15
+
 lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand *ag,
                            lhq_error *err)
 {
@@ -528,20 +531,39 @@ lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand
         plbox("bcg", 0.5, 0, "bcg", 0.5, 0);
         plcol0(1);
         mtex_plain("t", 0.6, 0.5, 0.5, ag->title[k]);
-        for (int c = 0; c < ag->ncomp[k]; c++) {
-            double m = ag->mag[k][c];
-            if (!(m >= 0.005))
-                continue; /* too small to draw, as the seed's diagrams */
-            double ph = ag->phase_deg[k][c] * LHQ_DEG;
-            double len = fmin(m, 1.0);
-            PLFLT xs[2] = {0, len * cos(ph)}, ys[2] = {0, len * sin(ph)};
-            plcol0(2 + c % 9);
-            plwidth(2.0);
-            plline(2, xs, ys);
-            plwidth(1.0);
+        /* the reference's magnitude: the unit circle */
+        PLFLT cx[73], cy[73];
+        for (int i = 0; i < 73; i++) {
+            cx[i] = cos(i * 5.0 * LHQ_DEG);
+            cy[i] = sin(i * 5.0 * LHQ_DEG);
         }
+        plcol0(9);
+        plline(73, cx, cy);
         /* the components as a key in the panel's corner: colour, state,
-         * magnitude and phase (small arrows crowd the origin) */
+         * magnitude and phase (small arrows crowd the origin), on a white box
+         * drawn first so that the arrows pass over it */
+        int nkey = 0, wkey = 0;
+        for (int c = 0; c < ag->ncomp[k]; c++)
+            if (ag->mag[k][c] >= 0.005) {
+                char lab[48];
+                snprintf(lab, sizeof lab, "%s %.3g, %03.0f deg", ag->names[k][c],
+                         ag->mag[k][c], ag->phase_deg[k][c]);
+                wkey = lhq_fig_text_chars(lab) > wkey ? lhq_fig_text_chars(lab) : wkey;
+                nkey++;
+            }
+        if (nkey) {
+            /* the longest line's width in the panel's world units (2.9 across) */
+            double lx, ly;
+            lhq_fig_line_size(&lx, &ly, NULL);
+            const double kx = fmin(1.42, -1.38 + lhq_fig_text_lines(wkey) * lx / (x1 - x0) * 2.9
+                                             + 0.04);
+            PLFLT bx[4] = {-1.42, kx, kx, -1.42};
+            PLFLT by[4] = {1.42, 1.42, 1.3 - 0.2 * (nkey - 1) - 0.11,
+                           1.3 - 0.2 * (nkey - 1) - 0.11};
+            plscol0a(15, 255, 255, 255, 0.9);
+            plcol0(15);
+            plfill(4, bx, by);
+        }
         int line = 0;
         for (int c = 0; c < ag->ncomp[k]; c++) {
             double m = ag->mag[k][c];
@@ -553,7 +575,42 @@ lhq_status lhq_plot_argand(const char *path, const char *title, const lhq_argand
             plcol0(2 + c % 9);
             ptex_plain(-1.38, 1.3 - 0.2 * line++, 1, 0, 0.0, lab);
         }
+        /* the arrows over the key, their heads last so that no shaft hides
+         * one; an arrow shorter than ARROW_MIN is drawn at that length,
+         * dashed, so that its direction shows (its magnitude is in the key) */
+        for (int pass = 0; pass < 2; pass++)
+            for (int c = 0; c < ag->ncomp[k]; c++) {
+                double m = ag->mag[k][c];
+                if (!(m >= 0.005))
+                    continue; /* too small to draw, as the seed's diagrams */
+                double ph = ag->phase_deg[k][c] * LHQ_DEG;
+                double len = fmax(fmin(m, 1.0), ARROW_MIN);
+                double ux = cos(ph), uy = sin(ph);
+                plcol0(2 + c % 9);
+                if (pass == 0) {
+                    PLFLT xs[2] = {0, (len - 0.06) * ux}, ys[2] = {0, (len - 0.06) * uy};
+                    PLINT mark = 300, space = 300;
+                    if (m < ARROW_MIN)
+                        plstyl(1, &mark, &space);
+                    plwidth(2.0);
+                    plline(2, xs, ys);
+                    plwidth(1.0);
+                    plstyl(0, NULL, NULL);
+                } else { /* a filled head 0.12 long, 0.09 wide */
+                    PLFLT hx[3] = {len * ux, (len - 0.12) * ux - 0.045 * uy,
+                                   (len - 0.12) * ux + 0.045 * uy};
+                    PLFLT hy[3] = {len * uy, (len - 0.12) * uy + 0.045 * ux,
+                                   (len - 0.12) * uy - 0.045 * ux};
+                    plfill(3, hx, hy);
+                }
+            }
     }
+    plvpor(0, 1, 0, 1);
+    plwind(0, 1, 0, 1);
+    plcol0(1);
+    plschr(0, 0.55);
+    plptex(0.02, 0.035, 1, 0, 0.0, "grey circle: magnitude 1 (the reference); an arrow "
+           "shorter than 0.15 is drawn at 0.15, dashed");
     return finish(&fo, err);
 }
 
@@ -563,6 +620,35 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int np,
 {
     return lhq_plot_strip_overlay(path, title, np, names, units, npts, t, y, NULL, NULL, NULL,
                                   err);
+}
+
+/* The power of ten, a multiple of 3, in whose units a strip's axis over
+ * [lo, hi] reads with at most four digits: 0 when its largest magnitude lies
+ * in [0.1, 10000), or is 0. */
+static int strip_exponent(double lo, double hi)
+{
+    const double a = fmax(fabs(lo), fabs(hi));
+    if (!(a > 0) || !isfinite(a) || (a >= 0.1 && a < 1e4))
+        return 0;
+    return 3 * (int)floor(log10(a) / 3.0);
+}
+
+/* "name (unit)", or "name" over "(10^e unit)" with the exponent raised,
+ * left of the strip; name and unit plain text. */
+static void strip_label(const char *name, const char *unit, int ex)
+{
+    char *pn = plain(name), *pu = plain(unit);
+    char lab[160];
+    if (ex) { /* two lines, the name outside, so that the longer title fits the strip */
+        plmtex("l", 7.0, 0.5, 0.5, pn ? pn : "?");
+        snprintf(lab, sizeof lab, "(10#u%d#d %s)", ex, pu ? pu : "?");
+    } else {
+        snprintf(lab, sizeof lab, "%s (%s)", pn ? pn : "?", pu ? pu : "?");
+    }
+    lhq_utf8_clip(lab);
+    plmtex("l", ex ? 4.9 : 5.0, 0.5, 0.5, lab);
+    free(pn);
+    free(pu);
 }
 
 /* Sample i of the n drawn of a strip of npts: all of them when they fit, else evenly
@@ -608,15 +694,19 @@ lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int np,
         if (hi - lo < 1e-300)
             pad = fabs(hi) * 0.1 + 1e-9;
         plvpor(0.14, 0.96, top - (k + 1) * h + 0.012, top - k * h - 0.012);
-        plwind(t[0], t[npts - 1], lo - pad, hi + pad);
+        /* the axis in units of 10^e (e a multiple of 3) when its values are
+         * small or large, the factor in the axis title: PLplot's own
+         * "(x10^e)" at the axis end would fall on the title */
+        const int ex = strip_exponent(lo - pad, hi + pad);
+        const double sc = pow(10.0, ex);
+        plwind(t[0], t[npts - 1], (lo - pad) / sc, (hi + pad) / sc);
         plcol0(9);
         plbox("g", 0, 0, "g", 0, 0);
         plcol0(1);
         plschr(0, 0.7);
-        plbox(k == np - 1 ? "bcnst" : "bcst", 0, 0, "bcnstv", 0, 0);
-        char lab[64];
-        snprintf(lab, sizeof lab, "%s (%s)", names[k], units[k]);
-        mtex_plain("l", 5.0, 0.5, 0.5, lab);
+        plbox(k == np - 1 ? "bcnst" : "bcst", 0, 0, "bcfnstv", 0, 0);
+        strip_label(names[k], units[k], ex);
+        plwind(t[0], t[npts - 1], lo - pad, hi + pad); /* the curves in their own units */
         if (k == 0)
             mtex_plain("t", y2 ? 2.2 : 1.5, 0.5, 0.5, title);
         if (k == np - 1)
@@ -722,33 +812,50 @@ static void cap_level_bounds(const lhq_cap_chart *ch, double xlo, double xhi)
     plwidth(1.0);
 }
 
-/* Region names, placed at a quarter of the n/alpha range. */
-static void cap_region_names(const lhq_cap_chart *ch, double lx0, double lx1)
+/* Region names, placed at 0.72 of the n/alpha range (and 0.6 for the upper
+ * Level 3), along the CAP lines; their centres into cx, cy (at most 5;
+ * *nc their count) so that point labels keep clear of them. */
+static void cap_region_names(const lhq_cap_chart *ch, double lx0, double lx1, double *cx,
+                             double *cy, int *nc)
 {
     const lhq_sp_region *r1 = &ch->level[0], *r2 = &ch->level[1];
-    const double lx = lx0 + 0.72 * (lx1 - lx0);
+    const double lx = lx0 + 0.72 * (lx1 - lx0), lx3 = lx - 0.12 * (lx1 - lx0);
+    *nc = 0;
+#define REGION(x, y, name)                                                                     \
+    do {                                                                                       \
+        cx[*nc] = (x);                                                                         \
+        cy[*nc] = (y);                                                                         \
+        (*nc)++;                                                                               \
+        plptex((x), (y), 1, 0.5, 0.5, name);                                                   \
+    } while (0)
     plschr(0, 0.8);
     if (!isnan(r1->cap_min) && !isnan(r1->cap_max))
-        plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r1->cap_max)) + lx), 1, 0.5, 0.5,
-               "Level 1");
+        REGION(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r1->cap_max)) + lx), "Level 1");
     if (!isnan(r1->cap_max) && !isnan(r2->cap_max))
-        plptex(lx, 0.5 * (0.5 * (log10(r1->cap_max) + log10(r2->cap_max)) + lx), 1, 0.5, 0.5,
-               "Level 2");
+        REGION(lx, 0.5 * (0.5 * (log10(r1->cap_max) + log10(r2->cap_max)) + lx), "Level 2");
     if (!isnan(r1->cap_min) && !isnan(r2->cap_min))
-        plptex(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r2->cap_min)) + lx), 1, 0.5, 0.5,
-               "Level 2");
+        REGION(lx, 0.5 * (0.5 * (log10(r1->cap_min) + log10(r2->cap_min)) + lx), "Level 2");
     if (!isnan(r2->cap_min))
-        plptex(lx, 0.5 * (log10(r2->cap_min) - 0.5 + lx), 1, 0.5, 0.5, "Level 3");
+        REGION(lx, 0.5 * (log10(r2->cap_min) - 0.5 + lx), "Level 3");
     if (!isnan(r2->cap_max))
-        plptex(lx - 0.12 * (lx1 - lx0), 0.5 * (log10(r2->cap_max) + 0.5 + lx - 0.12 * (lx1 - lx0)),
-               1, 0.5, 0.5, "Level 3");
+        REGION(lx3, 0.5 * (log10(r2->cap_max) + 0.5 + lx3), "Level 3");
+#undef REGION
     plschr(0, 1.0);
 }
 
-/* The computed points, joined in order of load factor. */
-static void cap_points(const lhq_cap_chart *ch)
+/* The computed points, joined in order of load factor, each labelled
+ * "n g, configuration" in its series' colour, small, beside its marker
+ * where the label covers no other label, marker or the legend (greedy,
+ * lhq_fig_point_labels; a crowded point's label further out on a leader
+ * line, or left out when nothing is free). */
+static void cap_points(const lhq_cap_chart *ch, const double *rx, const double *ry, int nr)
 {
     static const PLINT sym[8] = {2, 5, 4, 6, 7, 11, 13, 3};
+    enum { NL = LHQ_PLOT_MAX_SERIES * LHQ_PLOT_MAX_CASES };
+    double *wx = malloc(sizeof(double) * 2 * NL);
+    char(*lab)[48] = malloc(sizeof *lab * NL);
+    const char **text = malloc(sizeof *text * NL);
+    int *col = malloc(sizeof *col * NL), nl = 0;
     for (int s = 0; s < ch->nseries; s++) {
         plcol0(2 + s % 9);
         PLFLT px = 0, py = 0;
@@ -766,17 +873,55 @@ static void cap_points(const lhq_cap_chart *ch)
                 plline(2, xs, ys);
                 plwidth(1.0);
             }
-            char lab[24];
-            snprintf(lab, sizeof lab, " %gg", ch->n[c]);
-            plschr(0, 0.5);
-            plptex(qx, qy, 1, 0, 0, lab);
-            plschr(0, 1.0);
+            if (wx && lab && text && col) {
+                wx[nl] = qx;
+                wx[NL + nl] = qy;
+                snprintf(lab[nl], sizeof lab[nl], "%g g, %s", ch->n[c],
+                         ch->labels[s] ? ch->labels[s] : "");
+                lhq_utf8_clip(lab[nl]); /* a long name is cut, never inside a character */
+                text[nl] = lab[nl];
+                col[nl] = 2 + s % 9;
+                nl++;
+            }
             px = qx;
             py = qy;
             have = 1;
         }
     }
     plssym(0, 1.0);
+    if (nl) {
+        /* the legend (legend(): from 0.05, 0.95 down by 0.05 per series in the
+         * viewport) is kept clear */
+        lhq_fig_map m;
+        lhq_fig_map_get(&m);
+        int wmax = 0;
+        for (int s = 0; s < ch->nseries; s++)
+            if (ch->labels[s] && lhq_fig_text_chars(ch->labels[s]) > wmax)
+                wmax = lhq_fig_text_chars(ch->labels[s]);
+        double lx, ly;
+        lhq_fig_line_size(&lx, &ly, NULL);
+        const double tw = lhq_fig_text_lines(wmax) * lx / (m.vx1 - m.vx0);
+        lhq_fig_box avoid[6];
+        avoid[0] = lhq_fig_vp_box(&m, 0.04, 0.95 - 0.05 * ch->nseries, 0.12 + tw, 0.98);
+        PLFLT def, ht;
+        plgchr(&def, &ht);
+        /* the region names: 7 characters at scale 0.8 along a line of slope
+         * 1/2 in decades, which is steeper or flatter in mm */
+        const double dpx = (lhq_fig_xmm(&m, 1) - lhq_fig_xmm(&m, 0)),
+                     dpy = (lhq_fig_ymm(&m, 1) - lhq_fig_ymm(&m, 0));
+        const double ang = atan2(0.5 * dpy, dpx), len = 0.8 * def * lhq_fig_text_lines(7);
+        const double hw = 0.5 * (len * cos(ang) + 1.2 * 0.8 * def * sin(ang)),
+                     hh = 0.5 * (len * sin(ang) + 1.2 * 0.8 * def * cos(ang));
+        for (int k = 0; k < nr; k++) {
+            const double x = lhq_fig_xmm(&m, rx[k]), y = lhq_fig_ymm(&m, ry[k]);
+            avoid[1 + k] = (lhq_fig_box){x - hw, y - hh, x + hw, y + hh};
+        }
+        lhq_fig_point_labels(nl, wx, wx + NL, text, col, 0.55, 0.45 * def * 0.8, 1 + nr, avoid);
+    }
+    free(wx);
+    free(lab);
+    free(text);
+    free(col);
 }
 
 /* The axes of the short-period chart (omega_nsp against n/alpha, log10 ranges
@@ -810,12 +955,14 @@ lhq_status lhq_plot_cap(const char *path, const char *title, const lhq_cap_chart
     plvpor(0.11, 0.95, 0.14, 0.9);
     sp_axes(lx0, lx1, ly0, ly1, title);
     cap_level_bounds(ch, xlo, xhi);
-    cap_region_names(ch, lx0, lx1);
-    cap_points(ch);
+    double rx[5], ry[5];
+    int nr;
+    cap_region_names(ch, lx0, lx1, rx, ry, &nr);
+    cap_points(ch, rx, ry, nr);
     legend(ch->nseries, ch->labels, 0.05, 0.95, 0.05);
     plcol0(1);
     plschr(0, 0.7);
-    plmtex("b", 6.0, 0.0, 0.0, "Level 1 bounds solid, Level 2 dashed, Level 3 long dashes; "
+    plmtex("b", 7.0, 0.0, 0.0, "Level 1 bounds solid, Level 2 dashed, Level 3 long dashes; "
            "3.2.2.1.1, CAP = #gw#u2#d/(n/#ga)");
     plschr(0, 1.0);
     return finish(&fo, err);

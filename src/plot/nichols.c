@@ -82,71 +82,34 @@ static void draw_curve(int npts, const double *mag, const double *ph)
     }
 }
 
-/* The frequency marks of every curve and their labels, placed in mm on the
- * page so that no label covers another or a mark. */
+/* The frequency marks of every curve, and their labels where they fit
+ * without covering another label or a mark (lhq_fig_point_labels). */
 static void frequency_marks(int ns, int npts, const double *om, const double *const *mag,
-                            const double *const *ph, double x0, double x1, double y0,
-                            double y1)
+                            const double *const *ph)
 {
     double f[MARKS_PER_CURVE];
     const int nf = mark_freqs(om[0], om[npts - 1], f);
-    double wx[MAX_MARKS], wy[MAX_MARKS], mx[MAX_MARKS], my[MAX_MARKS], w[MAX_MARKS],
-        h[MAX_MARKS];
-    double fv[MAX_MARKS];
-    int series[MAX_MARKS], n = 0;
-    PLFLT def, ht, sx0, sx1, sy0, sy1, vx0, vx1, vy0, vy1;
-    plgchr(&def, &ht);
-    plgspa(&sx0, &sx1, &sy0, &sy1);
-    plgvpd(&vx0, &vx1, &vy0, &vy1);
-    const double pw = sx1 - sx0, phm = sy1 - sy0, scale = 0.6, cht = def * scale;
+    double wx[MAX_MARKS], wy[MAX_MARKS];
+    char lab[MAX_MARKS][24];
+    const char *text[MAX_MARKS];
+    int col[MAX_MARKS], n = 0;
     for (int s = 0; s < ns; s++)
         for (int k = 0; k < nf; k++) {
-            double px, py;
-            if (!curve_at(npts, om, mag[s], ph[s], f[k], &px, &py))
+            if (!curve_at(npts, om, mag[s], ph[s], f[k], &wx[n], &wy[n]))
                 continue;
-            char lab[24];
-            snprintf(lab, sizeof lab, "%g", f[k]);
-            wx[n] = px;
-            wy[n] = py;
-            mx[n] = (vx0 + (px - x0) / (x1 - x0) * (vx1 - vx0)) * pw;
-            my[n] = (vy0 + (py - y0) / (y1 - y0) * (vy1 - vy0)) * phm;
-            w[n] = cht * (lhq_fig_text_lines((int)strlen(lab)) + 0.4);
-            h[n] = 1.5 * cht;
-            fv[n] = f[k];
-            series[n] = s;
+            snprintf(lab[n], sizeof lab[n], "%g", f[k]);
+            text[n] = lab[n];
+            col[n] = 2 + s % 9;
+            PLFLT px = wx[n], py = wy[n];
+            plcol0(col[n]);
+            plssym(0, 0.7);
+            plpoin(1, &px, &py, 17); /* a filled dot */
             n++;
         }
-    lhq_fig_box frame = {vx0 * pw, vy0 * phm, vx1 * pw, vy1 * phm}, box[MAX_MARKS];
-    int ring[MAX_MARKS];
-    const double r = 0.45 * def * 0.7; /* the marker's half size at plssym 0.7 */
-    lhq_fig_place_labels(n, mx, my, w, h, r, 0.4 * cht, &frame, box, ring);
-    plssym(0, 0.7);
-    plschr(0, scale);
-    for (int i = 0; i < n; i++) {
-        plcol0(2 + series[i] % 9);
-        PLFLT px = wx[i], py = wy[i];
-        plpoin(1, &px, &py, 17); /* a filled dot */
-        if (!ring[i])
-            continue;
-        /* the box's centre back in the axes' coordinates */
-        const double cx = 0.5 * (box[i].x0 + box[i].x1), cy = 0.5 * (box[i].y0 + box[i].y1);
-        const double tx = x0 + (cx / pw - vx0) / (vx1 - vx0) * (x1 - x0);
-        const double ty = y0 + (cy / phm - vy0) / (vy1 - vy0) * (y1 - y0);
-        if (ring[i] > 1) { /* far from its mark: a leader line to the box's nearest side */
-            const double ex = fmin(fmax(mx[i], box[i].x0), box[i].x1);
-            const double ey = fmin(fmax(my[i], box[i].y0), box[i].y1);
-            PLFLT lxs[2] = {px, x0 + (ex / pw - vx0) / (vx1 - vx0) * (x1 - x0)};
-            PLFLT lys[2] = {py, y0 + (ey / phm - vy0) / (vy1 - vy0) * (y1 - y0)};
-            plwidth(0.5);
-            plline(2, lxs, lys);
-            plwidth(1.0);
-        }
-        char lab[24];
-        snprintf(lab, sizeof lab, "%g", fv[i]);
-        plptex(tx, ty, 1, 0, 0.5, lab);
-    }
-    plschr(0, 1.0);
     plssym(0, 1.0);
+    PLFLT def, ht;
+    plgchr(&def, &ht);
+    lhq_fig_point_labels(n, wx, wy, text, col, 0.6, 0.35 * def * 0.7, 0, NULL);
 }
 
 lhq_status lhq_plot_nichols(const char *path, const char *title, int ns,
@@ -215,7 +178,7 @@ lhq_status lhq_plot_nichols(const char *path, const char *title, int ns,
         draw_curve(npts, mag[s], phase[s]);
         plwidth(1.0);
     }
-    frequency_marks(ns, npts, omega, mag, phase, pmin, pmax, mmin, mmax);
+    frequency_marks(ns, npts, omega, mag, phase);
     /* the legend, right of the axes (page coordinates) */
     plvpor(0, 1, 0, 1);
     plwind(0, 1, 0, 1);
