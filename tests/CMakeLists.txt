@@ -91,6 +91,9 @@ foreach(part linear nonlinear nonlinear2 nonlinear3 nonlinear4)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_outputs.sh $<TARGET_FILE:loadhq_cli>
             ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${part})
 endforeach()
+add_test(NAME cli_bode
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_bode.sh $<TARGET_FILE:loadhq_cli>
+          ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
 add_test(NAME cli_output_errors
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_output_errors.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/a7d-flight-test.yaml)

@@ -329,6 +329,7 @@ static void legend_boxed(int n, const char *const *labels, double x0, double y0,
     /* the text's width in the viewport's normalized x, from lines of the page */
     const double tw = lhq_fig_text_lines(wmax) * lx / (vx1 - vx0);
     const double hy = 0.8 * ly / (vy1 - vy0);
+    x0 = fmax(0.02, fmin(x0, 0.985 - 0.075 - tw)); /* a long name moves the box left */
     plwind(0, 1, 0, 1);
     PLFLT bx[4] = {x0 - 0.015, x0 + 0.075 + tw, x0 + 0.075 + tw, x0 - 0.015};
     PLFLT by[4] = {y0 + hy, y0 + hy, y0 - (n - 1) * dy - hy, y0 - (n - 1) * dy - hy};
