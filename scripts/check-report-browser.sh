@@ -1,11 +1,19 @@
 #!/usr/bin/env bash
-# Render a loadhq report in headless Chromium and check that it loads cleanly:
-# every <img> decodes (no missing or broken SVG), the sections are there, and
-# the page logs nothing to the console.  Writes the screenshot beside the
-# report folder, as REPORT_DIR.screenshot.png: a file added inside the folder
-# would make it no longer a loadhq report, which the next `loadhq report`
-# refuses to replace (docs/report.md).  Installs chromium-headless-shell with
-# apt-get when it is missing.
+# Render a loadhq report in headless Chromium and check that it reads
+# cleanly (issue 14 item 2), at 1400 px and at 800 px wide:
+#   - every <img> decodes (naturalWidth > 0; lazy figures are made eager first),
+#   - the page logs nothing to the console,
+#   - the page never scrolls sideways (document.documentElement.scrollWidth
+#     <= clientWidth); if it does, the widest element that sticks out (and is
+#     not inside a box that scrolls or clips) is named,
+#   - the sections are there;
+# then screenshots at both widths, and, when this Chromium can print, a PDF
+# under print emulation that must be a non-empty PDF.  The screenshots and
+# the PDF go beside the report folder, as REPORT_DIR.screenshot-1400.png,
+# REPORT_DIR.screenshot-800.png and REPORT_DIR.print.pdf: a file left inside
+# the folder would make it no longer a loadhq report, which the next
+# `loadhq report` refuses to replace (docs/report.md).  Installs
+# chromium-headless-shell with apt-get when no Chromium is there.
 #   scripts/check-report-browser.sh [REPORT_DIR]     (default: report/)
 # Without an index.html in REPORT_DIR it first runs `loadhq report` there.
 set -euo pipefail
@@ -24,42 +32,124 @@ if [ ! -f "$dir/index.html" ]; then
     "$root/build/loadhq" report "$root/data/a7d.yaml" --out "$dir" 2>/dev/null
 fi
 dir=$(cd "$dir" && pwd)
-shot="$dir.screenshot.png"
+# The checking page must sit in the folder to read the report's DOM (a
+# same-directory file: URL); it is removed on exit, before anything else
+# could take the folder for a report.
 check="$dir/.browser-check.html"
 log=$(mktemp)
 trap 'rm -f "$check" "$log"' EXIT
-# A same-directory page that loads the report in a frame and inspects it once loaded.
-cat >"$check" <<'HTML'
-<!DOCTYPE html><html><body><pre id="result">not loaded</pre>
-<iframe id="f" src="index.html" style="width:1280px;height:900px"></iframe>
+flags=(--headless --no-sandbox --disable-gpu --hide-scrollbars --allow-file-access-from-files
+       --virtual-time-budget=30000)
+status=0
+
+# One width: a page that loads the report in a frame WIDTH px wide and
+# inspects it once every figure has loaded or failed.
+inspect() {
+    local width=$1
+    cat >"$check" <<HTML
+<!DOCTYPE html><html><body style="margin:0"><pre id="result">not loaded</pre>
+<iframe id="f" src="index.html" style="border:0;width:${width}px;height:900px"></iframe>
 <script>
+function path(e) {
+  var s = e.tagName.toLowerCase();
+  if (e.id) s += '#' + e.id;
+  if (typeof e.className === 'string' && e.className) s += '.' + e.className.split(' ').join('.');
+  return s;
+}
+function clipped(e, w) { /* inside a box that scrolls or clips its overflow */
+  for (var a = e.parentElement; a && a !== w.document.body; a = a.parentElement) {
+    var o = w.getComputedStyle(a).overflowX;
+    if (o !== 'visible') return true;
+  }
+  return false;
+}
 document.getElementById('f').addEventListener('load', function () {
-  var out = document.getElementById('result');
+  var out = document.getElementById('result'), w = this.contentWindow, d = this.contentDocument;
   try {
-    var d = this.contentDocument, im = d.images, bad = [];
-    for (var i = 0; i < im.length; i++)
-      if (!im[i].complete || im[i].naturalWidth === 0) bad.push(im[i].getAttribute('src'));
-    out.textContent = 'images=' + im.length + ' broken=' + bad.length + ' sections=' +
-      d.querySelectorAll('h2').length + (bad.length ? ' first-broken=' + bad[0] : '');
+    var im = Array.prototype.slice.call(d.images);
+    im.forEach(function (i) { i.loading = 'eager'; });
+    Promise.all(im.map(function (i) {
+      return i.decode().then(function () { return null; },
+                             function () { return i.getAttribute('src'); });
+    })).then(function (r) {
+      var bad = r.filter(function (x) { return x !== null; });
+      var de = d.documentElement, cw = de.clientWidth, sw = de.scrollWidth, worst = null, wr = 0;
+      var zero = im.filter(function (i) { return i.naturalWidth === 0; });
+      if (sw > cw) {
+        var all = d.body.getElementsByTagName('*');
+        for (var k = 0; k < all.length; k++) {
+          var rr = all[k].getBoundingClientRect().right;
+          if (rr > cw + 0.5 && rr > wr && !clipped(all[k], w)) { wr = rr; worst = all[k]; }
+        }
+      }
+      var figs = d.querySelectorAll('figure'), nocap = 0;
+      for (var f = 0; f < figs.length; f++) {
+        var c = figs[f].querySelector('figcaption'), g = figs[f].querySelector('img');
+        if (!c || !c.textContent.trim() || !g || !g.getAttribute('alt')) nocap++;
+      }
+      out.textContent = 'images=' + im.length + ' broken=' + (bad.length + zero.length) +
+        ' sections=' + d.querySelectorAll('h2').length + ' scroll=' + sw + ' client=' + cw +
+        ' uncaptioned=' + nocap + ' outside-figure=' + d.querySelectorAll('img:not(figure img)').length +
+        (bad.length ? ' first-broken=' + bad[0] : zero.length ? ' first-broken=' + zero[0].getAttribute('src') : '') +
+        (worst ? ' widest=' + path(worst) + ':' + Math.round(wr) + 'px' : '') + ' end';
+    });
   } catch (e) { out.textContent = 'error ' + e; }
 });
 </script></body></html>
 HTML
-flags=(--no-sandbox --disable-gpu --allow-file-access-from-files --virtual-time-budget=30000)
-result=$(timeout 120 "$browser" "${flags[@]}" --enable-logging=stderr --v=0 --dump-dom \
-    "file://$check" 2>"$log" | grep -o '<pre id="result">[^<]*' | sed 's/.*>//')
-timeout 120 "$browser" "${flags[@]}" --window-size=1280,2400 --screenshot="$shot" \
-    "file://$dir/index.html" >/dev/null 2>&1
-console=$(grep -c 'CONSOLE.*index.html' "$log" || true)
-echo "headless Chromium: $result console-messages=$console screenshot=$shot"
-case "$result" in
-    images=*' broken=0 '*) ;;
-    *) echo "FAIL: the report did not load cleanly" >&2; exit 1 ;;
-esac
-n_img=${result#images=}; n_img=${n_img%% *}
-sections=${result#*sections=}; sections=${sections%% *}
-if [ "$n_img" -lt 10 ] || [ "$sections" -lt 8 ] || [ "$console" -ne 0 ]; then
-    echo "FAIL: $n_img images, $sections sections, $console console messages" >&2
-    exit 1
+    timeout 120 "$browser" "${flags[@]}" --window-size=$((width + 40)),1000 \
+        --enable-logging=stderr --v=0 --dump-dom "file://$check" 2>"$log" |
+        grep -o '<pre id="result">[^<]*' | sed 's/.*>//'
+}
+
+field() { local v=${1#*" $2="}; echo "${v%% *}"; }
+
+for width in 1400 800; do
+    result=$(inspect "$width")
+    console=$(grep -c 'CONSOLE.*index.html' "$log" || true)
+    shot="$dir.screenshot-$width.png"
+    rm -f "$shot"
+    timeout 120 "$browser" "${flags[@]}" --window-size="$width",2400 --screenshot="$shot" \
+        "file://$dir/index.html" >/dev/null 2>&1 || true
+    echo "headless Chromium at $width px: $result console-messages=$console screenshot=$shot"
+    case "$result" in
+        images=*' end') ;;
+        *) echo "FAIL: the report did not load at $width px" >&2; status=1; continue ;;
+    esac
+    n_img=$(field " $result" images); broken=$(field "$result" broken)
+    sections=$(field "$result" sections); sw=$(field "$result" scroll); cw=$(field "$result" client)
+    nocap=$(field "$result" uncaptioned); bare=$(field "$result" outside-figure)
+    if [ "$broken" -ne 0 ]; then
+        echo "FAIL: $broken figures do not decode at $width px" >&2; status=1
+    fi
+    if [ "$n_img" -lt 10 ] || [ "$sections" -lt 8 ]; then
+        echo "FAIL: $n_img images, $sections sections" >&2; status=1
+    fi
+    if [ "$console" -ne 0 ]; then
+        echo "FAIL: $console console messages at $width px:" >&2
+        grep 'CONSOLE.*index.html' "$log" | head -3 >&2; status=1
+    fi
+    if [ "$sw" -gt "$cw" ]; then
+        echo "FAIL: the page overflows at $width px (scrollWidth $sw > clientWidth $cw);" \
+             "widest: $(field "$result" widest)" >&2; status=1
+    fi
+    if [ "$nocap" -ne 0 ] || [ "$bare" -ne 0 ]; then
+        echo "FAIL: $nocap figures without caption or alt text, $bare images outside a" \
+             "<figure>" >&2; status=1
+    fi
+    [ -s "$shot" ] || { echo "FAIL: no screenshot at $width px" >&2; status=1; }
+done
+
+# Print emulation: Chromium lays the page out for paper (the @media print
+# style sheet) and writes a PDF
+pdf="$dir.print.pdf"
+rm -f "$pdf"
+# (every headless Chromium since 59 has --print-to-pdf).
+timeout 120 "$browser" "${flags[@]}" --no-pdf-header-footer --print-to-pdf="$pdf" \
+    "file://$dir/index.html" >/dev/null 2>&1 || true
+if [ -s "$pdf" ] && [ "$(head -c 5 "$pdf")" = "%PDF-" ]; then
+    echo "print emulation: $pdf ($(stat -c %s "$pdf") bytes)"
+else
+    echo "FAIL: --print-to-pdf wrote no PDF ($pdf)" >&2; status=1
 fi
-[ -s "$shot" ] || { echo "FAIL: no screenshot" >&2; exit 1; }
+exit $status

@@ -144,5 +144,23 @@ typedef struct {
 lhq_status lhq_plot_cloud(const char *path, const char *title, const lhq_cloud_chart *c,
                           lhq_error *err);
 
+/* The modes' trends with load factor (issue 14 item 2, src/plot/trend_figure.c):
+ * the natural frequency omega_n (rad/s, log axis) above the damping ratio
+ * zeta of each mode (a series, labelled in a legend) against n (g), the
+ * points of consecutive cases joined; NaN (a mode not found at that n)
+ * skipped.  Refused (one line): no mode or load factor, more than
+ * LHQ_PLOT_MAX_SERIES modes or LHQ_PLOT_MAX_CASES load factors, a load
+ * factor that is not finite, no finite positive omega_n at all. */
+typedef struct {
+    int nmodes, ncases;
+    const char *labels[LHQ_PLOT_MAX_SERIES];
+    double n[LHQ_PLOT_MAX_CASES];
+    double omega[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES];
+    double zeta[LHQ_PLOT_MAX_SERIES][LHQ_PLOT_MAX_CASES];
+} lhq_trend_chart;
+
+lhq_status lhq_plot_trend(const char *path, const char *title, const lhq_trend_chart *tc,
+                          lhq_error *err);
+
 LHQ_END_DECLS
 #endif

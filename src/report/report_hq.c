@@ -1,8 +1,8 @@
 /* loadhq report — MIL-F-8785C: the level of every criterion at each case,
  * the short-period chart of Figures 1-3, and the handling-qualities
  * parameters (1/T_theta2, n/alpha, CAP, |phi/beta|, omega_phi/omega_d), from
- * the points the modal section analysed.  Class and category come from the
- * data file's report: section. */
+ * the points the modal section analysed.  Class and category: the package's
+ * report.class / report.category, else its handling_qualities (issue 14). */
 #include "report/report_page.h"
 
 #include <math.h>
@@ -21,12 +21,60 @@ static lhq_status failed(const char *section, const lhq_error *e, lhq_error *err
                          e->msg);
 }
 
+/* MIL-F-8785C's paragraph titles (the specification's own headings, 5
+ * November 1980) for the paragraphs the criteria layer rates
+ * (src/criteria/mil_f_8785c.c); an unknown paragraph gets its number alone. */
+static const struct {
+    const char *para, *title;
+} para_titles[] = {
+    {"3.2.1.2", "Phugoid stability"},
+    {"3.2.2.1.1", "Short-period frequency and acceleration sensitivity"},
+    {"3.2.2.1.2", "Short-period damping"},
+    {"3.3.1.1", "Lateral-directional oscillations (Dutch roll)"},
+    {"3.3.1.2", "Roll mode"},
+    {"3.3.1.3", "Spiral stability"},
+    {"3.3.2.2", "Roll rate oscillations"},
+    {"3.3.4", "Roll control effectiveness"},
+    {"3.3.4.1", "Roll performance for Class IV airplanes"},
+    {"3.3.4.2", "Roll performance for Class III airplanes"},
+};
+
+const char *lhq_rep_paragraph_title(const char *paragraph)
+{
+    for (size_t i = 0; i < sizeof para_titles / sizeof para_titles[0]; i++)
+        if (strcmp(para_titles[i].para, paragraph) == 0)
+            return para_titles[i].title;
+    return "";
+}
+
+/* The colour carries the level and the text says it too: a reader who
+ * cannot tell the colours apart, or a page printed in black and white,
+ * still reads the number (0: the criterion was not evaluated). */
+void lhq_rep_level_cell(FILE *h, int level)
+{
+    if (level >= 1 && level <= 3)
+        fprintf(h, "<td class=\"lv l%d\">%d</td>", level, level);
+    else if (level >= 4)
+        fputs("<td class=\"lv l4\" title=\"worse than Level 3\">4</td>", h);
+    else
+        fputs("<td class=\"lv l0\" title=\"not rated\">-</td>", h);
+}
+
+void lhq_rep_level_legend(FILE *h)
+{
+    fputs("<div class=\"legend\"><span><span class=\"lv l1\">1</span> Level 1 (clearly "
+          "adequate)</span><span><span class=\"lv l2\">2</span> Level 2 (adequate, some "
+          "increase in workload)</span><span><span class=\"lv l3\">3</span> Level 3 "
+          "(controllable)</span><span><span class=\"lv l4\">4</span> worse than Level 3</span>"
+          "<span><span class=\"lv l0\">-</span> not rated</span></div>\n", h);
+}
+
 static void levels_table(FILE *h, const lhq_hq_eval *ev, double n, const char *fname)
 {
-    fprintf(h, "<p>n = %g g, fcs ", n);
+    fprintf(h, "<h3>n = %g g, configuration ", n);
     lhq_rep_esc(h, fname);
-    fprintf(h, ": overall Level %d%s</p>\n<table><tr><th>CRITERION</th><th>PARAGRAPH</th>"
-               "<th>QUANTITY</th><th>VALUE</th><th>LEVEL</th><th>DECIDED BY</th></tr>\n",
+    fprintf(h, ": overall Level %d%s</h3>\n<table><tr><th>criterion</th><th>paragraph</th>"
+               "<th>quantity</th><th>value</th><th>level</th><th>decided by</th></tr>\n",
             ev->overall, ev->overall == 4 ? " (worse than Level 3)" : "");
     for (int k = 0; k < ev->n; k++) {
         const lhq_hq_result *r = &ev->r[k];
@@ -35,9 +83,15 @@ static void levels_table(FILE *h, const lhq_hq_eval *ev, double n, const char *f
         char val[32] = "-";
         if (!isnan(r->value))
             snprintf(val, sizeof val, "%.4g", r->value);
-        fprintf(h, "<tr><td>%s</td><td>%s</td><td>", r->criterion, r->paragraph);
+        fprintf(h, "<tr><td>%s</td><td>%s", r->criterion, r->paragraph);
+        const char *t = lhq_rep_paragraph_title(r->paragraph);
+        if (*t)
+            fprintf(h, " %s", t);
+        fputs("</td><td>", h);
         lhq_rep_esc(h, r->quantity);
-        fprintf(h, "</td><td class=\"n\">%s</td><td class=\"n\">%d</td><td>", val, r->level);
+        fprintf(h, "</td><td class=\"n\">%s</td>", val);
+        lhq_rep_level_cell(h, r->level);
+        fputs("<td>", h);
         lhq_rep_esc(h, r->boundary);
         fprintf(h, "%s</td></tr>\n", r->confirmed ? "" : " (unconfirmed)");
     }
@@ -58,10 +112,11 @@ static void params_table(lhq_report_page *pg, const lhq_hqparams *hs)
     const lhq_report_opts *o = pg->o;
     fputs("<p>", h);
     lhq_rep_esc(h, pg->ac->name);
-    fprintf(h, " — handling-qualities parameters (compat: %s)</p>\n<table><tr><th>N (G)</th>"
-               "<th>FCS</th><th>1/TTH2 (1/S)</th><th>N/A (G/RAD)</th><th>N/A TF (G/RAD)</th>"
-               "<th>CAP (1/S2/G)</th><th>PHI/BETA EIGVEC</th><th>PHI/BETA BODE</th>"
-               "<th>WPHI/WD</th></tr>\n", lhq_compat_name(o->compat));
+    fprintf(h, " — handling-qualities parameters (compat: %s)</p>\n<table><tr><th>n (g)</th>"
+               "<th>configuration</th><th>1/T&theta;2 (1/s)</th><th>n/&alpha; (g/rad)</th>"
+               "<th>n/&alpha; TF (g/rad)</th><th>CAP (1/(s&sup2; g))</th>"
+               "<th>|&phi;/&beta;| eigenvector</th><th>|&phi;/&beta;| Bode</th>"
+               "<th>&omega;&phi;/&omega;d</th></tr>\n", lhq_compat_name(o->compat));
     for (int i = 0; i < o->ncases * o->nf; i++) {
         const lhq_hqparams *p = &hs[i];
         fprintf(h, "<tr><td class=\"n\">%.3g</td><td>", pg->pts[i].trim.n);
@@ -114,32 +169,71 @@ static lhq_status cap_chart(lhq_report_page *pg, const lhq_hqparams *hs, lhq_ac_
     return st;
 }
 
-static lhq_status hq_body(lhq_report_page *pg, lhq_hqparams *hs, lhq_hq_eval *ev,
-                          lhq_ac_class cls, lhq_category cat, lhq_error *err)
+lhq_status lhq_rep_hq_eval_all(lhq_report_page *pg, const lhq_rep_rating *r, lhq_hqparams *hs,
+                               lhq_hq_eval *ev, lhq_error *err)
 {
     const lhq_report_opts *o = pg->o;
-    FILE *h = pg->html;
     lhq_error e;
     for (int i = 0; i < o->ncases * o->nf; i++) {
         lhq_hq_inputs in;
         if (lhq_hqparams_compute(pg->ac, &pg->pts[i], o->cfg[i % o->nf], &hs[i], &e))
             return failed("MIL-F-8785C", &e, err);
         lhq_hq_inputs_at(&pg->pts[i], &hs[i], &in);
-        if (lhq_hq_evaluate(&in, cls, cat, &ev[i], &e))
+        if (lhq_hq_evaluate(&in, r->cls, r->cat, &ev[i], &e))
             return failed("MIL-F-8785C", &e, err);
     }
+    return LHQ_OK;
+}
+
+/* The class and category of one field: report.class over
+ * handling_qualities.class ("" in report: the package's). */
+lhq_status lhq_rep_hq_rating(const lhq_report_page *pg, lhq_rep_rating *r, lhq_error *err)
+{
+    const lhq_aircraft *ac = pg->ac;
+    memset(r, 0, sizeof *r);
+    int rc = ac->report.hq_class[0] != 0, rk = ac->report.hq_category[0] != 0;
+    const char *c = rc ? ac->report.hq_class : ac->hq_class;
+    const char *k = rk ? ac->report.hq_category : ac->hq_category;
+    if (!c[0] || !k[0])
+        return LHQ_OK;
+    lhq_error e;
+    if (lhq_class_parse(c, &r->cls, &e) || lhq_category_parse(k, &r->cat, &e))
+        return lhq_error_set(err, e.code, "section 'MIL-F-8785C' failed (no report written): "
+                             "%s: %s: %s", ac->source,
+                             rc || rk ? "report: class/category" : "handling_qualities", e.msg);
+    r->rated = 1;
+    if (rc == rk)
+        snprintf(r->from, sizeof r->from, "%s", rc ? "the package's report: class and category"
+                                                   : "the package's handling_qualities");
+    else
+        snprintf(r->from, sizeof r->from, "the %s from the package's report:, the %s from its "
+                 "handling_qualities", rc ? "class" : "category", rc ? "category" : "class");
+    return LHQ_OK;
+}
+
+static lhq_status hq_body(lhq_report_page *pg, lhq_hqparams *hs, lhq_hq_eval *ev,
+                          const lhq_rep_rating *rt, lhq_error *err)
+{
+    const lhq_report_opts *o = pg->o;
+    FILE *h = pg->html;
+    lhq_error e;
+    lhq_status st = lhq_rep_hq_eval_all(pg, rt, hs, ev, err);
+    if (st)
+        return st;
     fputs("<p>", h);
     lhq_rep_esc(h, pg->ac->name);
-    fprintf(h, " — MIL-F-8785C levels, Class %s, Category %c (compat: %s)</p>\n",
-            lhq_class_name(cls), 'A' + cat, lhq_compat_name(o->compat));
+    fprintf(h, " — MIL-F-8785C levels, Class %s, Category %c (from %s; compat: %s).  Each "
+               "criterion with the paragraph of the specification that sets it.</p>\n",
+            lhq_class_name(rt->cls), 'A' + rt->cat, rt->from, lhq_compat_name(o->compat));
+    lhq_rep_level_legend(h);
     for (int i = 0; i < o->ncases * o->nf; i++)
         levels_table(h, &ev[i], pg->pts[i].trim.n, o->fnames[i % o->nf]);
     char path[LHQ_REPORT_PATH_MAX];
     if (lhq_rep_fig_path(pg, path, sizeof path, "short-period-cap.svg", &e) ||
-        cap_chart(pg, hs, cls, cat, path, &e))
+        cap_chart(pg, hs, rt->cls, rt->cat, path, &e))
         return failed("short-period chart", &e, err);
-    fputs("<p>Short period against the level regions of MIL-F-8785C Figure 1:</p>", h);
-    lhq_status st = lhq_rep_img(pg, "short-period-cap.svg", "omega_sp against n/alpha", NULL, err);
+    st = lhq_rep_img(pg, "short-period-cap.svg", "Short period against the level regions of "
+                     "MIL-F-8785C Figure 1 (omega_sp against n/alpha)", NULL, err);
     if (!st)
         params_table(pg, hs);
     return st;
@@ -147,28 +241,24 @@ static lhq_status hq_body(lhq_report_page *pg, lhq_hqparams *hs, lhq_hq_eval *ev
 
 lhq_status lhq_rep_sec_hq(lhq_report_page *pg, lhq_error *err)
 {
-    const lhq_aircraft *ac = pg->ac;
-    lhq_ac_class cls;
-    lhq_category cat;
-    lhq_error e;
+    lhq_rep_rating rt;
     lhq_rep_note(&pg->f, "MIL-F-8785C");
-    /* the class and category are the package's (handling_qualities), as for `hq` */
-    if (!ac->hq_class[0] || !ac->hq_category[0]) {
+    lhq_status st = lhq_rep_hq_rating(pg, &rt, err);
+    if (st)
+        return st;
+    if (!rt.rated) {
         fputs("<h2 id=\"hq\">MIL-F-8785C</h2>\n<p>Not rated: the data package gives no "
-              "<code>handling_qualities</code> class and category (docs/data-format.md).</p>\n",
-              pg->html);
+              "class and category (<code>handling_qualities</code> or <code>report: class, "
+              "category</code>, docs/data-format.md).</p>\n", pg->html);
         return LHQ_OK;
     }
-    if (lhq_class_parse(ac->hq_class, &cls, &e) || lhq_category_parse(ac->hq_category, &cat, &e))
-        return lhq_error_set(err, e.code, "section 'MIL-F-8785C' failed (no report written): "
-                             "%s: handling_qualities: %s", ac->source, e.msg);
     fprintf(pg->html, "<h2 id=\"hq\">MIL-F-8785C (Class %s, Category %c)</h2>\n",
-            lhq_class_name(cls), 'A' + cat);
+            lhq_class_name(rt.cls), 'A' + rt.cat);
     int nc = pg->o->ncases * pg->o->nf;
     lhq_hqparams *hs = malloc(sizeof *hs * (size_t)nc);
     lhq_hq_eval *ev = malloc(sizeof *ev * (size_t)nc);
-    lhq_status st = (hs && ev) ? hq_body(pg, hs, ev, cls, cat, err)
-                               : lhq_error_set(err, LHQ_ENOMEM, "out of memory");
+    st = (hs && ev) ? hq_body(pg, hs, ev, &rt, err)
+                    : lhq_error_set(err, LHQ_ENOMEM, "out of memory");
     free(hs);
     free(ev);
     return st;

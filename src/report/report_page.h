@@ -4,6 +4,8 @@
 #define LOADHQ_REPORT_PAGE_H
 
 #include <stdio.h>
+#include "loadhq/hqparams.h"
+#include "loadhq/milspec.h"
 #include "loadhq/report.h"
 #include "report/report_folder.h"
 
@@ -45,6 +47,25 @@ lhq_status lhq_rep_sec_modes(lhq_report_page *pg, lhq_error *err);
 lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err);
 /* report_hq.c */
 lhq_status lhq_rep_sec_hq(lhq_report_page *pg, lhq_error *err);
+/* issue 14: the class and category the page's levels use and where they
+ * come from (report.class / report.category, else handling_qualities);
+ * rated 0: neither gives one (the levels are not rated). */
+typedef struct {
+    int rated;
+    lhq_ac_class cls;
+    lhq_category cat;
+    char from[160];
+} lhq_rep_rating;
+lhq_status lhq_rep_hq_rating(const lhq_report_page *pg, lhq_rep_rating *r, lhq_error *err);
+/* The parameters and levels of every case of pg->pts (o->ncases x o->nf),
+ * as the MIL-F-8785C section and the summary at the top both show them. */
+lhq_status lhq_rep_hq_eval_all(lhq_report_page *pg, const lhq_rep_rating *r, lhq_hqparams *hs,
+                               lhq_hq_eval *ev, lhq_error *err);
+/* A level as a coloured cell with its number (0: not evaluated), and the legend. */
+void lhq_rep_level_cell(FILE *h, int level);
+void lhq_rep_level_legend(FILE *h);
+/* The title of a MIL-F-8785C paragraph ("3.2.2.1.2" -> "Short-period damping"). */
+const char *lhq_rep_paragraph_title(const char *paragraph);
 /* report_flighttest.c */
 lhq_status lhq_rep_sec_flighttest(lhq_report_page *pg, lhq_error *err);
 lhq_status lhq_rep_sec_diff(lhq_report_page *pg, lhq_error *err);
