@@ -27,6 +27,7 @@ foreach(t
     test_roll
     test_nlpoint
     test_report
+    test_report_page
     test_envelope
     test_atmosphere
     test_mach_tables
@@ -44,7 +45,7 @@ foreach(t
     test_sweep_figures)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE lhq_testref)
-  if(t STREQUAL "test_report" OR t STREQUAL "test_sweep_figures")
+  if(t STREQUAL "test_report" OR t STREQUAL "test_report_page" OR t STREQUAL "test_sweep_figures")
     target_link_libraries(${t} PRIVATE loadhq_plot_static) # the report layer draws figures
   endif()
   if(t STREQUAL "test_mach_tables" OR t STREQUAL "test_trimroute")

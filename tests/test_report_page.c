@@ -1,0 +1,297 @@
+/* The report page that reads like a report (issue 14 item 2): the levels of
+ * "at a glance", parsed back from the HTML, are the worst level of each
+ * criterion that lhq_hq_evaluate gives at each case (computed here from
+ * lhq_point_run, lhq_hqparams_compute and lhq_hq_inputs_at, not from the
+ * page); the class and category come from report: over
+ * handling_qualities, and without either the levels are not rated while
+ * the trends stay; every <img> is inside a <figure> with its alt text as a
+ * non-empty caption and the size of its SVG's own header (pt x 4/3 = CSS
+ * px); the style sheet has a print section; the contents list the
+ * differences from the thesis only when the package asks for it.  The
+ * page's horizontal overflow is checked in a browser
+ * (scripts/check-report-browser.sh). */
+#include "ref.h"
+#include "loadhq/hqinputs.h"
+#include "loadhq/hqparams.h"
+#include "loadhq/milspec.h"
+#include "loadhq/pipeline.h"
+#include "loadhq/report.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define NN 2
+#define NF 2
+
+typedef struct {
+    char dir[64], out[96];
+    char *html;
+} page;
+
+static void no_note(void *arg, const char *line)
+{
+    (void)arg;
+    (void)line;
+}
+
+/* The A-7D at 1 and 2 g, basic and mechanical, written to a fresh folder. */
+static void write_page(const lhq_aircraft *ac, page *pg)
+{
+    snprintf(pg->dir, sizeof pg->dir, "/tmp/lhq-test-page-XXXXXX");
+    assert_non_null(mkdtemp(pg->dir));
+    snprintf(pg->out, sizeof pg->out, "%s/rep", pg->dir);
+    lhq_report_target t;
+    lhq_error e;
+    assert_int_equal(lhq_report_target_parse(pg->out, &t, &e), LHQ_OK);
+    static const lhq_turn_spec cases[NN] = {{LHQ_TURN_LOAD_FACTOR, 1}, {LHQ_TURN_LOAD_FACTOR, 2}};
+    int cfg[NF] = {LHQ_FCS_BASIC, lhq_point_config(ac, "mechanical")};
+    assert_true(cfg[1] >= 0);
+    static const char names[NF][LHQ_FCS_NAME] = {"basic", "mechanical"};
+    lhq_report_opts o = {.file = "a7d.yaml", .n_text = "1,2", .fcs_text = "basic,mechanical",
+                         .ncases = NN, .cases = cases, .nf = NF, .cfg = cfg, .fnames = names,
+                         .compat = LHQ_COMPAT_NONE, .note = no_note};
+    lhq_report_result res;
+    if (lhq_report_write(ac, &o, &t, &res, &e) != LHQ_OK)
+        fail_msg("%s", e.msg);
+    char path[160];
+    snprintf(path, sizeof path, "%s/index.html", pg->out);
+    size_t len;
+    pg->html = ref_slurp(path, &len);
+}
+
+static void drop_page(page *pg)
+{
+    free(pg->html);
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", pg->dir);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* The text of the next <td>...</td> from *p (moved past it); its class in cls. */
+static int next_cell(const char **p, const char *end, char *cls, size_t ncls, char *txt,
+                     size_t ntxt)
+{
+    const char *td = strstr(*p, "<td");
+    if (!td || td >= end)
+        return 0;
+    const char *gt = strchr(td, '>'), *close = strstr(td, "</td>");
+    assert_non_null(gt);
+    assert_non_null(close);
+    cls[0] = 0;
+    const char *c = strstr(td, "class=\"");
+    if (c && c < gt) {
+        const char *q = strchr(c + 7, '"');
+        snprintf(cls, ncls, "%.*s", (int)(q - c - 7), c + 7);
+    }
+    snprintf(txt, ntxt, "%.*s", (int)(close - gt - 1), gt + 1);
+    *p = close + 5;
+    return 1;
+}
+
+/* The worst level of criterion id in ev (0: not rated there). */
+static int worst_of(const lhq_hq_eval *ev, const char *id)
+{
+    int L = 0;
+    for (int k = 0; k < ev->n; k++)
+        if (!strcmp(ev->r[k].criterion, id) && ev->r[k].level > L)
+            L = ev->r[k].level;
+    return L;
+}
+
+static void check_cell(const char *cls, const char *txt, int L, const char *where)
+{
+    char want_cls[16], want_txt[4];
+    snprintf(want_cls, sizeof want_cls, "lv l%d", L > 4 ? 4 : L);
+    snprintf(want_txt, sizeof want_txt, "%s", L ? (char[2]){(char)('0' + (L > 4 ? 4 : L)), 0}
+                                                 : "-");
+    if (strcmp(cls, want_cls) || strcmp(txt, want_txt))
+        fail_msg("%s: cell class '%s' text '%s', want '%s' '%s'", where, cls, txt, want_cls,
+                 want_txt);
+}
+
+/* The glance table against lhq_hq_evaluate at class cls, category cat. */
+static void check_levels(const lhq_aircraft *ac, const char *html, lhq_ac_class klass,
+                         lhq_category cat)
+{
+    lhq_hq_eval ev[NN * NF];
+    const char *fn[NF] = {"basic", "mechanical"};
+    for (int i = 0; i < NN * NF; i++) {
+        lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, 1.0 + i / NF};
+        lhq_point *p = malloc(sizeof *p);
+        assert_non_null(p);
+        lhq_error e;
+        lhq_hqparams hp;
+        lhq_hq_inputs in;
+        assert_int_equal(lhq_point_run(ac, &s, LHQ_COMPAT_NONE, lhq_point_config(ac, fn[i % NF]),
+                                       p, &e), LHQ_OK);
+        assert_int_equal(lhq_hqparams_compute(ac, p, lhq_point_config(ac, fn[i % NF]), &hp, &e),
+                         LHQ_OK);
+        lhq_hq_inputs_at(p, &hp, &in);
+        assert_int_equal(lhq_hq_evaluate(&in, klass, cat, &ev[i], &e), LHQ_OK);
+        free(p);
+    }
+    const char *t = strstr(html, "<table id=\"glance-levels\">");
+    assert_non_null(t);
+    const char *end = strstr(t, "</table>");
+    assert_non_null(end);
+    /* the column heads: each configuration over its load factors */
+    const char *b = strstr(t, "<th colspan=\"2\">basic</th>");
+    const char *m = strstr(t, "<th colspan=\"2\">mechanical</th>");
+    assert_true(b && m && b < m && m < end);
+    int rows = 0, seen_overall = 0;
+    const char *p = strstr(t, "</tr>\n<tr><td>"); /* past the two heading rows */
+    for (const char *r = t; (r = strstr(r, "<tr><td>")) && r < end; r += 8) {
+        if (r < p)
+            continue;
+        const char *q = r;
+        char cls[32], id[64], para[160], txt[16];
+        assert_true(next_cell(&q, end, cls, sizeof cls, id, sizeof id));
+        assert_true(next_cell(&q, end, cls, sizeof cls, para, sizeof para));
+        int overall = !strcmp(id, "<b>overall</b>");
+        seen_overall |= overall;
+        for (int k = 0; k < NF; k++)
+            for (int c = 0; c < NN; c++) {
+                const lhq_hq_eval *x = &ev[c * NF + k];
+                assert_true(next_cell(&q, end, cls, sizeof cls, txt, sizeof txt));
+                char where[128];
+                snprintf(where, sizeof where, "%s, %s at %d g", id, fn[k], c + 1);
+                check_cell(cls, txt, overall ? x->overall : worst_of(x, id), where);
+            }
+        if (!overall) { /* the paragraph that rates it, and its title */
+            const char *want = NULL;
+            for (int k = 0; k < ev[0].n && !want; k++)
+                if (!strcmp(ev[0].r[k].criterion, id))
+                    want = ev[0].r[k].paragraph;
+            assert_non_null(want);
+            assert_int_equal(strncmp(para, want, strlen(want)), 0);
+            assert_true(strlen(para) > strlen(want) + 3); /* "3.3.1.2 Roll mode" */
+        }
+        rows++;
+    }
+    assert_true(seen_overall);
+    /* every criterion rated at some case has its row */
+    int want_rows = 1;
+    for (int k = 0; k < ev[0].n; k++) {
+        int dup = 0;
+        for (int j = 0; j < k; j++)
+            dup |= !strcmp(ev[0].r[j].criterion, ev[0].r[k].criterion);
+        want_rows += !dup;
+    }
+    assert_int_equal(rows, want_rows);
+}
+
+/* Every <img> in a <figure> with its alt as a non-empty caption, and the
+ * width and height of the SVG's own header (cairo's pt; CSS 2.1: 1 pt =
+ * 4/3 px); a figure wider than a column (600 px) spans the grid's row. */
+static void check_figures(const page *pg)
+{
+    int nfig = 0, nimg = 0;
+    for (const char *p = pg->html; (p = strstr(p, "<img ")); p += 5)
+        nimg++;
+    for (const char *f = pg->html; (f = strstr(f, "<figure")); f += 7) {
+        const char *end = strstr(f, "</figure>");
+        assert_non_null(end);
+        const char *img = strstr(f, "<img src=\"");
+        assert_true(img && img < end);
+        char src[128], alt[256], cap[256];
+        assert_int_equal(sscanf(img, "<img src=\"%127[^\"]\" alt=\"%255[^\"]\"", src, alt), 2);
+        const char *fc = strstr(f, "<figcaption>");
+        assert_true(fc && fc < end);
+        assert_int_equal(sscanf(fc, "<figcaption>%255[^<]</figcaption>", cap), 1);
+        assert_string_equal(cap, alt);
+        int w = 0, h = 0;
+        const char *wa = strstr(img, " width=\"");
+        assert_true(wa && wa < end);
+        assert_int_equal(sscanf(wa, " width=\"%d\" height=\"%d\"", &w, &h), 2);
+        char path[256];
+        snprintf(path, sizeof path, "%s/%s", pg->out, src);
+        FILE *sf = fopen(path, "r");
+        assert_non_null(sf);
+        char head[1025] = "";
+        size_t got = fread(head, 1, sizeof head - 1, sf);
+        fclose(sf);
+        head[got] = 0;
+        const char *svg = strstr(head, "<svg");
+        assert_non_null(svg);
+        double pw, ph;
+        assert_int_equal(sscanf(strstr(svg, " width=\""), " width=\"%lfpt\"", &pw), 1);
+        assert_int_equal(sscanf(strstr(svg, " height=\""), " height=\"%lfpt\"", &ph), 1);
+        assert_int_equal(w, (int)lround(pw * 4 / 3));
+        assert_int_equal(h, (int)lround(ph * 4 / 3));
+        assert_int_equal(strncmp(f, "<figure class=\"wide\">", 21) == 0, w > 600);
+        nfig++;
+    }
+    assert_true(nimg > 10);
+    assert_int_equal(nfig, nimg);
+}
+
+static void test_page(void **state)
+{
+    (void)state;
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    assert_non_null(ac);
+    load_a7d(ac);
+    assert_string_equal(ac->hq_class, "IV"); /* data/a7d.yaml handling_qualities */
+    ac->report.thesis_reproduction = 0;
+    /* the slow parts of the A-7D's page, which this test does not read: the
+     * sweep, the step rolls, the seed's Bode figures (25 s per ctest) */
+    ac->report.sweep_given = 0;
+    ac->report.nroll_configs = 0;
+    ac->report.nseed_configs = 0;
+    page pg;
+    write_page(ac, &pg);
+    check_levels(ac, pg.html, LHQ_CLASS_IV, LHQ_CAT_A);
+    assert_non_null(strstr(pg.html, "Class IV, Category A (from the package's handling_qualities)"));
+    check_figures(&pg);
+    /* the trends: one figure per configuration, in the summary's grid */
+    const char *g = strstr(pg.html, "<h2 id=\"glance\">");
+    const char *trim = strstr(pg.html, "<h2 id=\"trim\">");
+    assert_true(g && trim && g < trim);
+    const char *tb = strstr(g, "<img src=\"trend-basic.svg\""),
+               *tm = strstr(g, "<img src=\"trend-mechanical.svg\""),
+               *grid = strstr(g, "<div class=\"grid\">");
+    assert_true(tb && tm && grid && grid < tb && tb < tm && tm < trim);
+    /* the style sheet prints: no navigation, figures whole */
+    const char *pr = strstr(pg.html, "@media print{");
+    assert_non_null(pr);
+    const char *sty = strstr(pr, "</style>");
+    assert_non_null(sty);
+    assert_true(strstr(pr, "nav.toc{display:none}") < sty);
+    assert_true(strstr(pr, "figure,table,tr{break-inside:avoid}") < sty);
+    /* the contents: no differences from the thesis unless asked for */
+    assert_null(strstr(pg.html, "<a href=\"#diff\">"));
+    assert_non_null(strstr(pg.html, "<nav class=\"toc\""));
+    drop_page(&pg);
+
+    /* report.class / report.category over handling_qualities */
+    snprintf(ac->report.hq_class, sizeof ac->report.hq_class, "I");
+    snprintf(ac->report.hq_category, sizeof ac->report.hq_category, "C");
+    ac->report.thesis_reproduction = 1;
+    write_page(ac, &pg);
+    check_levels(ac, pg.html, LHQ_CLASS_I, LHQ_CAT_C);
+    assert_non_null(strstr(pg.html, "Class I, Category C (from the package's report: class and "
+                                    "category)"));
+    assert_non_null(strstr(pg.html, "<a href=\"#diff\">Differences from the thesis</a>"));
+    drop_page(&pg);
+
+    /* neither: not rated, the trends still there */
+    ac->report.hq_class[0] = ac->report.hq_category[0] = 0;
+    ac->hq_class[0] = ac->hq_category[0] = 0;
+    write_page(ac, &pg);
+    g = strstr(pg.html, "<h2 id=\"glance\">");
+    assert_non_null(g);
+    assert_non_null(strstr(g, "</h2>\n<p>Levels not rated: "));
+    assert_null(strstr(pg.html, "glance-levels"));
+    assert_non_null(strstr(g, "<img src=\"trend-basic.svg\""));
+    check_figures(&pg);
+    drop_page(&pg);
+    free(ac);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_page)};
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
