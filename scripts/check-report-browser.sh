@@ -72,9 +72,9 @@ document.getElementById('f').addEventListener('load', function () {
       return i.decode().then(function () { return null; },
                              function () { return i.getAttribute('src'); });
     })).then(function (r) {
-      var bad = r.filter(function (x) { return x !== null; });
+      var bad = im.filter(function (i, k) { return r[k] !== null || i.naturalWidth === 0; })
+                  .map(function (i) { return i.getAttribute('src'); });
       var de = d.documentElement, cw = de.clientWidth, sw = de.scrollWidth, worst = null, wr = 0;
-      var zero = im.filter(function (i) { return i.naturalWidth === 0; });
       if (sw > cw) {
         var all = d.body.getElementsByTagName('*');
         for (var k = 0; k < all.length; k++) {
@@ -87,10 +87,10 @@ document.getElementById('f').addEventListener('load', function () {
         var c = figs[f].querySelector('figcaption'), g = figs[f].querySelector('img');
         if (!c || !c.textContent.trim() || !g || !g.getAttribute('alt')) nocap++;
       }
-      out.textContent = 'images=' + im.length + ' broken=' + (bad.length + zero.length) +
+      out.textContent = 'images=' + im.length + ' broken=' + bad.length +
         ' sections=' + d.querySelectorAll('h2').length + ' scroll=' + sw + ' client=' + cw +
         ' uncaptioned=' + nocap + ' outside-figure=' + d.querySelectorAll('img:not(figure img)').length +
-        (bad.length ? ' first-broken=' + bad[0] : zero.length ? ' first-broken=' + zero[0].getAttribute('src') : '') +
+        (bad.length ? ' first-broken=' + bad[0] : '') +
         (worst ? ' widest=' + path(worst) + ':' + Math.round(wr) + 'px' : '') + ' end';
     });
   } catch (e) { out.textContent = 'error ' + e; }
