@@ -27,7 +27,9 @@ void lhq_rep_head(lhq_report_page *pg);
 /* The path in the private folder of a figure about to be drawn. */
 lhq_status lhq_rep_fig_path(lhq_report_page *pg, char *buf, size_t n, const char *name,
                             lhq_error *err);
-/* A figure drawn: checked, recorded, linked (width NULL: the page's). */
+/* A figure drawn: checked, recorded, linked as a <figure> captioned with
+ * alt, at the figure's own size (its SVG header); wider than a column, it
+ * spans the grid's row, as with width "full" (another width is ignored). */
 lhq_status lhq_rep_img(lhq_report_page *pg, const char *name, const char *alt, const char *width,
                        lhq_error *err);
 /* A section's heading; a stage line to the caller. */
