@@ -158,9 +158,10 @@ void lhq_rep_head(lhq_report_page *pg)
     lhq_rep_esc(h, o->fcs_text);
     fputs(".  loadhq ", h);
     lhq_rep_esc(h, o->version ? o->version : "");
-    fputs(".  Default profile "
-          "(correct physics) unless a section says <code>riemer1984</code> (what the "
-          "thesis computed, docs/compat.md).</p>\n", h);
+    /* the thesis's profile is named only on the page that reproduces it */
+    fputs(pg->thesis ? ".  Default profile (correct physics) unless a section says "
+                       "<code>riemer1984</code> (what the thesis computed, docs/compat.md).</p>\n"
+                     : ".  Default profile (correct physics, docs/compat.md).</p>\n", h);
     condition_line(h, pg->ac, o->units);
     toc(pg);
 }
