@@ -258,8 +258,9 @@ static void test_page(void **state)
     assert_non_null(pr);
     const char *sty = strstr(pr, "</style>");
     assert_non_null(sty);
-    assert_true(strstr(pr, "nav.toc{display:none}") < sty);
-    assert_true(strstr(pr, "figure,table,tr{break-inside:avoid}") < sty);
+    const char *nav = strstr(pr, "nav.toc{display:none}");
+    const char *brk = strstr(pr, "figure,tr{break-inside:avoid}");
+    assert_true(nav && nav < sty && brk && brk < sty);
     /* the contents: no differences from the thesis unless asked for */
     assert_null(strstr(pg.html, "<a href=\"#diff\">"));
     assert_non_null(strstr(pg.html, "<nav class=\"toc\""));

@@ -15,7 +15,6 @@
 
 #include "loadhq/modes.h"
 #include "loadhq/plot.h"
-#include "loadhq/text.h"
 
 static lhq_status failed(const char *section, const lhq_error *e, lhq_error *err)
 {
@@ -170,9 +169,10 @@ static lhq_status trend(lhq_report_page *pg, lhq_trend_chart *tc, int k, lhq_err
               pg->html);
         return LHQ_OK;
     }
+    /* the aircraft is the page's (its heading); a name of 40 characters
+     * would not fit beside the configuration in a column-wide figure */
     char title[160];
-    snprintf(title, sizeof title, "%.*s, %s: modes against n", LHQ_UTF8_ARG(pg->ac->name, 40),
-             o->fnames[k]);
+    snprintf(title, sizeof title, "Modes against load factor, configuration %s", o->fnames[k]);
     lhq_error e;
     if (lhq_rep_fig_path(pg, path, sizeof path, name, &e) || lhq_plot_trend(path, title, tc, &e))
         return failed("at a glance", &e, err);

@@ -70,7 +70,7 @@ static void condition_line(FILE *h, const lhq_aircraft *ac, lhq_units u)
  * column (.wide, from its SVG header) across the row; the levels of
  * MIL-F-8785C as coloured cells that also carry the number (.l1-.l4, .l0
  * unrated).  Print: no navigation, black on white, plain links, a figure
- * or a table never split, each section from a new page. */
+ * or a table row never split, each section from a new page. */
 static const char page_css[] =
     "*{box-sizing:border-box}"
     "body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;max-width:1200px;"
@@ -112,8 +112,12 @@ static const char page_css[] =
     "@media print{nav.toc{display:none}body{max-width:none;margin:0;padding:0;color:#000;"
     "background:#fff;font-size:11pt}a{color:inherit;text-decoration:none}"
     "h2{break-before:page;border-bottom:1px solid #000}h2#glance{break-before:auto}"
-    "h2,h3{break-after:avoid}figure,table,tr{break-inside:avoid}"
-    "table{display:table;overflow:visible}th{background:#fff}tr:nth-child(even) td{background:#fff}"
+    "h2,h3{break-after:avoid}figure,tr{break-inside:avoid}"
+    /* the level colours print even where the browser drops backgrounds: their
+     * text is white on the darker ones */
+    "td.lv,.legend .lv{-webkit-print-color-adjust:exact;print-color-adjust:exact}"
+    "table{display:table;overflow:visible;font-size:8pt}th,td{padding:1px 3px}"
+    "th,td.n{white-space:normal}th{background:#fff}tr:nth-child(even) td{background:#fff}"
     ".grid{display:block}figure img{border:none;max-height:24cm;width:auto}"
     "code,pre{background:#fff}}";
 
