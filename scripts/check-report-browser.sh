@@ -16,6 +16,8 @@
 # chromium-headless-shell with apt-get when no Chromium is there.
 #   scripts/check-report-browser.sh [REPORT_DIR]     (default: report/)
 # Without an index.html in REPORT_DIR it first runs `loadhq report` there.
+# A page must show at least MIN_IMAGES figures (default 10, as the A-7D's and
+# the F-16's do; a smaller package's page may set it lower) and 8 sections.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${1:-$root/report}
@@ -41,6 +43,7 @@ trap 'rm -f "$check" "$log"' EXIT
 flags=(--headless --no-sandbox --disable-gpu --hide-scrollbars --allow-file-access-from-files
        --virtual-time-budget=30000)
 status=0
+min_images=${MIN_IMAGES:-10}
 
 # One width: a page that loads the report in a frame WIDTH px wide and
 # inspects it once every figure has loaded or failed.
@@ -122,7 +125,7 @@ for width in 1400 800; do
     if [ "$broken" -ne 0 ]; then
         echo "FAIL: $broken figures do not decode at $width px" >&2; status=1
     fi
-    if [ "$n_img" -lt 10 ] || [ "$sections" -lt 8 ]; then
+    if [ "$n_img" -lt "$min_images" ] || [ "$sections" -lt 8 ]; then
         echo "FAIL: $n_img images, $sections sections" >&2; status=1
     fi
     if [ "$console" -ne 0 ]; then
