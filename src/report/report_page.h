@@ -4,6 +4,8 @@
 #define LOADHQ_REPORT_PAGE_H
 
 #include <stdio.h>
+#include "loadhq/hqparams.h"
+#include "loadhq/milspec.h"
 #include "loadhq/report.h"
 #include "report/report_folder.h"
 
@@ -25,7 +27,9 @@ void lhq_rep_head(lhq_report_page *pg);
 /* The path in the private folder of a figure about to be drawn. */
 lhq_status lhq_rep_fig_path(lhq_report_page *pg, char *buf, size_t n, const char *name,
                             lhq_error *err);
-/* A figure drawn: checked, recorded, linked (width NULL: the page's). */
+/* A figure drawn: checked, recorded, linked as a <figure> captioned with
+ * alt, at the figure's own size (its SVG header); wider than a column, it
+ * spans the grid's row, as with width "full" (another width is ignored). */
 lhq_status lhq_rep_img(lhq_report_page *pg, const char *name, const char *alt, const char *width,
                        lhq_error *err);
 /* A section's heading; a stage line to the caller. */
@@ -45,6 +49,25 @@ lhq_status lhq_rep_sec_modes(lhq_report_page *pg, lhq_error *err);
 lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err);
 /* report_hq.c */
 lhq_status lhq_rep_sec_hq(lhq_report_page *pg, lhq_error *err);
+/* issue 14: the class and category the page's levels use and where they
+ * come from (report.class / report.category, else handling_qualities);
+ * rated 0: neither gives one (the levels are not rated). */
+typedef struct {
+    int rated;
+    lhq_ac_class cls;
+    lhq_category cat;
+    char from[160];
+} lhq_rep_rating;
+lhq_status lhq_rep_hq_rating(const lhq_report_page *pg, lhq_rep_rating *r, lhq_error *err);
+/* The parameters and levels of every case of pg->pts (o->ncases x o->nf),
+ * as the MIL-F-8785C section and the summary at the top both show them. */
+lhq_status lhq_rep_hq_eval_all(lhq_report_page *pg, const lhq_rep_rating *r, lhq_hqparams *hs,
+                               lhq_hq_eval *ev, lhq_error *err);
+/* A level as a coloured cell with its number (0: not evaluated), and the legend. */
+void lhq_rep_level_cell(FILE *h, int level);
+void lhq_rep_level_legend(FILE *h);
+/* The title of a MIL-F-8785C paragraph ("3.2.2.1.2" -> "Short-period damping"). */
+const char *lhq_rep_paragraph_title(const char *paragraph);
 /* report_flighttest.c */
 lhq_status lhq_rep_sec_flighttest(lhq_report_page *pg, lhq_error *err);
 lhq_status lhq_rep_sec_diff(lhq_report_page *pg, lhq_error *err);
