@@ -152,6 +152,10 @@ void cli_error(const char *verb, const char *fmt, ...) __attribute__((format(pri
  * key in an object, an unbalanced end, deeper nesting) is reported by
  * j_finish, which also returns non-zero when the stream has an error. */
 #define JSON_MAX_DEPTH 16
+/* The version of the documents' layout (docs/json.md, "Schema version"),
+ * written by j_obj as a member of every top-level object: raised when a
+ * field is renamed or removed or changes meaning, not when one is added. */
+#define CLI_JSON_SCHEMA_VERSION 1
 typedef struct {
     FILE *fp;
     int depth, after_key, done, err;

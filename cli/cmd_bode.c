@@ -223,6 +223,7 @@ static int bode_json(const cli_ctx *c, const bode_state *st)
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
     j_kstr(&j, "output", c->o.out);
     j_kstr(&j, "input", c->o.in);
     j_kstr(&j, "compat", lhq_compat_name(c->o.compat));

@@ -131,6 +131,7 @@ static int dv_json(const cli_ctx *c, const dv_state *s, const dv_item *it, int n
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
     j_kstr(&j, "form", lhq_deriv_form_name(s->form));
     j_kstr(&j, "axes", axes_name(s));
     if (s->form == LHQ_FORM_DIMENSIONAL) {

@@ -183,6 +183,7 @@ static int ev_print(const cli_ctx *c, const lhq_point *pts)
         j_obj(&j);
         j_kstr(&j, "aircraft", c->ac->name);
         j_kstr(&j, "file", c->o.file);
+        j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
         j_karr(&j, "cases");
     } else {
         printf("%s — mode eigenvectors (compat: %s)\n", c->ac->name,

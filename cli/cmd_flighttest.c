@@ -22,6 +22,7 @@ static int ft_json(const cli_ctx *c, const lhq_flighttest *ft, const lhq_ft_row 
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
     j_kstr(&j, "flight_test", ft->name);
     j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
     j_karr(&j, "rows");

@@ -65,6 +65,7 @@ static void gains_print(const cli_ctx *c, const gainset *g, const double *nn)
         j_obj(&jw);
         j_kstr(&jw, "aircraft", c->ac->name);
         j_kstr(&jw, "file", c->o.file);
+        j_kstr(&jw, "compat", lhq_compat_name(c->o.compat));
         j_kstr(&jw, "fcs", c->fnames[0]);
         j_karr(&jw, "cases");
     } else {

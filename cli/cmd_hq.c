@@ -217,6 +217,7 @@ static int hq_json(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
     j_kstr(&j, "class", lhq_class_name(st->cls));
     char cs[2] = {(char)('A' + st->cat), 0};
     j_kstr(&j, "category", cs);

@@ -46,6 +46,7 @@ static int hqp_json(const cli_ctx *c, const lhq_hqparams *hs, const double *ns)
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
     j_karr(&j, "cases");
     for (int i = 0; i < c->o.ncases * c->nf; i++) {
         const lhq_hqparams *h = &hs[i];

@@ -205,6 +205,7 @@ static int modes_json(const cli_ctx *c, const lhq_point *pts)
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
     j_karr(&j, "cases");
     for (int i = 0; i < c->o.ncases; i++)
         for (int k = 0; k < c->nf; k++) {

@@ -134,6 +134,7 @@ static int nltrim_json(const cli_ctx *c, lhq_nltrim_lateral lat, const lhq_nltri
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", "none"); /* the non-linear model has no profile */
     j_kstr(&j, "lateral", lat == LHQ_NLTRIM_COORDINATED ? "coordinated" : "zero-aileron");
     const int level = c->o.manoeuvre == LHQ_MANOEUVRE_LEVEL_TURN;
     if (!level)
@@ -544,6 +545,8 @@ static int nl_json(const lhq_nlroll_run *r, const cli_opts *o, double n, const c
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", r->ac->name);
+    j_kstr(&j, "file", o->file);
+    j_kstr(&j, "compat", "none"); /* the non-linear model has no profile */
     j_knum(&j, "n", n);
     j_kstr(&j, "fcs", fname);
     j_kstr(&j, "input", r->pt->model.u[r->ex.input].name);

@@ -553,6 +553,7 @@ static int sim_rows_write(sim_ctx *c, const sim_run *run, int nout)
         j_start(&j, stdout);
         j_obj(&j);
         j_kstr(&j, "aircraft", c->ac->name);
+        j_kstr(&j, "file", o->file);
         j_knum(&j, "n", c->p->trim.n);
         j_kstr(&j, "fcs", c->fname);
         j_kstr(&j, "compat", lhq_compat_name(o->compat));

@@ -82,6 +82,7 @@ static int tf_json(const cli_ctx *c, const lhq_point *p, const lhq_output *y, in
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
     j_knum(&j, "n", p->trim.n);
     j_kstr(&j, "fcs", c->fnames[0]);
     j_kstr(&j, "compat", lhq_compat_name(c->o.compat));

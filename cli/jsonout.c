@@ -76,9 +76,12 @@ static void j_open(jout *j, char kind)
     j->kind[j->depth] = kind;
     j->count[j->depth] = 0;
     j->depth++;
-    if (kind == '{' && j->depth == 1 && json_cond) {
-        j_kstr(j, "condition", json_cond);
-        j_kstr(j, "configuration", json_config ? json_config : "");
+    if (kind == '{' && j->depth == 1) { /* a document: what every one carries first */
+        if (json_cond) {
+            j_kstr(j, "condition", json_cond);
+            j_kstr(j, "configuration", json_config ? json_config : "");
+        }
+        j_kint(j, "schema_version", CLI_JSON_SCHEMA_VERSION);
     }
 }
 
