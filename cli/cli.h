@@ -196,6 +196,10 @@ void esc_m_comment(FILE *fp, const char *s);
  * length of the ill-formed subpart to replace by one U+FFFD (jsonout.c). */
 int cli_utf8_len(const unsigned char *s, int *bad);
 void esc_csv(FILE *fp, const char *s);
+/* A number as a CSV field, in the JSON writer's format (%.15g, -0 as 0), so
+ * that a verb's CSV holds the same numbers as its JSON; not finite (a
+ * quantity that does not exist): the empty field (jsonout.c). */
+void cli_csv_num(FILE *fp, double v);
 
 void cli_print_model(const char *format, const lhq_aircraft *ac, const char *file,
                      const char *compat, const char *fcs, const lhq_trim *tr, const lhq_ss *ss,

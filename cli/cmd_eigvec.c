@@ -6,7 +6,7 @@
 #include <string.h>
 
 static const char *const ev_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--json", "--plot", "--mode", NULL};
+                                      "--json", "--csv", "--format", "--plot", "--mode", NULL};
 
 static const char ev_help[] =
     "usage: loadhq eigvec FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json]\n"
@@ -29,8 +29,8 @@ static const lhq_mode_kind kinds[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
 
 static int ev_check(cli_ctx *c)
 {
-    if (!cli_format_is(c, "json") && !cli_format_is(c, "text"))
-        return cli_usage(c, "--csv is not available; use --json");
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", c->o.format);
     if (c->o.mode && !c->o.plot)
         return cli_usage(c, "--mode chooses the mode of --plot; give --plot FILE too");
     return CLI_OK;
@@ -135,9 +135,58 @@ static void ev_text_mode(const lhq_point *p, const char *fname, const lhq_mode *
     }
 }
 
-/* the eigenvectors of one case's modes, as JSON or text */
+/* CSV (docs/json.md, eigvec): one row per component of every mode of every
+ * case, the JSON's fields with the case's and the mode's repeated, and the
+ * unit of the dimensional component (the state's per the reference's) */
+static const char ev_csv_header[] =
+    "n,fcs,compat,mode,eigenvalue_re_per_s,eigenvalue_im_per_s,reference,state,"
+    "dimensional_re,dimensional_im,dimensional_unit,magnitude,phase_deg\n";
+
+static void ev_csv_mode(const cli_ctx *c, const lhq_point *p, const char *fname,
+                        const lhq_mode *md, const lhq_eigvec *ev)
+{
+    const char *ref_unit;
+    cli_usignal(p->model.x[ev->ref].unit, &ref_unit);
+    for (int s = 0; s < LHQ_NX_AIRCRAFT; s++) {
+        const char *unit;
+        cli_usignal(p->model.x[s].unit, &unit);
+        const double f = ev_f(p, ev, s);
+        cli_csv_num(stdout, p->trim.n);
+        putchar(',');
+        esc_csv(stdout, fname);
+        putchar(',');
+        esc_csv(stdout, lhq_compat_name(c->o.compat));
+        putchar(',');
+        esc_csv(stdout, lhq_mode_name(md->kind));
+        putchar(',');
+        cli_csv_num(stdout, md->re);
+        putchar(',');
+        cli_csv_num(stdout, md->im);
+        putchar(',');
+        esc_csv(stdout, p->model.x[ev->ref].name);
+        putchar(',');
+        esc_csv(stdout, p->model.x[s].name);
+        putchar(',');
+        /* the numbers of the JSON's "dimensional" pair, computed the same way */
+        cli_csv_num(stdout, f != 1.0 ? ev->re[s] * f : ev->re[s]);
+        putchar(',');
+        cli_csv_num(stdout, f != 1.0 ? ev->im[s] * f : ev->im[s]);
+        putchar(',');
+        char u[64];
+        snprintf(u, sizeof u, "%s per %s", unit, ref_unit);
+        esc_csv(stdout, u);
+        putchar(',');
+        cli_csv_num(stdout, ev->mag[s]);
+        putchar(',');
+        cli_csv_num(stdout, ev->phase_deg[s]);
+        putchar('\n');
+    }
+}
+
+/* the eigenvectors of one case's modes, as JSON, CSV or text */
 static int ev_case(const cli_ctx *c, jout *j, int json, const lhq_point *p, const char *fname)
 {
+    const int csv = cli_format_is(c, "csv");
     if (json) {
         j_obj(j);
         j_knum(j, "n", p->trim.n);
@@ -155,6 +204,8 @@ static int ev_case(const cli_ctx *c, jout *j, int json, const lhq_point *p, cons
             return cli_fail(&e);
         if (json)
             ev_json_mode(j, p, md, &ev);
+        else if (csv)
+            ev_csv_mode(c, p, fname, md, &ev);
         else
             ev_text_mode(p, fname, md, &ev);
     }
@@ -185,6 +236,8 @@ static int ev_print(const cli_ctx *c, const lhq_point *pts)
         j_kstr(&j, "file", c->o.file);
         j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
         j_karr(&j, "cases");
+    } else if (cli_format_is(c, "csv")) {
+        fputs(ev_csv_header, stdout);
     } else {
         printf("%s — mode eigenvectors (compat: %s)\n", c->ac->name,
                lhq_compat_name(c->o.compat));

@@ -7,7 +7,7 @@
 #include <string.h>
 
 static const char *const hq_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--json", "--class", "--category", "--roll-input",
+                                      "--json", "--csv", "--format", "--class", "--category", "--roll-input",
                                       "--speed-range", "--plot", "--roll-model", NULL};
 
 static const char hq_help[] =
@@ -95,6 +95,8 @@ static int hq_check(cli_ctx *c)
 {
     const cli_opts *o = &c->o;
     hq_state *st = c->state;
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", o->format);
     if (o->roll_model) {
         if (!strcmp(o->roll_model, "nonlinear"))
             st->nonlinear = 1;
@@ -253,6 +255,39 @@ static int hq_json(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
     return j_finish(&j) ? CLI_EDATA : CLI_OK;
 }
 
+/* CSV (docs/json.md, hq): one row per result, the JSON's results[] with the
+ * document's class, category, compat and roll model and the case's overall
+ * level repeated on each row, and the quantity the value is of (its unit) */
+static void hq_csv(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
+                   const double *ns)
+{
+    fputs("class,category,compat,roll_model,n,fcs,criterion,paragraph,mode,quantity,value,"
+          "level,boundary,confirmed,overall_level\n", stdout);
+    char cs[2] = {(char)('A' + st->cat), 0};
+    for (int i = 0; i < c->o.ncases * c->nf; i++)
+        for (int k = 0; k < ev[i].n; k++) {
+            const lhq_hq_result *r = &ev[i].r[k];
+            const char *head[] = {lhq_class_name(st->cls), cs, lhq_compat_name(c->o.compat),
+                                  st->nonlinear ? "nonlinear" : "linear"};
+            for (size_t f = 0; f < sizeof head / sizeof head[0]; f++) {
+                esc_csv(stdout, head[f]);
+                putchar(',');
+            }
+            cli_csv_num(stdout, ns[i]);
+            const char *mid[] = {c->fnames[i % c->nf], r->criterion, r->paragraph, r->mode,
+                                 r->quantity};
+            for (size_t f = 0; f < sizeof mid / sizeof mid[0]; f++) {
+                putchar(',');
+                esc_csv(stdout, mid[f]);
+            }
+            putchar(',');
+            cli_csv_num(stdout, r->value);
+            printf(",%d,", r->level);
+            esc_csv(stdout, r->boundary);
+            printf(",%s,%d\n", r->confirmed ? "true" : "false", ev[i].overall);
+        }
+}
+
 static void hq_text(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
                     const double *ns)
 {
@@ -308,7 +343,10 @@ static int hq_all(const cli_ctx *c, hq_state *st, lhq_hq_eval *ev, double *ns,
         return CLI_OK;
     if (cli_format_is(c, "json"))
         return hq_json(c, st, ev, ns);
-    hq_text(c, st, ev, ns);
+    if (cli_format_is(c, "csv"))
+        hq_csv(c, st, ev, ns);
+    else
+        hq_text(c, st, ev, ns);
     return CLI_OK;
 }
 

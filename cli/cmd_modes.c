@@ -6,7 +6,7 @@
 #include <string.h>
 
 static const char *const modes_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                         "--json", "--format", "--plot", NULL};
+                                         "--json", "--csv", "--format", "--plot", NULL};
 
 static const char modes_help[] =
     "usage: loadhq modes FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
@@ -227,6 +227,44 @@ static int modes_json(const cli_ctx *c, const lhq_point *pts)
     return j_finish(&j) ? CLI_EDATA : CLI_OK;
 }
 
+/* CSV (docs/json.md, modes): one row per root of every case, the fields of
+ * the JSON with the case's repeated on each row (one table, one header) */
+static const char modes_csv_header[] =
+    "n,fcs,compat,alpha_deg,n_states,mode,eigenvalue_re_per_s,eigenvalue_im_per_s,"
+    "omega_n_rad_s,zeta,period_s,time_constant_s,t_half_s,t_double_s,"
+    "aircraft_participation,dominant_state\n";
+
+static void modes_csv(const cli_ctx *c, const lhq_point *pts)
+{
+    fputs(modes_csv_header, stdout);
+    for (int i = 0; i < c->o.ncases; i++)
+        for (int k = 0; k < c->nf; k++) {
+            const lhq_point *p = &pts[i * c->nf + k];
+            for (int q = 0; q < p->modal.nmodes; q++) {
+                const lhq_mode *md = &p->modal.modes[q];
+                const double v[] = {md->re, md->im, md->omega_n, md->zeta, md->period,
+                                    md->time_constant, md->t_half, md->t_double,
+                                    md->aircraft_participation};
+                cli_csv_num(stdout, p->trim.n);
+                putchar(',');
+                esc_csv(stdout, c->fnames[k]);
+                putchar(',');
+                esc_csv(stdout, lhq_compat_name(c->o.compat));
+                putchar(',');
+                cli_csv_num(stdout, p->trim.alpha / LHQ_DEG);
+                printf(",%d,", p->model.nx);
+                esc_csv(stdout, lhq_mode_name(md->kind));
+                for (size_t f = 0; f < sizeof v / sizeof v[0]; f++) {
+                    putchar(',');
+                    cli_csv_num(stdout, v[f]);
+                }
+                putchar(',');
+                esc_csv(stdout, p->model.x[md->dominant_state].name);
+                putchar('\n');
+            }
+        }
+}
+
 /* the aircraft roots of one case (both of a pair), as Figure 3-1 */
 static void pole_roots(lhq_polemap *pm, int k, int i, const lhq_modal *md)
 {
@@ -271,8 +309,8 @@ static int modes_plot(const cli_ctx *c, const lhq_point *pts)
 
 static int modes_check(cli_ctx *c)
 {
-    if (!cli_format_is(c, "json") && !cli_format_is(c, "text"))
-        return cli_usage(c, "--format: expected text or json (got '%s')", c->o.format);
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", c->o.format);
     return CLI_OK;
 }
 
@@ -285,9 +323,11 @@ static int modes_run(cli_ctx *c)
     int rc = CLI_EDATA;
     if (!cli_run_points(&c->o, c->ac, c->cfg, c->nf, &pts)) {
         rc = c->o.plot ? modes_plot(c, pts) : CLI_OK;
-        /* with --plot, the JSON document still follows; the text table does not */
+        /* with --plot, the JSON document or CSV table still follows; the text does not */
         if (rc == CLI_OK && cli_format_is(c, "json"))
             rc = modes_json(c, pts);
+        else if (rc == CLI_OK && cli_format_is(c, "csv"))
+            modes_csv(c, pts);
         else if (rc == CLI_OK && !c->o.plot)
             modes_text(c, pts);
     }

@@ -7,7 +7,7 @@
 #include <string.h>
 
 static const char *const tf_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--out", "--in", "--json", NULL};
+                                      "--out", "--in", "--json", "--csv", "--format", NULL};
 
 static const char tf_help[] =
     "usage: loadhq tf FILE --out NAME --in NAME [--n N] [--fcs NAME] [--compat P] [--json]\n"
@@ -55,6 +55,8 @@ static int tf_check(cli_ctx *c)
 {
     if (!c->o.out || !c->o.in || c->o.ncases != 1)
         return cli_usage(c, "give --out, --in and one operating point");
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", c->o.format);
     return CLI_OK;
 }
 
@@ -109,6 +111,38 @@ static int tf_json(const cli_ctx *c, const lhq_point *p, const lhq_output *y, in
     j_knum(&j, "static_gain", t->static_gain);
     j_end(&j);
     return j_finish(&j) ? CLI_EDATA : CLI_OK;
+}
+
+/* CSV (docs/json.md, tf): one row per root, the poles then the zeros, with
+ * the case, the pair and the gains of the JSON repeated on each row;
+ * `cancelled` says for a zero whether it is in the JSON's "cancelled" list
+ * (empty for a pole) */
+static void tf_csv(const cli_ctx *c, const lhq_point *p, const lhq_output *y, int in,
+                   const lhq_tf *t)
+{
+    fputs("n,fcs,compat,output,output_unit,input,input_unit,gain,bode_gain,origin_order,"
+          "static_gain,root,re_per_s,im_per_s,cancelled\n", stdout);
+    for (int i = 0; i < t->npoles + t->nzeros; i++) {
+        const int zero = i >= t->npoles, r = zero ? i - t->npoles : i;
+        cli_csv_num(stdout, p->trim.n);
+        const char *s[] = {c->fnames[0], lhq_compat_name(c->o.compat), y->name, y->unit,
+                           p->model.u[in].name, p->model.u[in].unit};
+        for (size_t k = 0; k < sizeof s / sizeof s[0]; k++) {
+            putchar(',');
+            esc_csv(stdout, s[k]);
+        }
+        putchar(',');
+        cli_csv_num(stdout, t->gain);
+        putchar(',');
+        cli_csv_num(stdout, t->bode_gain);
+        printf(",%d,", t->origin_order);
+        cli_csv_num(stdout, t->static_gain);
+        printf(",%s,", zero ? "zero" : "pole");
+        cli_csv_num(stdout, zero ? t->zero_re[r] : t->pole_re[r]);
+        putchar(',');
+        cli_csv_num(stdout, zero ? t->zero_im[r] : t->pole_im[r]);
+        printf(",%s\n", !zero ? "" : t->zero_cancels[r] ? "true" : "false");
+    }
 }
 
 static void tf_text(const cli_ctx *c, const lhq_point *p, const lhq_output *y, int in,
@@ -173,6 +207,8 @@ static int tf_run(cli_ctx *c)
         tf_display(&y, &t, &yd, &td);
     if (rc == CLI_OK && cli_format_is(c, "json"))
         rc = tf_json(c, p, &yd, in, &td);
+    else if (rc == CLI_OK && cli_format_is(c, "csv"))
+        tf_csv(c, p, &yd, in, &td);
     else if (rc == CLI_OK)
         tf_text(c, p, &yd, in, &td);
     free(p);

@@ -207,6 +207,12 @@ static void scalar(jout *j, const char *text)
     value_end(j);
 }
 
+/* a finite number as every document writes it */
+static void number_text(char *buf, size_t n, double v)
+{
+    snprintf(buf, n, "%.15g", v == 0.0 ? 0.0 : v); /* -0 prints 0 */
+}
+
 void j_num(jout *j, double v)
 {
     if (!isfinite(v)) {
@@ -214,8 +220,17 @@ void j_num(jout *j, double v)
         return;
     }
     char buf[40];
-    snprintf(buf, sizeof buf, "%.15g", v == 0.0 ? 0.0 : v); /* -0 prints 0 */
+    number_text(buf, sizeof buf, v);
     scalar(j, buf);
+}
+
+void cli_csv_num(FILE *fp, double v)
+{
+    char buf[40];
+    if (!isfinite(v))
+        return;
+    number_text(buf, sizeof buf, v);
+    fputs(buf, fp);
 }
 
 void j_int(jout *j, long v)
