@@ -485,6 +485,18 @@ int cli_parse_options(int argc, char **argv, int first, const char *verb,
     return manoeuvre_finish(verb, o);
 }
 
+/* For the option lists of `loadhq VERB --list-options` (verb.c): the
+ * parser's own tables, so that the completion (scripts/gen-completion.sh)
+ * cannot drift from them. */
+const char *const *const cli_manoeuvre_opts = manoeuvre_opts;
+
+int cli_opt_takes_value(const char *a)
+{
+    cli_opts o;
+    memset(&o, 0, sizeof o);
+    return strcmp(a, "-h") && strcmp(a, "--help") && !flag_opt(a, &o);
+}
+
 void cli_missing_file_error(const char *verb)
 {
     cli_error(verb, "missing aircraft file (loadhq %s FILE.yaml: a data package, docs/data-format.md; the shipped ones are in data/)", verb);

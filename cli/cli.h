@@ -60,6 +60,16 @@ typedef struct {
     int help;
 } cli_opts;
 
+/* `loadhq VERB --list-options` (hidden; the bash completion is generated
+ * from it, scripts/gen-completion.sh): each option the verb takes, one a
+ * line, followed by " VALUE" when it takes a value (cli_opt_takes_value:
+ * the parser's flags are the ones without).  The --manoeuvre options of the
+ * verbs with operating points are cli_manoeuvre_opts (NULL-terminated). */
+extern const char *const *const cli_manoeuvre_opts;
+int cli_opt_takes_value(const char *a);
+void cli_list_option(const char *a);
+int cli_list_options_asked(int argc, char **argv);
+
 /* The options every verb accepts besides its own list (args.c); NULL-terminated. */
 extern const char *const cli_common_opts[];
 

@@ -305,9 +305,16 @@ static int bode_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char bode_examples[] =
+    "  loadhq bode data/a7d.yaml --n 1,2,3 --fcs full --out q --in delta_ep --w 0.1:100:200 --csv\n"
+    "  loadhq bode data/a7d.yaml --n 2 --out alpha --in delta_e --plot alpha-de.svg\n"
+    "  loadhq bode --seed-figure F19 --plot f19.png      # the seed's Figure F19\n";
+
 static const cli_verb bode_verb = {
     .name = "bode",
     .help = bode_help,
+    .examples = bode_examples,
     .options = bode_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS | CLI_VERB_FILE_OPTIONAL,
     .state_size = sizeof(bode_state),

@@ -195,9 +195,15 @@ static int dv_run(cli_ctx *c)
     return CLI_OK;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char dv_examples[] =
+    "  loadhq derivatives data/a7d.yaml --form dimensional --units si\n"
+    "  loadhq derivatives data/a7d.yaml --form body --json\n";
+
 static const cli_verb derivatives_verb = {
     .name = "derivatives",
     .help = dv_help,
+    .examples = dv_examples,
     .options = dv_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .state_size = sizeof(dv_state),

@@ -266,9 +266,15 @@ static int ev_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char ev_examples[] =
+    "  loadhq eigvec data/a7d.yaml --n 1,2,3 --csv\n"
+    "  loadhq eigvec data/a7d.yaml --n 1,2,3 --fcs full --mode dutch_roll --plot argand.svg\n";
+
 static const cli_verb eigvec_verb = {
     .name = "eigvec",
     .help = ev_help,
+    .examples = ev_examples,
     .options = ev_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = ev_check,

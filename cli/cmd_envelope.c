@@ -232,9 +232,15 @@ static int env_run(cli_ctx *c)
     return CLI_OK;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char env_examples[] =
+    "  loadhq envelope data/a7d.yaml\n"
+    "  loadhq envelope data/a7d.yaml --weight-lb 30000 --json\n";
+
 static const cli_verb envelope_verb = {
     .name = "envelope",
     .help = env_help,
+    .examples = env_examples,
     .options = env_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .state_size = sizeof(lhq_envelope),

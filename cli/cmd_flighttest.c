@@ -91,9 +91,14 @@ static int ft_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char ft_examples[] =
+    "  loadhq flighttest data/a7d.yaml --compat riemer1984     # Tables 4-2, 4-3\n";
+
 static const cli_verb flighttest_verb = {
     .name = "flighttest",
     .help = ft_help,
+    .examples = ft_examples,
     .options = ft_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .run = ft_run,

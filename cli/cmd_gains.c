@@ -123,9 +123,14 @@ static int gains_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char gains_examples[] =
+    "  loadhq gains data/a7d.yaml --n 1,2,3 --fcs mechanical   # the Chapter III gain table\n";
+
 static const cli_verb gains_verb = {
     .name = "gains",
     .help = gains_help,
+    .examples = gains_examples,
     .options = gains_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = gains_check,

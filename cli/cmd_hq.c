@@ -371,9 +371,16 @@ static int hq_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char hq_examples[] =
+    "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs mechanical,full\n"
+    "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs full --roll-input 10 --csv\n"
+    "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs basic,full --plot cap.svg\n";
+
 static const cli_verb hq_verb = {
     .name = "hq",
     .help = hq_help,
+    .examples = hq_examples,
     .options = hq_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(hq_state),

@@ -116,9 +116,14 @@ static int hqp_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char hqp_examples[] =
+    "  loadhq hqparams data/a7d.yaml --n 1,2,3 --fcs mechanical,full\n";
+
 static const cli_verb hqparams_verb = {
     .name = "hqparams",
     .help = hq_help,
+    .examples = hqp_examples,
     .options = hq_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = hqp_check,

@@ -270,9 +270,15 @@ static int lin_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char lin_examples[] =
+    "  loadhq linearize data/a7d.yaml --n 2 --format m > a7d_2g.m\n"
+    "  loadhq linearize data/a7d.yaml --n 3 --fcs full --format json\n";
+
 static const cli_verb linearize_verb = {
     .name = "linearize",
     .help = lin_help,
+    .examples = lin_examples,
     .options = lin_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = lin_check,

@@ -335,9 +335,17 @@ static int modes_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char modes_examples[] =
+    "  loadhq modes data/a7d.yaml --n 1,2,3                    # Table 3-1, basic aircraft\n"
+    "  loadhq modes data/a7d.yaml --n 1,2,3 --fcs basic,mechanical,full --compat riemer1984\n"
+    "  loadhq modes data/a7d.yaml --n 1:3:0.5 --fcs full --csv > modes.csv\n"
+    "  loadhq modes data/a7d.yaml --n 1,2,3 --plot poles.svg\n";
+
 static const cli_verb modes_verb = {
     .name = "modes",
     .help = modes_help,
+    .examples = modes_examples,
     .options = modes_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = modes_check,

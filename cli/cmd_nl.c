@@ -325,9 +325,24 @@ out:
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char nltrim_examples[] =
+    "  loadhq nltrim data/a7d.yaml --n 1.5,2,3\n"
+    "  loadhq nltrim data/a7d.yaml --n 2 --alpha-tables clamp --json\n";
+
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char nllin_examples[] =
+    "  loadhq nllinearize data/a7d.yaml --n 3 --format json\n";
+
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char nlsim_examples[] =
+    "  loadhq nlsim data/a7d.yaml --n 3 --preset roll-full --release-at 1.5 --plot roll.svg --overlay-linear\n"
+    "  loadhq nlsim data/a7d.yaml --n 3 --fcs full --preset roll-full --magnitude 25 --release-at 3 --csv > roll.csv\n";
+
 static const cli_verb nltrim_verb = {
     .name = "nltrim",
     .help = nltrim_help,
+    .examples = nltrim_examples,
     .options = nltrim_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .state_size = sizeof(nl_modes_state),
@@ -398,6 +413,7 @@ out:
 static const cli_verb nllin_verb = {
     .name = "nllinearize",
     .help = nllin_help,
+    .examples = nllin_examples,
     .options = nllin_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(nl_modes_state),
@@ -948,6 +964,7 @@ static int nlsim_run(cli_ctx *cc)
 static const cli_verb nlsim_verb = {
     .name = "nlsim",
     .help = nlsim_help,
+    .examples = nlsim_examples,
     .options = nlsim_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(nl_ctx),

@@ -32,6 +32,10 @@ static void rep_help(void)
          "           aerodynamics always); the sections of the linear trim or the seed are\n"
          "           left out with one line why (docs/cli.md); linear: the default");
     printf("\n%s\n", cli_common_help); /* the condition options and --units (args.c) */
+    /* tests/cli_help.sh runs each line */
+    puts("\nExamples:\n"
+         "  loadhq report data/a7d.yaml --out a7d-report   # a7d-report/index.html\n"
+         "  loadhq report data/nt33a.yaml --units si --out nt33a-report   # another aircraft");
 }
 
 static void note(void *arg, const char *line)
@@ -179,6 +183,16 @@ static int take_force(int argc, char **argv, char **av)
 
 int cmd_report(int argc, char **argv)
 {
+    if (cli_list_options_asked(argc, argv)) { /* the completion's list (cli.h) */
+        for (const char *const *q = rep_opts; *q; q++)
+            cli_list_option(*q);
+        puts("--force"); /* take_force's: a flag */
+        for (const char *const *q = cli_common_opts; *q; q++)
+            cli_list_option(*q);
+        cli_list_option("--units");
+        cli_list_option("--help");
+        return CLI_OK;
+    }
     char **av = malloc(sizeof *av * (size_t)(argc + 1));
     lhq_report_target *t = calloc(1, sizeof *t);
     if (!av || !t) {

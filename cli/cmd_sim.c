@@ -690,9 +690,15 @@ static int sim_run_verb(cli_ctx *cc)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char sim_examples[] =
+    "  loadhq sim data/a7d.yaml --n 2 --fcs full --preset pitch-doublet --magnitude 5 --plot g6.svg\n"
+    "  loadhq sim data/a7d.yaml --n 1 --ic dutch_roll:beta_deg=5 --duration 10 > dutch-roll.csv\n";
+
 static const cli_verb sim_verb = {
     .name = "sim",
     .help = sim_help,
+    .examples = sim_examples,
     .options = sim_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(sim_ctx),

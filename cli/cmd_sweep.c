@@ -51,7 +51,12 @@ static const char sweep_help[] =
     "  --format F        csv or jsonl (default: from --out's extension .jsonl, else csv)\n"
     "  --out FILE        write FILE (through FILE.partial, renamed when complete)\n"
     "  --resume          continue FILE.partial of an interrupted run (needs --out)\n"
-    "Angles print in degrees, thrust in lb (--units si: N).";
+    "Angles print in degrees, thrust in lb (--units si: N).\n"
+    "\n"
+    "Examples:\n" /* tests/cli_help.sh runs each line */
+    "  loadhq sweep data/a7d.yaml --n 1:3:21 --fcs mechanical,full --out a7d.csv\n"
+    "  loadhq sweep data/a7d.yaml --n 2 --vary derivatives.Cm_alpha=-0.6:-0.3:4 --format jsonl\n"
+    "  loadhq sweep data/a7d.yaml --n 1,2 --samples 20 --seed 7 --out mc.csv";
 
 /* the condition overrides and --units, read by cli_parse_options */
 static const char *const passthrough[] = {"--altitude-ft", "--altitude-m", "--mach",
@@ -65,6 +70,10 @@ static const char *const valued[] = {"--n", "--bank", "--turn-rate", "--conditio
                                      "--samples", "--seed", "--threads", "--format", "--out",
                                      "--chunk", NULL};
 #define NVALUED (sizeof valued / sizeof valued[0] - 1)
+
+/* the options without a value (parse_args reads them one by one) */
+static const char *const sweep_flags[] = {"--allow-extrapolation", "--resume", "--per-sample",
+                                          NULL};
 
 typedef struct {
     const char *file;
@@ -692,6 +701,16 @@ static int sweep_main(int argc, char **argv, const cli_par *par)
 
 int cmd_sweep(int argc, char **argv)
 {
+    if (cli_list_options_asked(argc, argv)) { /* the completion's list (cli.h): parse_args's */
+        for (const char *const *q = valued; *q; q++)
+            printf("%s VALUE\n", *q);
+        for (const char *const *q = passthrough; *q; q++)
+            printf("%s VALUE\n", *q);
+        for (const char *const *q = sweep_flags; *q; q++)
+            puts(*q);
+        puts("--help");
+        return CLI_OK;
+    }
     cli_par par;
     if (cli_par_init(&argc, &argv, &par) != 0)
         return CLI_EDATA;

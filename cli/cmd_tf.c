@@ -215,9 +215,15 @@ static int tf_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char tf_examples[] =
+    "  loadhq tf data/a7d.yaml --n 3 --fcs full --out alpha --in delta_ep\n"
+    "  loadhq tf data/a7d.yaml --n 2 --out n_z --in delta_e --csv\n";
+
 static const cli_verb tf_verb = {
     .name = "tf",
     .help = tf_help,
+    .examples = tf_examples,
     .options = tf_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = tf_check,

@@ -263,9 +263,16 @@ static int trim_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char trim_examples[] =
+    "  loadhq trim data/a7d.yaml --n 1:3:0.5                  # Tables 2-2 and 2-4\n"
+    "  loadhq trim data/a7d.yaml --bank 30,45,60 --json\n"
+    "  loadhq trim data/a7d.yaml --manoeuvre pull-up --n 2,3 --csv\n";
+
 static const cli_verb trim_verb = {
     .name = "trim",
     .help = trim_help,
+    .examples = trim_examples,
     .options = trim_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .check = trim_check,

@@ -34,8 +34,14 @@ static void usage(FILE *fp)
           "surface_limits) is flagged by trim and nltrim and refused by the verbs that\n"
           "analyse it unless --allow-extrapolation (docs/data-format.md).\n"
           "\n"
-          "loadhq <verb> --help shows the options of a verb; loadhq --version the version.\n"
-          "Example: loadhq modes PACKAGE.yaml --n 1,2,3 (the shipped packages: data/)\n",
+          "loadhq <verb> --help shows the options and examples of a verb; loadhq --version\n"
+          "the version; man loadhq the manual (docs/loadhq.1).  The shipped packages are in\n"
+          "data/ (installed: PREFIX/share/loadhq/data).\n"
+          "\n"
+          "Examples:\n" /* tests/cli_help.sh runs each line */
+          "  loadhq modes data/a7d.yaml --n 1,2,3\n"
+          "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs mechanical,full --json\n"
+          "  loadhq sim data/a7d.yaml --n 2 --fcs full --preset pitch-doublet --plot pitch.svg\n",
           fp);
 }
 
@@ -65,6 +71,11 @@ static int dispatch(int argc, char **argv)
     const char *verb = argv[1];
     if (strcmp(verb, "-h") == 0 || strcmp(verb, "--help") == 0 || strcmp(verb, "help") == 0) {
         usage(stdout);
+        return CLI_OK;
+    }
+    if (strcmp(verb, "--list-verbs") == 0) { /* hidden: the completion's list */
+        for (size_t i = 0; i < sizeof verbs / sizeof verbs[0]; i++)
+            puts(verbs[i].name);
         return CLI_OK;
     }
     if (strcmp(verb, "--version") == 0) {

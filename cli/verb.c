@@ -211,8 +211,36 @@ static int verb_body(cli_ctx *c)
     return v->run(c);
 }
 
+void cli_list_option(const char *a)
+{
+    printf("%s%s\n", a, cli_opt_takes_value(a) ? " VALUE" : "");
+}
+
+int cli_list_options_asked(int argc, char **argv)
+{
+    return argc == 3 && strcmp(argv[2], "--list-options") == 0;
+}
+
+/* Every option v's parser takes (cli_parse_options), for the completion. */
+static void list_options(const cli_verb *v)
+{
+    for (const char *const *q = v->options; *q; q++)
+        cli_list_option(*q);
+    for (const char *const *q = cli_common_opts; *q; q++)
+        cli_list_option(*q);
+    cli_list_option("--units");
+    if (cli_takes_manoeuvre(v->name, v->options))
+        for (const char *const *q = cli_manoeuvre_opts; *q; q++)
+            cli_list_option(*q);
+    cli_list_option("--help");
+}
+
 int cli_verb_main(const cli_verb *v, int argc, char **argv)
 {
+    if (cli_list_options_asked(argc, argv)) {
+        list_options(v);
+        return CLI_OK;
+    }
     /* the context holds a cli_opts (~5 KB) and the fcs names: on the heap */
     cli_ctx *c = calloc(1, sizeof *c);
     if (!c)
@@ -230,6 +258,8 @@ int cli_verb_main(const cli_verb *v, int argc, char **argv)
                  "--beta-deg LIST (sideslip: its cases, in place of --n).");
         if (v->flags & CLI_VERB_AIRCRAFT)
             printf("\n%s\n", cli_common_help);
+        if (v->examples)
+            printf("\nExamples:\n%s", v->examples);
         rc = CLI_OK;
     } else if (v->state_size && !(c->state = calloc(1, v->state_size))) {
         rc = CLI_EDATA;

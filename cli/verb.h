@@ -32,6 +32,9 @@ typedef int (*cli_verb_fn)(cli_ctx *c);
 typedef struct {
     const char *name;            /* as typed: "modes" */
     const char *help;            /* the --help text, printed as by puts() */
+    const char *examples;        /* command lines, one a line, runnable on data/a7d.yaml from
+                                    the source tree: the end of --help (tests/cli_help.sh
+                                    runs every one) */
     const char *const *options;  /* the long options the verb takes, NULL-terminated */
     unsigned flags;              /* CLI_VERB_* */
     size_t state_size;           /* bytes of c->state (zeroed), 0 for none */

@@ -112,6 +112,9 @@ add_test(NAME cli_json_schema
 add_test(NAME cli_csv
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_csv.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_help
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.sh $<TARGET_FILE:loadhq_cli>
+          ${PROJECT_SOURCE_DIR}/data)
 add_test(NAME cli_limits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_limits.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/a7d-flight-test.yaml)
