@@ -206,6 +206,19 @@ if(NOT CMAKE_CURRENT_BINARY_DIR STREQUAL CMAKE_CURRENT_SOURCE_DIR)
   file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR}/data ${CMAKE_CURRENT_BINARY_DIR}/data SYMBOLIC)
 endif()
 
+# The bash completion, generated from the built CLI's own option tables
+# (scripts/gen-completion.sh: `loadhq --list-verbs`, `loadhq VERB
+# --list-options`), so that it cannot go stale; installed by install.cmake.
+# Leak checking off: a sanitizer build runs the program here too.
+set(LOADHQ_COMPLETION ${CMAKE_CURRENT_BINARY_DIR}/loadhq-completion.bash)
+add_custom_command(OUTPUT ${LOADHQ_COMPLETION}
+  COMMAND ${CMAKE_COMMAND} -E env ASAN_OPTIONS=detect_leaks=0
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen-completion.sh
+          --cli $<TARGET_FILE:loadhq_cli> --out ${LOADHQ_COMPLETION}
+  DEPENDS loadhq_cli ${CMAKE_CURRENT_SOURCE_DIR}/scripts/gen-completion.sh
+  COMMENT "Generating the bash completion" VERBATIM)
+add_custom_target(loadhq_completion ALL DEPENDS ${LOADHQ_COMPLETION})
+
 add_executable(bench_pipeline bench/pipeline.c)
 target_link_libraries(bench_pipeline PRIVATE loadhq_static)
 add_executable(bench_freqresp bench/freqresp.c)

@@ -9,6 +9,11 @@ install(TARGETS loadhq loadhq_plot EXPORT loadhqTargets
 install(TARGETS loadhq_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/loadhq DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h")
+# The manual page and the bash completion (generated at build time:
+# CMakeLists.txt, loadhq_completion), where man(1) and bash-completion look.
+install(FILES docs/loadhq.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${LOADHQ_COMPLETION} DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+  RENAME loadhq)
 # PREFIX/share/loadhq/data: where the installed CLI looks (cli/datadir.c).
 install(DIRECTORY data/ DESTINATION ${CMAKE_INSTALL_DATADIR}/loadhq/data
   FILES_MATCHING PATTERN "*.yaml")

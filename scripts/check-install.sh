@@ -7,7 +7,10 @@
 #     numbers, alpha against the seed's Table 2-2, a short period near Table 3-1's;
 #   - runs the installed `loadhq report` from an unrelated folder, and with the data
 #     folder missing (one line, exit 1);
-#   - checks libloadhq.so exports only lhq_* symbols and does not need PLplot.
+#   - checks libloadhq.so exports only lhq_* symbols and does not need PLplot;
+#   - checks the man page (P/share/man/man1/loadhq.1: formats without a warning,
+#     names every verb) and the bash completion (P/share/bash-completion/
+#     completions/loadhq: completes the installed CLI's verbs and options).
 # Usage: scripts/check-install.sh [BUILD]
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -101,5 +104,27 @@ done
 for f in "$P/bin/loadhq" "$P/lib/libloadhq.so" "$P/lib/libloadhq_plot.so" "$build/loadhq"; do
   dyn=$(readelf -d "$f") || fail "$f: not readable"
   ! grep -Eq 'RUNPATH.*\[(:|.*::|.*:\])' <<<"$dyn" || fail "$f: empty RUNPATH entry"
+done
+
+# The manual page and the bash completion, where man(1) and bash-completion look.
+man=$P/share/man/man1/loadhq.1
+[ -f "$man" ] || fail "no $man"
+if command -v groff >/dev/null; then
+  warn=$(groff -man -Tutf8 -ww -z "$man" 2>&1) && [ -z "$warn" ] || fail "$man: groff warns: $warn"
+fi
+for v in $("$P/bin/loadhq" --list-verbs); do
+  grep -qx "\.B $v" "$man" || fail "$man does not describe the verb $v"
+done
+comp=$P/share/bash-completion/completions/loadhq
+[ -f "$comp" ] || fail "no $comp"
+# shellcheck source=/dev/null
+got=$(bash -c 'source "$1" && COMP_WORDS=(loadhq mo) COMP_CWORD=1 && _loadhq && echo "${COMPREPLY[*]}"
+               COMP_WORDS=(loadhq hq x.yaml --roll) COMP_CWORD=3 && _loadhq && echo "${COMPREPLY[*]}"' _ "$comp") \
+  || fail "$comp does not source"
+[ "$got" = $'modes\n--roll-input --roll-model' ] || fail "$comp completes: $got"
+for v in $("$P/bin/loadhq" --list-verbs); do
+  want=$("$P/bin/loadhq" "$v" --list-options | cut -d' ' -f1 | tr '\n' ' ')
+  have=$(bash -c 'source "$1" && echo "$(_loadhq_options "$2") "' _ "$comp" "$v")
+  [ "$want" = "$have" ] || fail "$comp: the options of $v are not the installed CLI's"
 done
 echo "check-install: ok" >&2

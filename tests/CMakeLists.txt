@@ -115,6 +115,12 @@ add_test(NAME cli_csv
 add_test(NAME cli_help
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_help.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data)
+add_test(NAME cli_man
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_man.sh $<TARGET_FILE:loadhq_cli>
+          ${PROJECT_SOURCE_DIR})
+add_test(NAME cli_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_completion.sh $<TARGET_FILE:loadhq_cli>
+          ${PROJECT_BINARY_DIR}/loadhq-completion.bash ${PROJECT_SOURCE_DIR})
 add_test(NAME cli_limits
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_limits.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/a7d-flight-test.yaml)
