@@ -9,13 +9,15 @@ static const char *const ev_opts[] = {"--trim", "--allow-extrapolation", "--n", 
                                       "--json", "--csv", "--format", "--plot", "--mode", NULL};
 
 static const char ev_help[] =
-    "usage: loadhq eigvec FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json]\n"
+    "usage: loadhq eigvec FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json | --csv]\n"
     "\n"
     "Right eigenvector of each aircraft mode (seed Tables 3-2..3-6): dimensional\n"
     "components (reference state = 1) and non-dimensional magnitude / phase\n"
     "(V/Ve, q c/2Ve, p b/2Ve, r b/2Ve, angles in rad; eqs 3.1-3.4), normalized by\n"
     "theta (phugoid), alpha (short period) or phi (dutch roll, roll, spiral).\n"
     "Phases in deg counter-clockwise, relative to the reference component.\n"
+    "  --json, --csv             for a program (--format json|csv): CSV one row per\n"
+    "                            component, units in the header (docs/json.md)\n"
     "  --plot FILE --mode NAME   Argand diagrams of one mode (phugoid, short_period,\n"
     "                            dutch_roll, spiral, roll), configurations down and\n"
     "                            load factors across as the seed's Figures 3-2..3-4"

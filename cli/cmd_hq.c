@@ -12,7 +12,7 @@ static const char *const hq_opts[] = {"--trim", "--allow-extrapolation", "--n", 
 
 static const char hq_help[] =
     "usage: loadhq hq FILE [--n LIST] [--fcs LIST] [--class I|II-C|II-L|III|IV]\n"
-    "                 [--category A|B|C] [--compat PROFILE] [--json]\n"
+    "                 [--category A|B|C] [--compat PROFILE] [--json | --csv]\n"
     "\n"
     "MIL-F-8785C levels (1-3; 4 = worse than Level 3) per criterion and case:\n"
     "short-period damping (3.2.2.1.2) and frequency as CAP, omega floor and (Category\n"
@@ -21,7 +21,8 @@ static const char hq_help[] =
     "constant (3.3.1.2), spiral time to double (3.3.1.3), for every Class and Category.\n"
     "Class and category default to the file's handling_qualities (class, category);\n"
     "without either, give --class and --category.  Each result names the bound that\n"
-    "decided it and whether that bound is confirmed.\n"
+    "decided it and whether that bound is confirmed.  --json, --csv (--format\n"
+    "json|csv): for a program, CSV one row per result (docs/json.md).\n"
     "  --roll-input M      also fly a step roll command of M (lb of aileron stick force,\n"
     "                      or deg of delta_a for the basic aircraft; the full-\n"
     "                      deflection input, 10 s at dt 0.01) for roll performance\n"

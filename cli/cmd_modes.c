@@ -10,7 +10,7 @@ static const char *const modes_opts[] = {"--trim", "--allow-extrapolation", "--n
 
 static const char modes_help[] =
     "usage: loadhq modes FILE [--n LIST | --bank LIST | --turn-rate LIST]\n"
-    "                    [--fcs NAME[,NAME...]] [--compat PROFILE] [--json]\n"
+    "                    [--fcs NAME[,NAME...]] [--compat PROFILE] [--json | --csv]\n"
     "\n"
     "Eigenvalues of the coupled model with the phugoid, short period, dutch roll,\n"
     "spiral and roll modes named from their participation factors (seed Table 3-1).\n"
@@ -21,6 +21,8 @@ static const char modes_help[] =
     "                    surface_limits), which is refused otherwise\n"
     "  --plot FILE       pole map (seed Figure 3-1): the aircraft modes of every\n"
     "                    configuration at each load factor (.svg, .png or .pdf)\n"
+    "  --json, --csv     the same numbers for a program (--format json|csv): CSV one\n"
+    "                    row per root, units in the header (docs/json.md)\n"
     "Columns: eigenvalue (1/s), natural frequency (rad/s), damping ratio, damped\n"
     "period 2 pi/omega_d (s), time constant -1/lambda of real roots (s), time to\n"
     "half (stable) or double (unstable) amplitude (s).  In augmented models a second\n"

@@ -10,7 +10,8 @@ static const char *const tf_opts[] = {"--trim", "--allow-extrapolation", "--n", 
                                       "--out", "--in", "--json", "--csv", "--format", NULL};
 
 static const char tf_help[] =
-    "usage: loadhq tf FILE --out NAME --in NAME [--n N] [--fcs NAME] [--compat P] [--json]\n"
+    "usage: loadhq tf FILE --out NAME --in NAME [--n N] [--fcs NAME] [--compat P]\n"
+    "                 [--json | --csv]\n"
     "\n"
     "Transfer function of one output against one input at an operating point.\n"
     "  --out  a state (V, alpha, q, theta, beta, p, r, phi, or a control-system state),\n"
@@ -24,7 +25,8 @@ static const char tf_help[] =
     "Zeros are the transmission zeros of the system pencil (LAPACK dggev); zeros\n"
     "that cancel a pole are marked.  Gain: root-locus form K (G = K prod(s-z)/prod(s-p))\n"
     "and Bode form; the factored form gives omega_n, zeta of each quadratic and 1/T\n"
-    "of each first-order factor."
+    "of each first-order factor.  --json, --csv (--format json|csv): for a program,\n"
+    "CSV one row per pole and zero with the gains (docs/json.md)."
     "\n  --trim K  nonlinear: the trim of the 6-DOF equations and their numerical\n"
     "           linearization (table aerodynamics always; docs/cli.md); linear: default";
 
