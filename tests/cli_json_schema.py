@@ -158,5 +158,17 @@ try:
 except (ValueError, AssertionError, KeyError) as e:
     fail("bode --seed-figure F1 --json: %s" % e)
 
+# --condition all: an array of documents, each carrying what every document does
+checks += 1
+twin = root + "/tests/data/conditions-twin.yaml"
+r = subprocess.run([bin_, "modes", twin, "--condition", "all", "--json"], capture_output=True)
+try:
+    d = json.loads(r.stdout, object_pairs_hook=strict_pairs, parse_constant=no_constant)
+    assert r.returncode == 0 and isinstance(d, list) and len(d) > 1, r.returncode
+    for x in d:
+        assert x["schema_version"] == 1 and x["file"] == twin and x["compat"] == "none", x
+except (ValueError, AssertionError, KeyError) as e:
+    fail("modes --condition all --json: %s" % e)
+
 print("%d/%d runs passed" % (checks - fails, checks) if not fails else "%d failure(s)" % fails)
 sys.exit(1 if fails else 0)
