@@ -62,6 +62,16 @@ typedef struct {
     int help;
 } cli_opts;
 
+/* `loadhq VERB --list-options` (hidden; the bash completion is generated
+ * from it, scripts/gen-completion.sh): each option the verb takes, one a
+ * line, followed by " VALUE" when it takes a value (cli_opt_takes_value:
+ * the parser's flags are the ones without).  The --manoeuvre options of the
+ * verbs with operating points are cli_manoeuvre_opts (NULL-terminated). */
+extern const char *const *const cli_manoeuvre_opts;
+int cli_opt_takes_value(const char *a);
+void cli_list_option(const char *a);
+int cli_list_options_asked(int argc, char **argv);
+
 /* The options every verb accepts besides its own list (args.c); NULL-terminated. */
 extern const char *const cli_common_opts[];
 
@@ -154,6 +164,10 @@ void cli_error(const char *verb, const char *fmt, ...) __attribute__((format(pri
  * key in an object, an unbalanced end, deeper nesting) is reported by
  * j_finish, which also returns non-zero when the stream has an error. */
 #define JSON_MAX_DEPTH 16
+/* The version of the documents' layout (docs/json.md, "Schema version"),
+ * written by j_obj as a member of every top-level object: raised when a
+ * field is renamed or removed or changes meaning, not when one is added. */
+#define CLI_JSON_SCHEMA_VERSION 1
 typedef struct {
     FILE *fp;
     int depth, after_key, done, err;
@@ -194,6 +208,10 @@ void esc_m_comment(FILE *fp, const char *s);
  * length of the ill-formed subpart to replace by one U+FFFD (jsonout.c). */
 int cli_utf8_len(const unsigned char *s, int *bad);
 void esc_csv(FILE *fp, const char *s);
+/* A number as a CSV field, in the JSON writer's format (%.15g, -0 as 0), so
+ * that a verb's CSV holds the same numbers as its JSON; not finite (a
+ * quantity that does not exist): the empty field (jsonout.c). */
+void cli_csv_num(FILE *fp, double v);
 
 void cli_print_model(const char *format, const lhq_aircraft *ac, const char *file,
                      const char *compat, const char *fcs, const lhq_trim *tr, const lhq_ss *ss,

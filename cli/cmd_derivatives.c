@@ -131,6 +131,7 @@ static int dv_json(const cli_ctx *c, const dv_state *s, const dv_item *it, int n
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
     j_kstr(&j, "form", lhq_deriv_form_name(s->form));
     j_kstr(&j, "axes", axes_name(s));
     if (s->form == LHQ_FORM_DIMENSIONAL) {
@@ -194,9 +195,15 @@ static int dv_run(cli_ctx *c)
     return CLI_OK;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char dv_examples[] =
+    "  loadhq derivatives data/a7d.yaml --form dimensional --units si\n"
+    "  loadhq derivatives data/a7d.yaml --form body --json\n";
+
 static const cli_verb derivatives_verb = {
     .name = "derivatives",
     .help = dv_help,
+    .examples = dv_examples,
     .options = dv_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .state_size = sizeof(dv_state),

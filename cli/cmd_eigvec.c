@@ -6,16 +6,18 @@
 #include <string.h>
 
 static const char *const ev_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--json", "--plot", "--mode", NULL};
+                                      "--json", "--csv", "--format", "--plot", "--mode", NULL};
 
 static const char ev_help[] =
-    "usage: loadhq eigvec FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json]\n"
+    "usage: loadhq eigvec FILE [--n LIST] [--fcs LIST] [--compat PROFILE] [--json | --csv]\n"
     "\n"
     "Right eigenvector of each aircraft mode (seed Tables 3-2..3-6): dimensional\n"
     "components (reference state = 1) and non-dimensional magnitude / phase\n"
     "(V/Ve, q c/2Ve, p b/2Ve, r b/2Ve, angles in rad; eqs 3.1-3.4), normalized by\n"
     "theta (phugoid), alpha (short period) or phi (dutch roll, roll, spiral).\n"
     "Phases in deg counter-clockwise, relative to the reference component.\n"
+    "  --json, --csv             for a program (--format json|csv): CSV one row per\n"
+    "                            component, units in the header (docs/json.md)\n"
     "  --plot FILE --mode NAME   Argand diagrams of one mode (phugoid, short_period,\n"
     "                            dutch_roll, spiral, roll), configurations down and\n"
     "                            load factors across as the seed's Figures 3-2..3-4"
@@ -29,8 +31,8 @@ static const lhq_mode_kind kinds[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
 
 static int ev_check(cli_ctx *c)
 {
-    if (!cli_format_is(c, "json") && !cli_format_is(c, "text"))
-        return cli_usage(c, "--csv is not available; use --json");
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", c->o.format);
     if (c->o.mode && !c->o.plot)
         return cli_usage(c, "--mode chooses the mode of --plot; give --plot FILE too");
     return CLI_OK;
@@ -135,9 +137,58 @@ static void ev_text_mode(const lhq_point *p, const char *fname, const lhq_mode *
     }
 }
 
-/* the eigenvectors of one case's modes, as JSON or text */
+/* CSV (docs/json.md, eigvec): one row per component of every mode of every
+ * case, the JSON's fields with the case's and the mode's repeated, and the
+ * unit of the dimensional component (the state's per the reference's) */
+static const char ev_csv_header[] =
+    "n,fcs,compat,mode,eigenvalue_re_per_s,eigenvalue_im_per_s,reference,state,"
+    "dimensional_re,dimensional_im,dimensional_unit,magnitude,phase_deg\n";
+
+static void ev_csv_mode(const cli_ctx *c, const lhq_point *p, const char *fname,
+                        const lhq_mode *md, const lhq_eigvec *ev)
+{
+    const char *ref_unit;
+    cli_usignal(p->model.x[ev->ref].unit, &ref_unit);
+    for (int s = 0; s < LHQ_NX_AIRCRAFT; s++) {
+        const char *unit;
+        cli_usignal(p->model.x[s].unit, &unit);
+        const double f = ev_f(p, ev, s);
+        cli_csv_num(stdout, p->trim.n);
+        putchar(',');
+        esc_csv(stdout, fname);
+        putchar(',');
+        esc_csv(stdout, lhq_compat_name(c->o.compat));
+        putchar(',');
+        esc_csv(stdout, lhq_mode_name(md->kind));
+        putchar(',');
+        cli_csv_num(stdout, md->re);
+        putchar(',');
+        cli_csv_num(stdout, md->im);
+        putchar(',');
+        esc_csv(stdout, p->model.x[ev->ref].name);
+        putchar(',');
+        esc_csv(stdout, p->model.x[s].name);
+        putchar(',');
+        /* the numbers of the JSON's "dimensional" pair, computed the same way */
+        cli_csv_num(stdout, f != 1.0 ? ev->re[s] * f : ev->re[s]);
+        putchar(',');
+        cli_csv_num(stdout, f != 1.0 ? ev->im[s] * f : ev->im[s]);
+        putchar(',');
+        char u[64];
+        snprintf(u, sizeof u, "%s per %s", unit, ref_unit);
+        esc_csv(stdout, u);
+        putchar(',');
+        cli_csv_num(stdout, ev->mag[s]);
+        putchar(',');
+        cli_csv_num(stdout, ev->phase_deg[s]);
+        putchar('\n');
+    }
+}
+
+/* the eigenvectors of one case's modes, as JSON, CSV or text */
 static int ev_case(const cli_ctx *c, jout *j, int json, const lhq_point *p, const char *fname)
 {
+    const int csv = cli_format_is(c, "csv");
     if (json) {
         j_obj(j);
         j_knum(j, "n", p->trim.n);
@@ -155,6 +206,8 @@ static int ev_case(const cli_ctx *c, jout *j, int json, const lhq_point *p, cons
             return cli_fail(&e);
         if (json)
             ev_json_mode(j, p, md, &ev);
+        else if (csv)
+            ev_csv_mode(c, p, fname, md, &ev);
         else
             ev_text_mode(p, fname, md, &ev);
     }
@@ -183,7 +236,10 @@ static int ev_print(const cli_ctx *c, const lhq_point *pts)
         j_obj(&j);
         j_kstr(&j, "aircraft", c->ac->name);
         j_kstr(&j, "file", c->o.file);
+        j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
         j_karr(&j, "cases");
+    } else if (cli_format_is(c, "csv")) {
+        fputs(ev_csv_header, stdout);
     } else {
         printf("%s — mode eigenvectors (compat: %s)\n", c->ac->name,
                lhq_compat_name(c->o.compat));
@@ -212,9 +268,15 @@ static int ev_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char ev_examples[] =
+    "  loadhq eigvec data/a7d.yaml --n 1,2,3 --csv\n"
+    "  loadhq eigvec data/a7d.yaml --n 1,2,3 --fcs full --mode dutch_roll --plot argand.svg\n";
+
 static const cli_verb eigvec_verb = {
     .name = "eigvec",
     .help = ev_help,
+    .examples = ev_examples,
     .options = ev_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = ev_check,

@@ -65,6 +65,7 @@ static void gains_print(const cli_ctx *c, const gainset *g, const double *nn)
         j_obj(&jw);
         j_kstr(&jw, "aircraft", c->ac->name);
         j_kstr(&jw, "file", c->o.file);
+        j_kstr(&jw, "compat", lhq_compat_name(c->o.compat));
         j_kstr(&jw, "fcs", c->fnames[0]);
         j_karr(&jw, "cases");
     } else {
@@ -122,9 +123,14 @@ static int gains_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char gains_examples[] =
+    "  loadhq gains data/a7d.yaml --n 1,2,3 --fcs mechanical   # the Chapter III gain table\n";
+
 static const cli_verb gains_verb = {
     .name = "gains",
     .help = gains_help,
+    .examples = gains_examples,
     .options = gains_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = gains_check,

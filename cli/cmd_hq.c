@@ -7,12 +7,12 @@
 #include <string.h>
 
 static const char *const hq_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--json", "--class", "--category", "--roll-input",
+                                      "--json", "--csv", "--format", "--class", "--category", "--roll-input",
                                       "--speed-range", "--plot", "--roll-model", NULL};
 
 static const char hq_help[] =
     "usage: loadhq hq FILE [--n LIST] [--fcs LIST] [--class I|II-C|II-L|III|IV]\n"
-    "                 [--category A|B|C] [--compat PROFILE] [--json]\n"
+    "                 [--category A|B|C] [--compat PROFILE] [--json | --csv]\n"
     "\n"
     "MIL-F-8785C levels (1-3; 4 = worse than Level 3) per criterion and case:\n"
     "short-period damping (3.2.2.1.2) and frequency as CAP, omega floor and (Category\n"
@@ -21,7 +21,8 @@ static const char hq_help[] =
     "constant (3.3.1.2), spiral time to double (3.3.1.3), for every Class and Category.\n"
     "Class and category default to the file's handling_qualities (class, category);\n"
     "without either, give --class and --category.  Each result names the bound that\n"
-    "decided it and whether that bound is confirmed.\n"
+    "decided it and whether that bound is confirmed.  --json, --csv (--format\n"
+    "json|csv): for a program, CSV one row per result (docs/json.md).\n"
     "  --roll-input M      also fly a step roll command of M (lb of aileron stick force,\n"
     "                      or deg of delta_a for the basic aircraft; the full-\n"
     "                      deflection input, 10 s at dt 0.01) for roll performance\n"
@@ -95,6 +96,8 @@ static int hq_check(cli_ctx *c)
 {
     const cli_opts *o = &c->o;
     hq_state *st = c->state;
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", o->format);
     if (o->roll_model) {
         if (!strcmp(o->roll_model, "nonlinear"))
             st->nonlinear = 1;
@@ -217,6 +220,7 @@ static int hq_json(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
     j_kstr(&j, "class", lhq_class_name(st->cls));
     char cs[2] = {(char)('A' + st->cat), 0};
     j_kstr(&j, "category", cs);
@@ -250,6 +254,39 @@ static int hq_json(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
     j_end(&j);
     j_end(&j);
     return j_finish(&j) ? CLI_EDATA : CLI_OK;
+}
+
+/* CSV (docs/json.md, hq): one row per result, the JSON's results[] with the
+ * document's class, category, compat and roll model and the case's overall
+ * level repeated on each row, and the quantity the value is of (its unit) */
+static void hq_csv(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
+                   const double *ns)
+{
+    fputs("class,category,compat,roll_model,n,fcs,criterion,paragraph,mode,quantity,value,"
+          "level,boundary,confirmed,overall_level\n", stdout);
+    char cs[2] = {(char)('A' + st->cat), 0};
+    for (int i = 0; i < c->o.ncases * c->nf; i++)
+        for (int k = 0; k < ev[i].n; k++) {
+            const lhq_hq_result *r = &ev[i].r[k];
+            const char *head[] = {lhq_class_name(st->cls), cs, lhq_compat_name(c->o.compat),
+                                  st->nonlinear ? "nonlinear" : "linear"};
+            for (size_t f = 0; f < sizeof head / sizeof head[0]; f++) {
+                esc_csv(stdout, head[f]);
+                putchar(',');
+            }
+            cli_csv_num(stdout, ns[i]);
+            const char *mid[] = {c->fnames[i % c->nf], r->criterion, r->paragraph, r->mode,
+                                 r->quantity};
+            for (size_t f = 0; f < sizeof mid / sizeof mid[0]; f++) {
+                putchar(',');
+                esc_csv(stdout, mid[f]);
+            }
+            putchar(',');
+            cli_csv_num(stdout, r->value);
+            printf(",%d,", r->level);
+            esc_csv(stdout, r->boundary);
+            printf(",%s,%d\n", r->confirmed ? "true" : "false", ev[i].overall);
+        }
 }
 
 static void hq_text(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
@@ -307,7 +344,10 @@ static int hq_all(const cli_ctx *c, hq_state *st, lhq_hq_eval *ev, double *ns,
         return CLI_OK;
     if (cli_format_is(c, "json"))
         return hq_json(c, st, ev, ns);
-    hq_text(c, st, ev, ns);
+    if (cli_format_is(c, "csv"))
+        hq_csv(c, st, ev, ns);
+    else
+        hq_text(c, st, ev, ns);
     return CLI_OK;
 }
 
@@ -332,9 +372,16 @@ static int hq_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char hq_examples[] =
+    "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs mechanical,full\n"
+    "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs full --roll-input 10 --csv\n"
+    "  loadhq hq data/a7d.yaml --n 1,2,3 --fcs basic,full --plot cap.svg\n";
+
 static const cli_verb hq_verb = {
     .name = "hq",
     .help = hq_help,
+    .examples = hq_examples,
     .options = hq_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(hq_state),

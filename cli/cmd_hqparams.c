@@ -46,6 +46,7 @@ static int hqp_json(const cli_ctx *c, const lhq_hqparams *hs, const double *ns)
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
     j_karr(&j, "cases");
     for (int i = 0; i < c->o.ncases * c->nf; i++) {
         const lhq_hqparams *h = &hs[i];
@@ -115,9 +116,14 @@ static int hqp_run(cli_ctx *c)
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char hqp_examples[] =
+    "  loadhq hqparams data/a7d.yaml --n 1,2,3 --fcs mechanical,full\n";
+
 static const cli_verb hqparams_verb = {
     .name = "hqparams",
     .help = hq_help,
+    .examples = hqp_examples,
     .options = hq_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = hqp_check,

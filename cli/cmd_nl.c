@@ -134,6 +134,7 @@ static int nltrim_json(const cli_ctx *c, lhq_nltrim_lateral lat, const lhq_nltri
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
     j_kstr(&j, "file", c->o.file);
+    j_kstr(&j, "compat", "none"); /* the non-linear model has no profile */
     j_kstr(&j, "lateral", lat == LHQ_NLTRIM_COORDINATED ? "coordinated" : "zero-aileron");
     const int level = c->o.manoeuvre == LHQ_MANOEUVRE_LEVEL_TURN;
     if (!level)
@@ -324,9 +325,24 @@ out:
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char nltrim_examples[] =
+    "  loadhq nltrim data/a7d.yaml --n 1.5,2,3\n"
+    "  loadhq nltrim data/a7d.yaml --n 2 --alpha-tables clamp --json\n";
+
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char nllin_examples[] =
+    "  loadhq nllinearize data/a7d.yaml --n 3 --format json\n";
+
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char nlsim_examples[] =
+    "  loadhq nlsim data/a7d.yaml --n 3 --preset roll-full --release-at 1.5 --plot roll.svg --overlay-linear\n"
+    "  loadhq nlsim data/a7d.yaml --n 3 --fcs full --preset roll-full --magnitude 25 --release-at 3 --csv > roll.csv\n";
+
 static const cli_verb nltrim_verb = {
     .name = "nltrim",
     .help = nltrim_help,
+    .examples = nltrim_examples,
     .options = nltrim_opts,
     .flags = CLI_VERB_AIRCRAFT,
     .state_size = sizeof(nl_modes_state),
@@ -397,6 +413,7 @@ out:
 static const cli_verb nllin_verb = {
     .name = "nllinearize",
     .help = nllin_help,
+    .examples = nllin_examples,
     .options = nllin_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(nl_modes_state),
@@ -544,6 +561,8 @@ static int nl_json(const lhq_nlroll_run *r, const cli_opts *o, double n, const c
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", r->ac->name);
+    j_kstr(&j, "file", o->file);
+    j_kstr(&j, "compat", "none"); /* the non-linear model has no profile */
     j_knum(&j, "n", n);
     j_kstr(&j, "fcs", fname);
     j_kstr(&j, "input", r->pt->model.u[r->ex.input].name);
@@ -945,6 +964,7 @@ static int nlsim_run(cli_ctx *cc)
 static const cli_verb nlsim_verb = {
     .name = "nlsim",
     .help = nlsim_help,
+    .examples = nlsim_examples,
     .options = nlsim_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .state_size = sizeof(nl_ctx),

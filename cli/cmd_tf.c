@@ -7,10 +7,11 @@
 #include <string.h>
 
 static const char *const tf_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
-                                      "--out", "--in", "--json", NULL};
+                                      "--out", "--in", "--json", "--csv", "--format", NULL};
 
 static const char tf_help[] =
-    "usage: loadhq tf FILE --out NAME --in NAME [--n N] [--fcs NAME] [--compat P] [--json]\n"
+    "usage: loadhq tf FILE --out NAME --in NAME [--n N] [--fcs NAME] [--compat P]\n"
+    "                 [--json | --csv]\n"
     "\n"
     "Transfer function of one output against one input at an operating point.\n"
     "  --out  a state (V, alpha, q, theta, beta, p, r, phi, or a control-system state),\n"
@@ -24,7 +25,8 @@ static const char tf_help[] =
     "Zeros are the transmission zeros of the system pencil (LAPACK dggev); zeros\n"
     "that cancel a pole are marked.  Gain: root-locus form K (G = K prod(s-z)/prod(s-p))\n"
     "and Bode form; the factored form gives omega_n, zeta of each quadratic and 1/T\n"
-    "of each first-order factor."
+    "of each first-order factor.  --json, --csv (--format json|csv): for a program,\n"
+    "CSV one row per pole and zero with the gains (docs/json.md)."
     "\n  --trim K  nonlinear: the trim of the 6-DOF equations and their numerical\n"
     "           linearization (table aerodynamics always; docs/cli.md); linear: default";
 
@@ -55,6 +57,8 @@ static int tf_check(cli_ctx *c)
 {
     if (!c->o.out || !c->o.in || c->o.ncases != 1)
         return cli_usage(c, "give --out, --in and one operating point");
+    if (cli_format_is(c, "m"))
+        return cli_usage(c, "--format: expected text, json or csv (got '%s')", c->o.format);
     return CLI_OK;
 }
 
@@ -82,6 +86,7 @@ static int tf_json(const cli_ctx *c, const lhq_point *p, const lhq_output *y, in
     j_start(&j, stdout);
     j_obj(&j);
     j_kstr(&j, "aircraft", c->ac->name);
+    j_kstr(&j, "file", c->o.file);
     j_knum(&j, "n", p->trim.n);
     j_kstr(&j, "fcs", c->fnames[0]);
     j_kstr(&j, "compat", lhq_compat_name(c->o.compat));
@@ -108,6 +113,38 @@ static int tf_json(const cli_ctx *c, const lhq_point *p, const lhq_output *y, in
     j_knum(&j, "static_gain", t->static_gain);
     j_end(&j);
     return j_finish(&j) ? CLI_EDATA : CLI_OK;
+}
+
+/* CSV (docs/json.md, tf): one row per root, the poles then the zeros, with
+ * the case, the pair and the gains of the JSON repeated on each row;
+ * `cancelled` says for a zero whether it is in the JSON's "cancelled" list
+ * (empty for a pole) */
+static void tf_csv(const cli_ctx *c, const lhq_point *p, const lhq_output *y, int in,
+                   const lhq_tf *t)
+{
+    fputs("n,fcs,compat,output,output_unit,input,input_unit,gain,bode_gain,origin_order,"
+          "static_gain,root,re_per_s,im_per_s,cancelled\n", stdout);
+    for (int i = 0; i < t->npoles + t->nzeros; i++) {
+        const int zero = i >= t->npoles, r = zero ? i - t->npoles : i;
+        cli_csv_num(stdout, p->trim.n);
+        const char *s[] = {c->fnames[0], lhq_compat_name(c->o.compat), y->name, y->unit,
+                           p->model.u[in].name, p->model.u[in].unit};
+        for (size_t k = 0; k < sizeof s / sizeof s[0]; k++) {
+            putchar(',');
+            esc_csv(stdout, s[k]);
+        }
+        putchar(',');
+        cli_csv_num(stdout, t->gain);
+        putchar(',');
+        cli_csv_num(stdout, t->bode_gain);
+        printf(",%d,", t->origin_order);
+        cli_csv_num(stdout, t->static_gain);
+        printf(",%s,", zero ? "zero" : "pole");
+        cli_csv_num(stdout, zero ? t->zero_re[r] : t->pole_re[r]);
+        putchar(',');
+        cli_csv_num(stdout, zero ? t->zero_im[r] : t->pole_im[r]);
+        printf(",%s\n", !zero ? "" : t->zero_cancels[r] ? "true" : "false");
+    }
 }
 
 static void tf_text(const cli_ctx *c, const lhq_point *p, const lhq_output *y, int in,
@@ -172,15 +209,23 @@ static int tf_run(cli_ctx *c)
         tf_display(&y, &t, &yd, &td);
     if (rc == CLI_OK && cli_format_is(c, "json"))
         rc = tf_json(c, p, &yd, in, &td);
+    else if (rc == CLI_OK && cli_format_is(c, "csv"))
+        tf_csv(c, p, &yd, in, &td);
     else if (rc == CLI_OK)
         tf_text(c, p, &yd, in, &td);
     free(p);
     return rc;
 }
 
+/* the end of --help; tests/cli_help.sh runs each line (verb.h) */
+static const char tf_examples[] =
+    "  loadhq tf data/a7d.yaml --n 3 --fcs full --out alpha --in delta_ep\n"
+    "  loadhq tf data/a7d.yaml --n 2 --out n_z --in delta_e --csv\n";
+
 static const cli_verb tf_verb = {
     .name = "tf",
     .help = tf_help,
+    .examples = tf_examples,
     .options = tf_opts,
     .flags = CLI_VERB_AIRCRAFT | CLI_VERB_FCS,
     .check = tf_check,
