@@ -210,6 +210,7 @@ report:                      # what `loadhq report` shows (docs/report.md)
     system (1) beside the bare aircraft; the Table 3-1 load factors; the Table 2-2 and
     2-4 trim at 1 to 3 g by 0.5; the Appendix F Bode figures and the Table 4-1 step rolls
     (recommendation R1) on both configurations.
+  riemer1984: true             # the thesis reproduction: its trim tables, Figures F1-F46, the differences
   configurations: [mechanical, full]
   load_factors: [1, 2, 3]
   trim_load_factors: [1, 1.5, 2, 2.5, 3]

@@ -94,6 +94,9 @@ add_test(NAME cli_output_errors
 add_test(NAME cli_report
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
+add_test(NAME cli_report_any
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_any.sh $<TARGET_FILE:loadhq_cli>
+          ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME cli_envelope
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_envelope.sh $<TARGET_FILE:loadhq_cli>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)

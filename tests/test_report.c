@@ -43,6 +43,10 @@ static void test_report_section(void **state)
     assert_int_equal(ac->report.ntrim_n, 5);
     assert_true(ac->report.trim_n[4] == 3.0);
     assert_string_equal(ac->hq_class, "IV"); /* handling_qualities, which the report rates by */
+    /* issue 14: the A-7D asks for the thesis reproduction, and rates by its package's class */
+    assert_int_equal(ac->report.thesis_reproduction, 1);
+    assert_string_equal(ac->report.hq_class, "");
+    assert_string_equal(ac->report.hq_category, "");
     /* the time histories and step rolls the file names (data/a7d.yaml report:) */
     assert_int_equal(ac->report.nhist, 4);
     assert_string_equal(ac->report.hist[0].preset, "pitch-doublet");
@@ -87,6 +91,9 @@ static void test_report_section(void **state)
     assert_string_equal(ac->report.flight_test, "");
     assert_string_equal(ac->report.roll_preset, "");
     assert_false(ac->report.sweep_given); /* no sweep unless asked for */
+    assert_int_equal(ac->report.thesis_reproduction, 0); /* issue 14: only when asked for */
+    assert_string_equal(ac->report.hq_class, ""); /* the package's handling_qualities */
+    assert_string_equal(ac->report.hq_category, "");
     /* every sim preset of the package, 20 s, at the report's load factors */
     int nsim = 0;
     for (int i = 0; i < ac->presets.n; i++)
@@ -105,6 +112,14 @@ static void test_report_section(void **state)
         {"report:\n  time_histories: [{preset: bank-20, load_factors: [0]}]\n",
          "report.time_histories[0].load_factors[0]"},
         {"report:\n  step_roll_preset: bank-20\n", "report.step_roll_preset"},
+        /* issue 14: report.riemer1984, report.class, report.category */
+        {"report:\n  riemer1984: perhaps\n", "report.riemer1984"},
+        {"report:\n  riemer1984: [true]\n", "report.riemer1984"},
+        {"report:\n  class: V\n", "report.class: expected I, II-C, II-L, III or IV"},
+        {"report:\n  class: iv\n", "report.class: expected I, II-C, II-L, III or IV"},
+        {"report:\n  class: [IV]\n", "report.class"},
+        {"report:\n  category: D\n", "report.category: expected A, B or C"},
+        {"report:\n  category: {a: 1}\n", "report.category"},
         /* report.sweep (docs/report.md, "Sweep") */
         {"report:\n  sweep: [1, 2]\n", "report.sweep: expected {n, conditions"},
         {"report:\n  sweep: {m: 2}\n", "report.sweep.m: unknown field"},
@@ -126,6 +141,19 @@ static void test_report_section(void **state)
         {"report:\n  sweep: {n: \"1:4:200\", samples: 101}\n",
          "report.sweep: 20200 work units (load factors x conditions x configurations x "
          "samples) exceed the limit of 20000 (LHQ_REPORT_SWEEP_MAX_UNITS)"}};
+    /* report.class / category / riemer1984 given: read as given */
+    {
+        static char b2[1 << 16];
+        static const char add[] = "report:\n  riemer1984: false\n  class: I\n  category: C\n";
+        memcpy(b2, buf, cut);
+        memcpy(b2 + cut, add, sizeof add - 1);
+        if (lhq_aircraft_load_buffer(b2, cut + sizeof add - 1, "cls.yaml", ac, &e))
+            fail_msg("%s", e.msg);
+        assert_int_equal(ac->report.thesis_reproduction, 0);
+        assert_string_equal(ac->report.hq_class, "I");
+        assert_string_equal(ac->report.hq_category, "C");
+        assert_string_equal(ac->hq_class, "IV"); /* handling_qualities itself unchanged */
+    }
     for (int i = 0; i < (int)(sizeof bad / sizeof bad[0]); i++) {
         static char b2[1 << 16];
         memcpy(b2, buf, cut);

@@ -17,6 +17,16 @@ static int known(const char *const *names, const char *s)
     return 0;
 }
 
+int lhq_hq_class_known(const char *s)
+{
+    return known(class_names, s);
+}
+
+int lhq_hq_category_known(const char *s)
+{
+    return known(category_names, s);
+}
+
 lhq_status lhq_hq_class_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
 {
     static const char *const keys[] = {"class", "category", NULL};

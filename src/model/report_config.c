@@ -4,6 +4,8 @@
  * live here, in data, not in the report's code (issue 10, item 5). */
 #include "model/report_config.h"
 
+#include "model/hq_class_reader.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -331,6 +333,29 @@ static lhq_status read_sweep(rd *r, struct fy_node *sec, lhq_aircraft *ac)
     return LHQ_OK;
 }
 
+/* report.riemer1984 (true|false) and report.class / report.category: the
+ * MIL-F-8785C class and category the report rates against, each overriding
+ * its half of handling_qualities (checked as handling_qualities is). */
+static lhq_status read_thesis_and_class(rd *r, struct fy_node *sec, lhq_aircraft *ac)
+{
+    lhq_status st;
+    struct fy_node *n = lhq_yr_lookup(sec, "riemer1984");
+    if (n && (st = lhq_yr_scalar_bool(r, n, "report.riemer1984", &ac->report.thesis_reproduction)))
+        return st;
+    if ((st = lhq_yr_get_string(r, sec, "report", "class", OPTIONAL, ac->report.hq_class,
+                                sizeof ac->report.hq_class, "LHQ_NAME_MAX")) ||
+        (st = lhq_yr_get_string(r, sec, "report", "category", OPTIONAL, ac->report.hq_category,
+                                sizeof ac->report.hq_category, "LHQ_NAME_MAX")))
+        return st;
+    if (ac->report.hq_class[0] && !lhq_hq_class_known(ac->report.hq_class))
+        return lhq_yr_fail(r, LHQ_EVALUE, "report.class", "expected I, II-C, II-L, III or IV",
+                           lhq_yr_lookup(sec, "class"));
+    if (ac->report.hq_category[0] && !lhq_hq_category_known(ac->report.hq_category))
+        return lhq_yr_fail(r, LHQ_EVALUE, "report.category", "expected A, B or C",
+                           lhq_yr_lookup(sec, "category"));
+    return LHQ_OK;
+}
+
 lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
 {
     /* the defaults: generic, nothing that needs a particular aircraft */
@@ -352,6 +377,8 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     ac->report.roll_preset[0] = '\0';
     ac->report.roll_duration = 8.0;
     ac->report.roll_release = 3.0;
+    ac->report.thesis_reproduction = 0; /* issue 14: only a package that asks for it */
+    ac->report.hq_class[0] = ac->report.hq_category[0] = '\0';
 
     struct fy_node *sec;
     lhq_status st;
@@ -363,7 +390,7 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
                                        "step_roll_load_factors", "step_roll_preset",
                                        "step_roll_duration_s", "step_roll_release_s",
                                        "time_histories", "flight_test", "figure_list", "sweep",
-                                       NULL};
+                                       "riemer1984", "class", "category", NULL};
     if ((st = lhq_yr_check_keys(r, sec, "report", keys)))
         return st;
     const lhq_fcs *f = &ac->fcs;
@@ -389,6 +416,8 @@ lhq_status lhq_report_config_read(rd *r, struct fy_node *root, lhq_aircraft *ac)
     if ((st = read_seconds(r, sec, "report", "step_roll_duration_s", &ac->report.roll_duration)) ||
         (st = read_seconds(r, sec, "report", "step_roll_release_s", &ac->report.roll_release)) ||
         (st = read_histories(r, sec, ac)) || (st = read_sweep(r, sec, ac)))
+        return st;
+    if ((st = read_thesis_and_class(r, sec, ac)))
         return st;
     if ((st = read_path(r, sec, "flight_test", ac->report.flight_test,
                         sizeof ac->report.flight_test)) ||

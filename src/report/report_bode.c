@@ -1,11 +1,18 @@
-/* loadhq report — the seed's Bode figures (Appendix F): every figure of the
- * caller's figure list (lhq_report_opts.figure_list) whose configuration is
- * in the package's report.seed_figure_configurations, drawn from the
- * library's transfer function and frequency response as `loadhq bode
- * --seed-figure` draws it. */
+/* loadhq report — the frequency responses.  On the thesis reproduction
+ * (report.riemer1984) the seed's Bode figures (Appendix F): every figure of
+ * the caller's figure list (lhq_report_opts.figure_list) whose configuration
+ * is in the package's report.seed_figure_configurations, drawn as `loadhq
+ * bode --seed-figure` draws it.  On any other page (issue 14 item 3) the
+ * classic pairs of every configuration of the page at its load factors,
+ * under the page's profile: q and n_z to the elevator's input, p to the
+ * aileron's, beta to the rudder's, the input being the one that drives the
+ * surface (lhq_input_for_surface: the surface itself on the basic
+ * aircraft, the pilot input with a control system).  Both from the
+ * library's transfer function and frequency response, as `loadhq bode`. */
 #include "report/report_page.h"
 
 #include "loadhq/figurelist.h"
+#include "loadhq/inputs.h"
 #include "loadhq/plot.h"
 #include "loadhq/text.h"
 #include "loadhq/tf.h"
@@ -116,26 +123,164 @@ static lhq_status bode_figures(lhq_report_page *pg, const lhq_figure_list *fl, b
     return st;
 }
 
+/* The generic section: the work of one figure (up to LHQ_PLOT_MAX_SERIES
+ * load factors as its curves). */
+typedef struct {
+    double om[BODE_NPTS], mag[LHQ_PLOT_MAX_SERIES][BODE_NPTS], ph[LHQ_PLOT_MAX_SERIES][BODE_NPTS];
+    lhq_freq_work fw;
+    lhq_tf tf;
+    char labels[LHQ_PLOT_MAX_SERIES][32];
+} pair_work;
+
+/* the classic pairs: output, the surface whose input drives it */
+static const struct {
+    const char *out;
+    int surface;
+} pairs[] = {{"q", LHQ_U_DE}, {"n_z", LHQ_U_DE}, {"p", LHQ_U_DA}, {"beta", LHQ_U_DR}};
+
+static const char *const surface_names[LHQ_NU_AIRCRAFT] = {"delta_e", "delta_r", "delta_a"};
+
+/* The response of output `out` to input `in` of one analysed point into
+ * curve c of w, in the page's units (as one_curve); its unit label. */
+static lhq_status pair_curve(lhq_report_page *pg, const lhq_point *p, const lhq_output *y,
+                             int in, pair_work *w, int c, lhq_error *err)
+{
+    lhq_status st;
+    if ((st = lhq_tf_compute(&p->model, y, in, &w->tf, err)) ||
+        (st = lhq_freq_prepare(&p->model, y, in, &w->fw, err)))
+        return st;
+    const char *ulab;
+    const double fy = lhq_unit_signal(pg->o->units, y->unit, &ulab);
+    for (int i = 0; i < BODE_NPTS; i++) {
+        lhq_status bs = lhq_bode_point(&w->fw, &w->tf, w->om[i], &w->mag[c][i], &w->ph[c][i]);
+        if (bs == LHQ_OK && fy != 1.0)
+            w->mag[c][i] += 20.0 * log10(fy);
+        if (bs == LHQ_ESINGULAR)
+            w->mag[c][i] = w->ph[c][i] = NAN; /* a pole on the j omega axis: a gap */
+        else if (bs)
+            return lhq_error_set(err, bs, "the response of %s to %s at n = %g g, %g rad/s is "
+                                 "not finite", y->name, p->model.u[in].name, p->trim.n,
+                                 w->om[i]);
+    }
+    return LHQ_OK;
+}
+
+/* One figure: pair j of configuration k, the load factors c0 .. c1-1. */
+static lhq_status pair_figure(lhq_report_page *pg, int k, int j, int c0, int c1, pair_work *w,
+                              lhq_error *err)
+{
+    const lhq_report_opts *o = pg->o;
+    const char *fname = o->fnames[k];
+    const lhq_point *p0 = &pg->pts[c0 * o->nf + k];
+    lhq_output y;
+    int in = -1;
+    lhq_status st = lhq_input_for_surface(pg->ac, &p0->trim, o->cfg[k], pairs[j].surface, &in,
+                                          err);
+    if (st)
+        return st;
+    if (in < 0) { /* nothing to draw: one line */
+        fputs("<p>Left out: ", pg->html);
+        lhq_rep_esc(pg->html, pairs[j].out);
+        fprintf(pg->html, "/%s of configuration ", surface_names[pairs[j].surface]);
+        lhq_rep_esc(pg->html, fname);
+        fputs(": no input of it moves the surface.</p>\n", pg->html);
+        return LHQ_OK;
+    }
+    const char *ulab = "";
+    for (int i = c0; i < c1; i++) {
+        const lhq_point *p = &pg->pts[i * o->nf + k];
+        if ((st = lhq_output_row(pg->ac, p, pairs[j].out, &y, err)) ||
+            (st = pair_curve(pg, p, &y, in, w, i - c0, err)))
+            return st;
+        lhq_unit_signal(o->units, y.unit, &ulab);
+        snprintf(w->labels[i - c0], sizeof w->labels[i - c0], "n = %g g", p->trim.n);
+    }
+    const char *in_name = p0->model.u[in].name;
+    char name[LHQ_FCS_NAME + 64], alt[LHQ_FCS_NAME + 2 * LHQ_NAME_MAX + 64], title[400];
+    char path[LHQ_REPORT_PATH_MAX];
+    if (c0 == 0 && c1 == o->ncases)
+        snprintf(name, sizeof name, "bode_%s_%s_%s.svg", fname, pairs[j].out,
+                 surface_names[pairs[j].surface]);
+    else /* more load factors than the curves of one figure: a figure per group */
+        snprintf(name, sizeof name, "bode_%s_%s_%s_%d.svg", fname, pairs[j].out,
+                 surface_names[pairs[j].surface], c0 / LHQ_PLOT_MAX_SERIES + 1);
+    int a = snprintf(alt, sizeof alt, "Bode: %s/%s, %s, n = ", pairs[j].out, in_name, fname);
+    for (int i = c0; i < c1 && a > 0 && (size_t)a < sizeof alt; i++)
+        a += snprintf(alt + a, sizeof alt - (size_t)a, "%s%g", i > c0 ? ", " : "",
+                      pg->pts[i * o->nf + k].trim.n);
+    if (a > 0 && (size_t)a < sizeof alt)
+        snprintf(alt + a, sizeof alt - (size_t)a, " g");
+    /* short enough for the figure's width: the page names the aircraft */
+    snprintf(title, sizeof title, "Bode: %s/%.*s, %.*s, (%s)/(%s)", pairs[j].out,
+             LHQ_UTF8_ARG(in_name, 30), LHQ_UTF8_ARG(fname, 30), ulab, p0->model.u[in].unit);
+    lhq_utf8_clip(title);
+    if ((st = lhq_rep_fig_path(pg, path, sizeof path, name, err)))
+        return st;
+    const char *lp[LHQ_PLOT_MAX_SERIES];
+    const double *mp[LHQ_PLOT_MAX_SERIES], *pp[LHQ_PLOT_MAX_SERIES];
+    for (int c = 0; c < c1 - c0; c++) {
+        lp[c] = w->labels[c];
+        mp[c] = w->mag[c];
+        pp[c] = w->ph[c];
+    }
+    if ((st = lhq_plot_bode(path, title, c1 - c0, lp, BODE_NPTS, w->om, mp, pp, err)))
+        return st;
+    return lhq_rep_img(pg, name, alt, "48%", err);
+}
+
+/* Every configuration of the page: its four pairs at the page's load
+ * factors, one curve per load factor (the points lhq_rep_sec_modes ran). */
+static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
+{
+    const lhq_report_opts *o = pg->o;
+    FILE *h = pg->html;
+    fprintf(h, "<p>Frequency responses of the linear model at each trim (compat: %s), "
+               "0.01 to 100 rad/s: pitch rate q and normal load factor n_z to the elevator's "
+               "input, roll rate p to the aileron's, sideslip beta to the rudder's; one curve "
+               "per load factor.  The input is the surface itself on the basic aircraft and, "
+               "with a control system, the pilot input that drives the surface.</p>\n",
+            lhq_compat_name(o->compat));
+    pair_work *w = malloc(sizeof *w);
+    if (!w)
+        return lhq_error_set(err, LHQ_ENOMEM, "out of memory");
+    const double l0 = log10(0.01), l1 = log10(100.0);
+    for (int i = 0; i < BODE_NPTS; i++)
+        w->om[i] = pow(10.0, l0 + (l1 - l0) * i / (BODE_NPTS - 1));
+    lhq_status st = LHQ_OK;
+    for (int k = 0; !st && k < o->nf; k++) {
+        fputs("<p>Configuration <b>", h);
+        lhq_rep_esc(h, o->fnames[k]);
+        fputs("</b>:</p>\n", h);
+        lhq_rep_grid_begin(pg);
+        for (int j = 0; !st && j < (int)(sizeof pairs / sizeof pairs[0]); j++)
+            for (int c0 = 0; !st && c0 < o->ncases; c0 += LHQ_PLOT_MAX_SERIES)
+                st = pair_figure(pg, k, j, c0,
+                                 c0 + LHQ_PLOT_MAX_SERIES < o->ncases ? c0 + LHQ_PLOT_MAX_SERIES
+                                                                       : o->ncases,
+                                 w, err);
+        lhq_rep_grid_end(pg);
+    }
+    free(w);
+    return st;
+}
+
 lhq_status lhq_rep_sec_bode(lhq_report_page *pg, lhq_error *err)
 {
-    FILE *h = pg->html;
+    /* the seed's figures: on the thesis reproduction, when the package names
+     * them and they can be computed (riemer1984 is of the linear trim);
+     * otherwise the classic pairs, which any aircraft has */
+    if (!pg->thesis || lhq_trim_is_nonlinear(pg->ac) || pg->ac->report.nseed_configs == 0 ||
+        !pg->o->figure_list) {
+        lhq_rep_section(pg, "frequency response", "bode", "Frequency response");
+        lhq_error e;
+        lhq_status st = pairs_section(pg, &e);
+        if (st)
+            lhq_error_set(err, st, "section 'bode' failed (no report written): %s", e.msg);
+        return st;
+    }
     lhq_rep_note(&pg->f, "frequency response (seed Figures F1-F46)");
     fputs("<h2 id=\"bode\">Frequency response: the seed's Figures F1-F46 "
-          "(<code>riemer1984</code>)</h2>\n", h);
-    if (lhq_trim_is_nonlinear(pg->ac)) {
-        lhq_rep_left_out(pg, "the seed's figures are of the A-7D under riemer1984, the profile "
-                         "of the linear trim; this report's trim is the non-linear one");
-        return LHQ_OK;
-    }
-    if (pg->ac->report.nseed_configs == 0) {
-        fputs("<p>The data file asks for none of the seed's figures "
-              "(<code>report.seed_figure_configurations</code>).</p>\n", h);
-        return LHQ_OK;
-    }
-    if (!pg->o->figure_list) {
-        fputs("<p>No figure list was given to draw the seed's figures from.</p>\n", h);
-        return LHQ_OK;
-    }
+          "(<code>riemer1984</code>)</h2>\n", pg->html);
     lhq_figure_list *fl = malloc(sizeof *fl);
     bode_work *w = malloc(sizeof *w);
     lhq_error e;

@@ -87,7 +87,8 @@ static lhq_status argand(lhq_report_page *pg, lhq_mode_kind want, const char *pa
 lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err)
 {
     lhq_rep_section(pg, "eigenvectors", "eigvec",
-                    "Eigenvectors (Tables 3-2..3-6) and Argand diagrams");
+                    pg->thesis ? "Eigenvectors (Tables 3-2..3-6) and Argand diagrams"
+                               : "Eigenvectors and Argand diagrams");
     static const lhq_mode_kind kinds[] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,
                                           LHQ_MODE_DUTCH_ROLL, LHQ_MODE_SPIRAL,
                                           LHQ_MODE_SPIRAL_FCS, LHQ_MODE_ROLL};

@@ -33,7 +33,8 @@ static void ft_print(FILE *h, const lhq_ft_row *r)
 
 lhq_status lhq_rep_sec_flighttest(lhq_report_page *pg, lhq_error *err)
 {
-    lhq_rep_section(pg, "flight test", "ft", "Flight test (Tables 4-2, 4-3)");
+    lhq_rep_section(pg, "flight test", "ft",
+                    pg->thesis ? "Flight test (Tables 4-2, 4-3)" : "Flight test");
     FILE *h = pg->html;
     const char *path = pg->o->flight_test ? pg->o->flight_test : pg->ac->report.flight_test;
     if (pg->ac->aero_kind == LHQ_AERO_TABLES) {
@@ -42,8 +43,8 @@ lhq_status lhq_rep_sec_flighttest(lhq_report_page *pg, lhq_error *err)
         return LHQ_OK;
     }
     if (!path[0]) {
-        fputs("<p>The data file names no flight test (<code>report.flight_test</code>).</p>\n",
-              h);
+        lhq_rep_left_out(pg, "the data package names no flight test of this aircraft to compare "
+                         "with (report.flight_test)");
         return LHQ_OK;
     }
     lhq_flighttest *ft = malloc(sizeof *ft);

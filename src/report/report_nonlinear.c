@@ -263,8 +263,11 @@ static lhq_status nl_rolls(lhq_report_page *pg, lhq_error *e)
 {
     const lhq_aircraft *ac = pg->ac;
     if (ac->report.nroll_configs == 0 || !ac->report.roll_preset[0]) {
-        fputs("<p>The data file asks for no step rolls (<code>report.step_roll_configurations"
-              "</code>, <code>report.step_roll_preset</code>).</p>\n", pg->html);
+        lhq_rep_left_out(pg, !ac->report.roll_preset[0]
+                                 ? "the step rolls: the data package names no preset for them "
+                                   "(report.step_roll_preset)"
+                                 : "the step rolls: the data package names no configuration "
+                                   "for them (report.step_roll_configurations)");
         return LHQ_OK;
     }
     const lhq_preset *pr;
@@ -288,21 +291,36 @@ lhq_status lhq_rep_sec_nl(lhq_report_page *pg, lhq_error *err)
     const lhq_aircraft *ac = pg->ac;
     lhq_rep_note(&pg->f, "non-linear model (trim, step rolls)");
     if (ac->aero_kind == LHQ_AERO_TABLES) {
-        fputs("<h2 id=\"nl\">Non-linear model: trim and the Table 4-1 step rolls</h2>\n",
+        fputs(pg->thesis ? "<h2 id=\"nl\">Non-linear model: trim and the Table 4-1 step rolls"
+                           "</h2>\n"
+                         : "<h2 id=\"nl\">Non-linear model: trim and step rolls</h2>\n",
               pg->html);
         lhq_rep_left_out(pg, "this section sets the non-linear model against the linear trim of "
                          "a derivatives: package; with aerodynamics: tables every section above "
                          "is already of the non-linear model (loadhq nltrim, nlsim)");
         return LHQ_OK;
     }
-    fprintf(pg->html, "<h2 id=\"nl\">Non-linear model: trim and the Table 4-1 step rolls "
-                      "(recommendation R1)</h2>\n<p>The same data package on the non-linear "
-                      "6-DOF model with surface travel, the control system's limiters, feel "
-                      "spring and a_y switch in the loop (docs/nonlinear-model.md).  Step "
-                      "rolls: the preset <code>");
-    lhq_rep_esc(pg->html, ac->report.roll_preset);
-    fprintf(pg->html, "</code> (into the turn), released at %g s; the linear prediction "
-                      "dashed.</p>\n", ac->report.roll_release);
+    FILE *h = pg->html;
+    fputs(pg->thesis ? "<h2 id=\"nl\">Non-linear model: trim and the Table 4-1 step rolls "
+                       "(recommendation R1)</h2>\n"
+                     : "<h2 id=\"nl\">Non-linear model: trim and step rolls</h2>\n", h);
+    /* what the model holds: the control system's parts only when there is one */
+    const int travel = ac->limits.has[LHQ_U_DE] || ac->limits.has[LHQ_U_DR] ||
+                       ac->limits.has[LHQ_U_DA];
+    if (ac->fcs.nconfigs > 0)
+        fputs("<p>The same data package on the non-linear 6-DOF model with surface travel, the "
+              "control system's limiters, feel spring and a_y switch in the loop "
+              "(docs/nonlinear-model.md).", h);
+    else
+        fprintf(h, "<p>The same data package on the non-linear 6-DOF model%s "
+                   "(docs/nonlinear-model.md).", travel ? " with surface travel" : "");
+    if (ac->report.nroll_configs > 0 && ac->report.roll_preset[0]) {
+        fputs("  Step rolls: the preset <code>", h);
+        lhq_rep_esc(h, ac->report.roll_preset);
+        fprintf(h, "</code> (into the turn), released at %g s; the linear prediction "
+                   "dashed.", ac->report.roll_release);
+    }
+    fputs("</p>\n", h);
     lhq_error e;
     lhq_status st = nl_trims(pg, &e);
     if (!st)

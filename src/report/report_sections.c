@@ -48,13 +48,14 @@ static void th_row(FILE *h, const char *const *cols)
     fputs("</tr>\n", h);
 }
 
-/* The Delta alpha solver table (seed Table 2-2 layout). */
-static void table22(FILE *h, const lhq_trim *tr, int nn, const char *tag)
+/* The Delta alpha solver table (seed Table 2-2 layout; the thesis's
+ * numbering only on a page of the thesis reproduction, issue 14). */
+static void table22(FILE *h, const lhq_trim *tr, int nn, const char *tag, int thesis)
 {
-    fprintf(h, "<p>Delta alpha solver (seed Table 2-2 layout; deltas from the 1 g trim)</p>\n"
+    fprintf(h, "<p>Delta alpha solver (%sdeltas from the 1 g trim)</p>\n"
           "<table id=\"trim22-%s\"><tr><th rowspan=\"2\">DELTA ALPHA (DEG)</th><th rowspan=\"2\">DELTA STAB "
           "(DEG)</th><th colspan=\"2\">STABILITY AXIS</th><th colspan=\"2\">BODY AXIS</th></tr>\n",
-          tag);
+          thesis ? "seed Table 2-2 layout; " : "", tag);
     static const char *const c22[] = {"LOAD (G)", "BANK (DEG)", "LOAD (G)", "BANK (DEG)", NULL};
     th_row(h, c22);
     for (int i = 0; i < nn; i++) {
@@ -94,13 +95,16 @@ static lhq_status trim_tables(lhq_report_page *pg, lhq_compat compat, const char
     lhq_rep_esc(h, ac->name);
     fprintf(h, " — steady level turn trim (compat: %s)</p>\n", lhq_compat_name(compat));
     if (ac->aero_kind == LHQ_AERO_TABLES)
-        lhq_rep_left_out(pg, "the Delta alpha solver table (Table 2-2): table aerodynamics have "
-                         "no 1 g reference trim to take deltas from");
+        lhq_rep_left_out(pg, pg->thesis ? "the Delta alpha solver table (Table 2-2): table "
+                                          "aerodynamics have no 1 g reference trim to take "
+                                          "deltas from"
+                                        : "the Delta alpha solver table: table aerodynamics "
+                                          "have no 1 g reference trim to take deltas from");
     else
-        table22(h, tr, nn, tag);
-    fprintf(h, "<p>Body axes equilibrium values (seed Table 2-4 layout; load factor "
+        table22(h, tr, nn, tag, pg->thesis);
+    fprintf(h, "<p>Body axes equilibrium values (%sload factor "
                "in stability axes; the trim lift and drag coefficients, eq D19)</p>\n"
-               "<table id=\"trim24-%s\">", tag);
+               "<table id=\"trim24-%s\">", pg->thesis ? "seed Table 2-4 layout; " : "", tag);
     static const char *const c24[] = {
         "LOAD (G)", "ALPHA (DEG)", "BETA (DEG)", "BANK (DEG)", "P (DEG/S)", "Q (DEG/S)",
         "R (DEG/S)", "ELEV (DEG)", "RUDDER (DEG)", "AILERON (DEG)", "THETA (DEG)",
@@ -136,9 +140,10 @@ static lhq_status trim_tables(lhq_report_page *pg, lhq_compat compat, const char
 
 lhq_status lhq_rep_sec_trim(lhq_report_page *pg, lhq_error *err)
 {
-    lhq_rep_section(pg, "trim", "trim", "Steady-turn trim (Tables 2-2, 2-4)");
+    lhq_rep_section(pg, "trim", "trim",
+                    pg->thesis ? "Steady-turn trim (Tables 2-2, 2-4)" : "Steady-turn trim");
     lhq_status st = trim_tables(pg, pg->o->compat, "default", err);
-    if (st)
+    if (st || !pg->thesis) /* the thesis's own trim only for its reproduction (issue 14) */
         return st;
     if (lhq_trim_is_nonlinear(pg->ac)) {
         lhq_rep_left_out(pg, "the trim as the thesis computed it (riemer1984): the profile is "
@@ -176,7 +181,11 @@ lhq_status lhq_rep_sec_matrices(lhq_report_page *pg, lhq_error *err)
 {
     const lhq_aircraft *ac = pg->ac;
     FILE *h = pg->html;
-    lhq_rep_section(pg, "matrices", "matrices", "A and B (Tables 2-6..2-8)");
+    lhq_rep_section(pg, "matrices", "matrices",
+                    pg->thesis ? "A and B (Tables 2-6..2-8)" : "A and B matrices");
+    if (lhq_trim_is_nonlinear(ac)) /* issue 12: no analytic model of the linear trim */
+        fputs("<p>The matrices of the numerical linearization of the non-linear equations "
+              "at each trim (as <code>loadhq nllinearize</code>).</p>\n", h);
     lhq_point *p = &pg->work[0];
     for (int i = 0; i < ac->report.nmatrices_n; i++) {
         lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, ac->report.matrices_n[i]};
@@ -282,9 +291,9 @@ static void modes_table(lhq_report_page *pg)
     int nn = o->ncases, nf = o->nf;
     fputs("<p>", h);
     lhq_rep_esc(h, pg->ac->name);
-    fprintf(h, " — modal characteristics (compat: %s)<br>\n(seed Table 3-1 layout: modes down, "
+    fprintf(h, " — modal characteristics (compat: %s)<br>\n(%smodes down, "
                "load factors across; roots named from participation factors)</p>\n<table><tr>"
-               "<th></th>", lhq_compat_name(o->compat));
+               "<th></th>", lhq_compat_name(o->compat), pg->thesis ? "seed Table 3-1 layout: " : "");
     for (int i = 0; i < nn; i++)
         fprintf(h, "<th>n = %.4g g</th>", pg->pts[i * nf].trim.n);
     fputs("</tr>\n", h);
@@ -374,7 +383,8 @@ static lhq_status polemap(lhq_report_page *pg, const char *path, lhq_error *err)
 
 lhq_status lhq_rep_sec_modes(lhq_report_page *pg, lhq_error *err)
 {
-    lhq_rep_section(pg, "modes", "modes", "Modal characteristics (Table 3-1)");
+    lhq_rep_section(pg, "modes", "modes",
+                    pg->thesis ? "Modal characteristics (Table 3-1)" : "Modal characteristics");
     const lhq_report_opts *o = pg->o;
     for (int i = 0; i < o->ncases * o->nf; i++) {
         lhq_error e;
@@ -387,7 +397,7 @@ lhq_status lhq_rep_sec_modes(lhq_report_page *pg, lhq_error *err)
     lhq_error e;
     if (lhq_rep_fig_path(pg, pm, sizeof pm, "polemap.svg", &e) || polemap(pg, pm, &e))
         return failed("pole map", &e, err);
-    fputs("<p>Pole map (Figure 3-1):</p>", pg->html);
+    fputs(pg->thesis ? "<p>Pole map (Figure 3-1):</p>" : "<p>Pole map:</p>", pg->html);
     return lhq_rep_img(pg, "polemap.svg", "pole map", NULL, err);
 }
 
@@ -434,6 +444,11 @@ static lhq_status diff_rows(lhq_report_page *pg, int k, double g, lhq_error *err
 
 lhq_status lhq_rep_sec_diff(lhq_report_page *pg, lhq_error *err)
 {
+    if (!pg->thesis) { /* issue 14: only the thesis reproduction is compared with the thesis */
+        fputs("<p>Generated by loadhq; see docs/validation.md for the evidence behind its "
+              "numbers.</p>\n</body></html>\n", pg->html);
+        return LHQ_OK;
+    }
     lhq_rep_section(pg, "differences from the thesis", "diff", "Differences from the thesis");
     if (lhq_trim_is_nonlinear(pg->ac)) {
         lhq_rep_left_out(pg, "the riemer1984 profile is of the linear trim of a derivatives: "

@@ -293,11 +293,12 @@ static lhq_status inputs_table(lhq_report_page *pg, sim_work *w, lhq_error *e)
 lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
 {
     const lhq_aircraft *ac = pg->ac;
-    lhq_rep_note(&pg->f, "time histories (Table 3-7)");
-    fputs("<h2 id=\"sim\">Time histories (Table 3-7 inputs)</h2>\n", pg->html);
+    lhq_rep_note(&pg->f, pg->thesis ? "time histories (Table 3-7)" : "time histories");
+    fputs(pg->thesis ? "<h2 id=\"sim\">Time histories (Table 3-7 inputs)</h2>\n"
+                     : "<h2 id=\"sim\">Time histories</h2>\n", pg->html);
     if (ac->report.nhist == 0) {
-        fputs("<p>The data file names no time histories (<code>report.time_histories</code>, "
-              "or presets for <code>sim</code>).</p>\n", pg->html);
+        lhq_rep_left_out(pg, "the data package names no time histories (report.time_histories) "
+                         "and has no presets for sim to fly");
         return LHQ_OK;
     }
     sim_work *w = malloc(sizeof *w);
