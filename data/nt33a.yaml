@@ -120,6 +120,19 @@ derivatives:
 # -X_u (stability axes) m/(rho S V), all of X_u* as trim drag (CD_V = 0), which is
 # what Table II-1 shows for condition 1 (0.135 both ways); the modes depend on
 # X_u only, not on the split.
+
+report:                      # what `loadhq report` shows (docs/report.md)
+  notes: >
+    The bare airframe (no control system, no presets: no time histories or step
+    rolls) at its first condition, the power approach at 1.4 Vs (CL 0.81 at 1 g):
+    1.4^2 = 1.96 times that CL is the stall, so the turns are held to 1.8 g (alpha
+    near 10 deg); the clean conditions fc2-fc8 (--condition) trim at these too.
+    Rated as handling_qualities says (Class IV, Category B); fc1 itself, a
+    terminal flight phase, is Category C (loadhq hq --category C).
+  load_factors: [1, 1.4, 1.8]
+  trim_load_factors: [1, 1.2, 1.4, 1.6, 1.8]
+  matrices_load_factors: [1, 1.8]
+
 conditions:                  # each section given replaces the top-level one
   - name: fc1
     configuration: power approach (flaps full, gear down, 230 gal tip tanks)   # the top level

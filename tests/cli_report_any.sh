@@ -15,6 +15,7 @@ out=$w/stdout; err=$w/stderr
 fail() { echo "FAIL: $*"; fails=$((fails+1)); }
 . "$(dirname "$0")/clilib.sh" # expect()
 
+nofcs_=$tdata/nofcs.yaml
 pkgs=()
 for f in "$data"/*.yaml "$tdata/nofcs.yaml"; do
   # an aircraft package: aerodynamics (derivatives: or aerodynamics:) at the top level
@@ -139,6 +140,21 @@ for b in bad[:20]:
 sys.exit(1 if bad else 0)
 PY
 done
+
+# More load factors than the curves of one Bode figure (8, LHQ_PLOT_MAX_SERIES):
+# a figure per group of 8, numbered, each linked; none unnumbered.
+n=$((n+1))
+if "$bin" report "$nofcs_" --n 1,1.1,1.2,1.3,1.4,1.5,1.6,1.7,1.8 --out "$w/rep-nine" >"$out" 2>"$err"; then
+  for pair in q_delta_e n_z_delta_e p_delta_a beta_delta_r; do
+    for g in 1 2; do
+      grep -q "<img src=\"bode_basic_${pair}_$g.svg\"" "$w/rep-nine/index.html" &&
+        [ -s "$w/rep-nine/bode_basic_${pair}_$g.svg" ] || fail "nine load factors: no bode_basic_${pair}_$g.svg"
+    done
+    [ -e "$w/rep-nine/bode_basic_$pair.svg" ] && fail "nine load factors: an unnumbered $pair figure"
+  done
+else
+  fail "report --n with nine load factors: status $?: $(tail -1 "$err")"
+fi
 
 # The new keys of report: (docs/data-format.md): a wrong type or value is one
 # line naming the file and the field, exit 1.

@@ -392,6 +392,10 @@ lhq_status lhq_rep_sec_modes(lhq_report_page *pg, lhq_error *err)
                           &pg->pts[i], &e) != LHQ_OK)
             return failed("modes", &e, err);
     }
+    if (pg->ac->fcs.nconfigs == 0) /* issue 14: say why the page holds basic only */
+        lhq_rep_left_out(pg, "the configurations with a control system: the data package "
+                         "defines none (no flight_control), so every section is of the bare "
+                         "aircraft");
     modes_table(pg);
     char pm[LHQ_REPORT_PATH_MAX];
     lhq_error e;
