@@ -178,7 +178,9 @@ static lhq_status pair_figure(lhq_report_page *pg, int k, int j, int c0, int c1,
                                           err);
     if (st)
         return st;
-    if (in < 0) { /* nothing to draw: one line */
+    if (in < 0) { /* nothing to draw: one line (once, not for each group) */
+        if (c0 > 0)
+            return LHQ_OK;
         fputs("<p>Left out: ", pg->html);
         lhq_rep_esc(pg->html, pairs[j].out);
         fprintf(pg->html, "/%s of configuration ", surface_names[pairs[j].surface]);
@@ -189,8 +191,16 @@ static lhq_status pair_figure(lhq_report_page *pg, int k, int j, int c0, int c1,
     const char *ulab = "";
     for (int i = c0; i < c1; i++) {
         const lhq_point *p = &pg->pts[i * o->nf + k];
+        int ini = in; /* the input that drives the surface at this trim (a schedule may move it) */
+        if (i > c0 && (st = lhq_input_for_surface(pg->ac, &p->trim, o->cfg[k], pairs[j].surface,
+                                                  &ini, err)))
+            return st;
+        if (ini < 0)
+            return lhq_error_set(err, LHQ_EVALUE, "configuration %s: no input moves %s at n = "
+                                 "%g g, one does at %g g", fname,
+                                 surface_names[pairs[j].surface], p->trim.n, p0->trim.n);
         if ((st = lhq_output_row(pg->ac, p, pairs[j].out, &y, err)) ||
-            (st = pair_curve(pg, p, &y, in, w, i - c0, err)))
+            (st = pair_curve(pg, p, &y, ini, w, i - c0, err)))
             return st;
         lhq_unit_signal(o->units, y.unit, &ulab);
         snprintf(w->labels[i - c0], sizeof w->labels[i - c0], "n = %g g", p->trim.n);
