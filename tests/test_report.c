@@ -326,6 +326,82 @@ static void test_write_no_sweep(void **state)
     free(yaml);
 }
 
+/* issue 14: the A-7D's package with report.riemer1984 false: the page of any
+ * aircraft.  No thesis section (the riemer1984 trim tables, F1-F46, the
+ * differences), the classic pairs of each configuration instead, named by
+ * the package's own inputs (flight_control.inputs: delta_ep, the elevator
+ * stick force, drives the elevator with the control system), and the page
+ * complete without the differences section that used to close it. */
+static void test_write_not_thesis(void **state)
+{
+    (void)state;
+    /* the package's own report: section replaced by one that says no more than
+     * riemer1984 false and no time histories (a fast page: no sweep, step rolls,
+     * flight test or strip charts) */
+    char *yaml = slurp(LHQ_A7D);
+    char *sec = strstr(yaml, "\nreport:");
+    assert_non_null(sec);
+    static const char mine[] = "\nreport:\n  riemer1984: false\n  time_histories: []\n";
+    size_t cut = (size_t)(sec - yaml);
+    char *y2 = realloc(yaml, cut + sizeof mine);
+    assert_non_null(y2);
+    yaml = y2;
+    memcpy(yaml + cut, mine, sizeof mine);
+    lhq_aircraft *ac = malloc(sizeof *ac);
+    assert_non_null(ac);
+    lhq_error e;
+    if (lhq_aircraft_load_buffer(yaml, strlen(yaml), LHQ_A7D, ac, &e))
+        fail_msg("%s", e.msg);
+    assert_int_equal(ac->report.thesis_reproduction, 0);
+    char dir[] = "/tmp/lhq-test-report-XXXXXX", out[64], path[128];
+    assert_non_null(mkdtemp(dir));
+    snprintf(out, sizeof out, "%s/rep", dir);
+    lhq_report_target t;
+    assert_int_equal(lhq_report_target_parse(out, &t, &e), LHQ_OK);
+    const lhq_turn_spec cases[2] = {{LHQ_TURN_LOAD_FACTOR, 1}, {LHQ_TURN_LOAD_FACTOR, 2}};
+    const int cfg[2] = {LHQ_FCS_BASIC, lhq_fcs_config_index(&ac->fcs, "full")};
+    assert_true(cfg[1] >= 0);
+    const char names[2][LHQ_FCS_NAME] = {"basic", "full"};
+    notes s = {0};
+    lhq_report_opts o = {.file = "a7d.yaml", .n_text = "1,2", .fcs_text = "basic,full",
+                         .ncases = 2, .cases = cases, .nf = 2, .cfg = cfg, .fnames = names,
+                         .compat = LHQ_COMPAT_NONE, .note = note, .note_arg = &s,
+                         .figure_list = "unused: the page is not the thesis's"};
+    lhq_report_result res;
+    if (lhq_report_write(ac, &o, &t, &res, &e) != LHQ_OK)
+        fail_msg("%s", e.msg);
+    snprintf(path, sizeof path, "%s/index.html", out);
+    char *html = slurp(path);
+    assert_null(strstr(html, "trim22-riemer1984"));
+    assert_null(strstr(html, "<h2 id=\"diff\">"));
+    assert_null(strstr(html, ".svg\" alt=\"seed Figure"));
+    assert_null(strstr(html, "Table 2-2"));
+    assert_non_null(strstr(html, "<table id=\"trim24-default\">"));
+    assert_string_equal(s.last, "sweep"); /* no differences section after it */
+    assert_non_null(strstr(html, "<p>Left out: the data package names no time histories"));
+    const size_t len = strlen(html);
+    assert_true(len > 16 && strcmp(html + len - 15, "</body></html>\n") == 0);
+    static const char *const want[] = {
+        "<img src=\"bode_basic_q_delta_e.svg\" alt=\"Bode: q/delta_e, basic, n = 1, 2 g\"",
+        "<img src=\"bode_basic_n_z_delta_e.svg\" alt=\"Bode: n_z/delta_e, basic, n = 1, 2 g\"",
+        "<img src=\"bode_basic_p_delta_a.svg\" alt=\"Bode: p/delta_a, basic, n = 1, 2 g\"",
+        "<img src=\"bode_basic_beta_delta_r.svg\" alt=\"Bode: beta/delta_r, basic, n = 1, 2 g\"",
+        "<img src=\"bode_full_q_delta_e.svg\" alt=\"Bode: q/delta_ep, full, n = 1, 2 g\"",
+        "<img src=\"bode_full_n_z_delta_e.svg\" alt=\"Bode: n_z/delta_ep, full, n = 1, 2 g\"",
+        "<img src=\"bode_full_p_delta_a.svg\" alt=\"Bode: p/delta_ap, full, n = 1, 2 g\"",
+        "<img src=\"bode_full_beta_delta_r.svg\" alt=\"Bode: beta/delta_rp, full, n = 1, 2 g\""};
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++)
+        if (count(html, want[i]) != 1)
+            fail_msg("the page does not show %s once", want[i]);
+    assert_int_equal(count(html, "<img src=\"bode_"), 8);
+    free(html);
+    char cmd[160];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+    free(ac);
+    free(yaml);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -333,6 +409,7 @@ int main(void)
         cmocka_unit_test(test_report_section),
         cmocka_unit_test(test_write),
         cmocka_unit_test(test_write_no_sweep),
+        cmocka_unit_test(test_write_not_thesis),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
