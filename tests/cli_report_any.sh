@@ -46,7 +46,8 @@ configs = ["basic"] + ([c.strip() for c in m.group(1).split(",") if c.strip()] i
 # holds no text (after whitespace) and no <img>.  A table row is empty when
 # every cell in it is (a run of <td></td> across the row); a table is empty
 # when it has no data cell with text; a section (an <h2> to the next <h2> or
-# the end) is empty when nothing but whitespace lies between.
+# the end) is empty when nothing but whitespace lies between.  On a page that
+# is not the thesis reproduction no table cell at all is empty (below).
 BLOCKS = {"p", "pre", "code", "table", "tr", "li", "ul", "ol", "figure", "figcaption", "div",
           "b", "h1", "h2", "h3", "span", "section", "caption", "th", "a"}
 class P(html.parser.HTMLParser):
@@ -126,6 +127,11 @@ else:
         if word in body:
             i = body.index(word)
             bad.append("a page of another aircraft says %r: %r" % (word, body[max(0, i - 80):i + 40]))
+    # and on such a page not even one empty cell (the thesis page keeps the
+    # seed's blank "pilot estimate" column of its flight test)
+    m = re.search(r'<td[^>]*>\s*</td>', body)
+    if m:
+        bad.append("an empty table cell: %r" % body[max(0, m.start() - 120):m.end()])
     if '<h2 id="diff">' in page or re.search(r'<img src="F\d+\.svg"', page):
         bad.append("the thesis's sections on a page that did not ask for them")
     # the classic pairs of every configuration of the page (report.configurations)

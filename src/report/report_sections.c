@@ -271,7 +271,8 @@ static void mode_row(lhq_report_page *pg, const char *label, int k, lhq_mode_kin
         if (md)
             cell(b, sizeof b, md, &p->model, what); /* state names are the model's: plain */
         else
-            snprintf(b, sizeof b, "%s", kind == LHQ_MODE_OTHER ? "" : "(not found)");
+            /* a root another load factor has: "-", never an empty cell */
+            snprintf(b, sizeof b, "%s", kind == LHQ_MODE_OTHER ? "-" : "(not found)");
         fprintf(h, "<td class=\"n\">%s</td>", b);
     }
     fputs("</tr>\n", h);
