@@ -378,7 +378,8 @@ static void test_write_not_thesis(void **state)
     assert_null(strstr(html, "Table 2-2"));
     assert_non_null(strstr(html, "<table id=\"trim24-default\">"));
     assert_string_equal(s.last, "sweep"); /* no differences section after it */
-    assert_non_null(strstr(html, "<p>Left out: the data package names no time histories"));
+    assert_non_null(strstr(html, "<p>Left out: the data package&#39;s report.time_histories "
+                                 "names none.</p>"));
     const size_t len = strlen(html);
     assert_true(len > 16 && strcmp(html + len - 15, "</body></html>\n") == 0);
     static const char *const want[] = {

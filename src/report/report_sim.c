@@ -297,8 +297,12 @@ lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
     fputs(pg->thesis ? "<h2 id=\"sim\">Time histories (Table 3-7 inputs)</h2>\n"
                      : "<h2 id=\"sim\">Time histories</h2>\n", pg->html);
     if (ac->report.nhist == 0) {
-        lhq_rep_left_out(pg, "the data package names no time histories (report.time_histories) "
-                         "and has no presets for sim to fly");
+        int nsim = 0; /* an empty report.time_histories, or no sim preset to default to */
+        for (int i = 0; i < ac->presets.n; i++)
+            nsim += ac->presets.p[i].verb == LHQ_PRESET_FOR_SIM;
+        lhq_rep_left_out(pg, nsim ? "the data package's report.time_histories names none"
+                                  : "the data package names no time histories "
+                                    "(report.time_histories) and has no presets for sim to fly");
         return LHQ_OK;
     }
     sim_work *w = malloc(sizeof *w);
