@@ -6,6 +6,8 @@
 #include "ref.h"
 #include "loadhq/report.h"
 
+#include <complex.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -326,6 +328,96 @@ static void test_write_no_sweep(void **state)
     free(yaml);
 }
 
+/* |y (j w I - A)^-1 B[:,in] + d| by Gaussian elimination with partial
+ * pivoting on the complex matrix: the frequency response the direct way,
+ * not the factored transfer function the library evaluates (tf.h).
+ * NaN when singular (a pole on the j omega axis). */
+static double direct_gain(const lhq_ss *ss, const lhq_output *y, int in, double w)
+{
+    enum { N = LHQ_MAX_X };
+    const int n = ss->nx;
+    double complex M[N][N + 1];
+    for (int i = 0; i < n; i++) {
+        for (int j = 0; j < n; j++)
+            M[i][j] = (i == j ? I * w : 0.0) - ss->A[i * n + j];
+        M[i][n] = ss->B[i * ss->nu + in];
+    }
+    for (int c = 0; c < n; c++) {
+        int piv = c;
+        for (int r = c + 1; r < n; r++)
+            if (cabs(M[r][c]) > cabs(M[piv][c]))
+                piv = r;
+        if (cabs(M[piv][c]) < 1e-300)
+            return NAN;
+        for (int j = 0; j <= n; j++) {
+            double complex t = M[c][j];
+            M[c][j] = M[piv][j];
+            M[piv][j] = t;
+        }
+        for (int r = 0; r < n; r++)
+            if (r != c) {
+                const double complex f = M[r][c] / M[c][c];
+                for (int j = c; j <= n; j++)
+                    M[r][j] -= f * M[c][j];
+            }
+    }
+    double complex g = y->d[in];
+    for (int i = 0; i < n; i++)
+        g += y->c[i] * M[i][n] / M[i][i];
+    return cabs(g);
+}
+
+/* The page's table of peaks (bode-peaks-FCS) against the direct response:
+ * each row's peak is the largest magnitude over the figure's grid (500
+ * frequencies, 0.01 to 100 rad/s, log-spaced: docs/report.md) and the
+ * magnitude at the printed frequency.  Tolerances: half the printed unit
+ * (0.005 dB) for the peak; for the magnitude at the printed frequency also
+ * what its 4 printed digits move it (well under 0.01 dB near a peak). */
+static void check_peaks(const char *html, const lhq_aircraft *ac, const char *fcs, int cfg,
+                        int want_rows)
+{
+    char id[64];
+    snprintf(id, sizeof id, "<table id=\"bode-peaks-%s\">", fcs);
+    const char *t = strstr(html, id);
+    if (!t)
+        fail_msg("no %s", id);
+    const char *end = strstr(t, "</table>");
+    lhq_point *p = malloc(sizeof *p);
+    assert_non_null(p);
+    int rows = 0;
+    for (const char *r = strstr(t, "<tr><td>"); r && r < end; r = strstr(r + 1, "<tr><td>")) {
+        char out[32], in[64];
+        double n, db, om;
+        if (sscanf(r, "<tr><td>%31[^/]/%63[^<]</td><td class=\"n\">%lf</td><td class=\"n\">%lf"
+                      "</td><td class=\"n\">%lf</td>", out, in, &n, &db, &om) != 5)
+            fail_msg("a row of %s does not read: %.80s", id, r);
+        lhq_turn_spec s = {LHQ_TURN_LOAD_FACTOR, n};
+        lhq_output y;
+        lhq_error e;
+        if (lhq_point_run(ac, &s, LHQ_COMPAT_NONE, cfg, p, &e) ||
+            lhq_output_row(ac, p, out, &y, &e))
+            fail_msg("%s", e.msg);
+        const int k = lhq_input_index(&p->model, in);
+        assert_true(k >= 0);
+        const char *lab;
+        const double fy = lhq_unit_signal(LHQ_UNITS_ENGLISH, y.unit, &lab);
+        double best = -INFINITY;
+        for (int i = 0; i < 500; i++) {
+            const double w = pow(10.0, -2.0 + 4.0 * i / 499);
+            const double g = 20.0 * log10(direct_gain(&p->model, &y, k, w) * fy);
+            if (g > best)
+                best = g;
+        }
+        const double at = 20.0 * log10(direct_gain(&p->model, &y, k, om) * fy);
+        if (fabs(db - best) > 0.005 + 1e-9 || fabs(db - at) > 0.015)
+            fail_msg("%s %s/%s at %g g: the page's peak %.2f dB at %g rad/s; direct: %.4f dB, "
+                     "%.4f dB there", fcs, out, in, n, db, om, best, at);
+        rows++;
+    }
+    assert_int_equal(rows, want_rows);
+    free(p);
+}
+
 /* issue 14: the A-7D's package with report.riemer1984 false: the page of any
  * aircraft.  No thesis section (the riemer1984 trim tables, F1-F46, the
  * differences), the classic pairs of each configuration instead, named by
@@ -395,6 +487,8 @@ static void test_write_not_thesis(void **state)
         if (count(html, want[i]) != 1)
             fail_msg("the page does not show %s once", want[i]);
     assert_int_equal(count(html, "<img src=\"bode_"), 8);
+    check_peaks(html, ac, "basic", LHQ_FCS_BASIC, 8); /* 4 pairs x 2 load factors */
+    check_peaks(html, ac, "full", cfg[1], 8);
     free(html);
     char cmd[160];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);

@@ -130,6 +130,9 @@ typedef struct {
     lhq_freq_work fw;
     lhq_tf tf;
     char labels[LHQ_PLOT_MAX_SERIES][32];
+    double *peak_db, *peak_om; /* [pair][case] of the configuration drawn: the largest |G| on
+                                * the grid and its frequency (NaN: not drawn) */
+    char in_names[4][LHQ_NAME_MAX];
 } pair_work;
 
 /* the classic pairs: output, the surface whose input drives it */
@@ -202,10 +205,17 @@ static lhq_status pair_figure(lhq_report_page *pg, int k, int j, int c0, int c1,
         if ((st = lhq_output_row(pg->ac, p, pairs[j].out, &y, err)) ||
             (st = pair_curve(pg, p, &y, ini, w, i - c0, err)))
             return st;
+        double *pd = &w->peak_db[j * o->ncases + i], *po = &w->peak_om[j * o->ncases + i];
+        for (int q = 0; q < BODE_NPTS; q++)
+            if (!isnan(w->mag[i - c0][q]) && (isnan(*pd) || w->mag[i - c0][q] > *pd)) {
+                *pd = w->mag[i - c0][q];
+                *po = w->om[q];
+            }
         lhq_unit_signal(o->units, y.unit, &ulab);
         snprintf(w->labels[i - c0], sizeof w->labels[i - c0], "n = %g g", p->trim.n);
     }
     const char *in_name = p0->model.u[in].name;
+    snprintf(w->in_names[j], sizeof w->in_names[j], "%s", in_name);
     char name[LHQ_FCS_NAME + 64], alt[LHQ_FCS_NAME + 2 * LHQ_NAME_MAX + 64], title[400];
     char path[LHQ_REPORT_PATH_MAX];
     if (c0 == 0 && c1 == o->ncases)
@@ -238,6 +248,35 @@ static lhq_status pair_figure(lhq_report_page *pg, int k, int j, int c0, int c1,
     return lhq_rep_img(pg, name, alt, "48%", err);
 }
 
+/* The peaks of configuration k's responses: a row per pair and load factor
+ * that was drawn (the grid's largest magnitude, in the figure's units). */
+static void peaks_table(lhq_report_page *pg, int k, const pair_work *w)
+{
+    const lhq_report_opts *o = pg->o;
+    FILE *h = pg->html;
+    int any = 0;
+    for (int i = 0; i < 4 * o->ncases; i++)
+        any |= !isnan(w->peak_db[i]);
+    if (!any)
+        return;
+    fputs("<table id=\"bode-peaks-", h);
+    lhq_rep_esc(h, o->fnames[k]);
+    fputs("\"><tr><th>response</th><th>n (g)</th><th>peak magnitude on the figure's grid (dB, its units)"
+          "</th><th>at omega (rad/s)</th></tr>\n", h);
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < o->ncases; i++) {
+            const double db = w->peak_db[j * o->ncases + i];
+            if (isnan(db))
+                continue;
+            fprintf(h, "<tr><td>%s/", pairs[j].out);
+            lhq_rep_esc(h, w->in_names[j]);
+            fprintf(h, "</td><td class=\"n\">%g</td><td class=\"n\">%.2f</td>"
+                       "<td class=\"n\">%.4g</td></tr>\n", pg->pts[i * o->nf + k].trim.n,
+                    db, w->peak_om[j * o->ncases + i]);
+        }
+    fputs("</table>\n", h);
+}
+
 /* Every configuration of the page: its four pairs at the page's load
  * factors, one curve per load factor (the points lhq_rep_sec_modes ran). */
 static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
@@ -251,13 +290,21 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
                "with a control system, the pilot input that drives the surface.</p>\n",
             lhq_compat_name(o->compat));
     pair_work *w = malloc(sizeof *w);
-    if (!w)
+    double *pk = malloc(sizeof *pk * 8 * (size_t)o->ncases);
+    if (!w || !pk) {
+        free(w);
+        free(pk);
         return lhq_error_set(err, LHQ_ENOMEM, "out of memory");
+    }
+    w->peak_db = pk;
+    w->peak_om = pk + 4 * o->ncases;
     const double l0 = log10(0.01), l1 = log10(100.0);
     for (int i = 0; i < BODE_NPTS; i++)
         w->om[i] = pow(10.0, l0 + (l1 - l0) * i / (BODE_NPTS - 1));
     lhq_status st = LHQ_OK;
     for (int k = 0; !st && k < o->nf; k++) {
+        for (int i = 0; i < 8 * o->ncases; i++)
+            pk[i] = NAN;
         fputs("<p>Configuration <b>", h);
         lhq_rep_esc(h, o->fnames[k]);
         fputs("</b>:</p>\n", h);
@@ -269,8 +316,11 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
                                                                        : o->ncases,
                                  w, err);
         lhq_rep_grid_end(pg);
+        if (!st)
+            peaks_table(pg, k, w);
     }
     free(w);
+    free(pk);
     return st;
 }
 
