@@ -107,7 +107,7 @@ if not re.search(r"^  flight_test:", rep, re.M):
     s = section("ft")
     if s.count("\n") != 1 or not s.startswith("<p>Left out: "):
         bad.append("the flight test of a package that names none is not one line why: %r" % s[:200])
-body = page[page.index("<h2 "):]  # the sections (the head is the page's frame)
+body = page  # the whole page, head included (it names riemer1984 on the thesis page only)
 if thesis:
     for want in ('<table id="trim22-riemer1984">', '<table id="trim24-riemer1984">',
                  '<h2 id="diff">', '<img src="F1.svg"', '<img src="F46.svg"'):
