@@ -187,6 +187,8 @@ void cli_beyond_json(jout *j, const char *key, unsigned bits);
 /* Data strings in exported files (cli/escape.c): inside an Octave/MATLAB
  * comment, and as a CSV field. */
 void esc_m_comment(FILE *fp, const char *s);
+/* ... and as an Octave/MATLAB string literal ('it''s'; control characters as char(N)) */
+void esc_m_string(FILE *fp, const char *s);
 
 /* Length of the well-formed UTF-8 sequence at s (1-4), or 0 with *bad the
  * length of the ill-formed subpart to replace by one U+FFFD (jsonout.c). */

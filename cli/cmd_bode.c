@@ -244,16 +244,16 @@ static void bode_text(const cli_ctx *c, const bode_state *st)
 {
     printf("%s%s/%s (%s/%s), compat %s\n", st->title_fig, c->o.out, c->o.in, st->unit_out,
            st->unit_in, lhq_compat_name(c->o.compat));
-    printf("  %-12s", "OMEGA (R/S)");
+    printf("  %-13s", "omega (rad/s)");
     for (int k = 0; k < st->ncurve; k++)
         printf("  %-12s %-12s", st->labels[k], "");
-    printf("\n  %-12s", "");
+    printf("\n  %-13s", "");
     for (int k = 0; k < st->ncurve; k++)
-        printf("  %-12s %-12s", "MAG (DB)", "PHASE (DEG)");
+        printf("  %-12s %-12s", "mag (dB)", "phase (deg)");
     putchar('\n');
     int step = st->npts > 40 ? st->npts / 40 : 1;
     for (int i = 0; i < st->npts; i += step) {
-        printf("  %-12.5g", st->om[i]);
+        printf("  %-13.5g", st->om[i]);
         for (int k = 0; k < st->ncurve; k++)
             if (isnan(st->mag[k][i])) /* a pole on the j omega axis */
                 printf("  %-12s %-12s", "-", "-");

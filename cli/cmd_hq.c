@@ -260,8 +260,8 @@ static void hq_text(const cli_ctx *c, const hq_state *st, const lhq_hq_eval *ev,
     for (int i = 0; i < c->o.ncases * c->nf; i++) {
         printf("\nn = %g g, fcs %s: overall Level %d%s\n", ns[i], c->fnames[i % c->nf],
                ev[i].overall, ev[i].overall == 4 ? " (worse than Level 3)" : "");
-        printf("  %-26s %-10s %-30s %-12s %-6s %s\n", "CRITERION", "PARAGRAPH", "QUANTITY",
-               "VALUE", "LEVEL", "DECIDED BY");
+        printf("  %-26s %-10s %-30s %-12s %-6s %s\n", "criterion", "paragraph", "quantity",
+               "value", "level", "decided by");
         for (int k = 0; k < ev[i].n; k++) {
             const lhq_hq_result *r = &ev[i].r[k];
             /* a criterion whose mode was not found has no value (NaN): '-', as in

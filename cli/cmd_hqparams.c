@@ -71,20 +71,20 @@ static void hqp_text(const cli_ctx *c, const lhq_hqparams *hs, const double *ns)
 {
     printf("%s — handling-qualities parameters (compat: %s)\n", c->ac->name,
            lhq_compat_name(c->o.compat));
-    printf("  %-6s %-12s %-10s %-10s %-12s %-12s %-10s %-10s %-10s\n", "N (G)", "FCS",
-           "1/TTH2", "N/A", "N/A TF", "CAP", "PHI/BETA", "PHI/BETA", "WPHI/WD");
-    printf("  %-6s %-12s %-10s %-10s %-12s %-12s %-10s %-10s %-10s\n", "", "", "(1/S)",
-           "(G/RAD)", "(G/RAD)", "(1/S2/G)", "EIGVEC", "BODE", "");
+    /* one header line, each quantity with its unit in parentheses (issue 14 item 5) */
+    printf("  %-6s %-12s %-16s %-15s %-18s %-15s %-17s %-15s %s\n", "n (g)", "fcs",
+           "1/T_theta2 (1/s)", "n/alpha (g/rad)", "n/alpha tf (g/rad)", "CAP (1/(s^2 g))",
+           "|phi/beta| eigvec", "|phi/beta| Bode", "omega_phi/omega_d");
     for (int i = 0; i < c->o.ncases * c->nf; i++) {
         const lhq_hqparams *h = &hs[i];
         printf("  %-6.3g %-12s", ns[i], c->fnames[i % c->nf]);
-        cell(h->inv_t_theta2, 10, 4);
-        cell(h->n_alpha, 10, 2);
-        cell(h->n_alpha_tf, 12, 2);
-        cell(h->cap, 12, 4);
-        cell(h->phi_beta_eigvec, 10, 3);
-        cell(h->phi_beta_bode, 10, 3);
-        cell(h->omega_phi_over_omega_d, 10, 3);
+        cell(h->inv_t_theta2, 16, 4);
+        cell(h->n_alpha, 15, 2);
+        cell(h->n_alpha_tf, 18, 2);
+        cell(h->cap, 15, 4);
+        cell(h->phi_beta_eigvec, 17, 3);
+        cell(h->phi_beta_bode, 15, 3);
+        cell(h->omega_phi_over_omega_d, 0, 3);
         putchar('\n');
     }
 }

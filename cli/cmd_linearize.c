@@ -2,6 +2,7 @@
 #include "verb.h"
 #include "loadhq/nlpoint.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -143,10 +144,48 @@ static void model_csv(const lhq_ss *ss)
     }
 }
 
+/* One matrix of the script, rows x cols: an entry that is exactly 0 or
+ * smaller in magnitude than M_ZERO_REL times the matrix's largest |entry| is
+ * written as 0 (docs/cli.md, "linearize --format m").  Such an entry is a
+ * structural zero reached through rounding (the 1e-19 of a product of
+ * sin(0) and a derivative, the 1e-21 of a rotation by the trim's angles);
+ * 1e-15 is ~5 units of double rounding, far below any entry that is data. */
+#define M_ZERO_REL 1e-15
+static void m_matrix(const char *name, const double *M, int rows, int cols)
+{
+    double big = 0.0;
+    for (int i = 0; i < rows * cols; i++)
+        big = fmax(big, fabs(M[i]));
+    printf("%s = [\n", name);
+    for (int i = 0; i < rows; i++) {
+        for (int j = 0; j < cols; j++) {
+            const double v = M[i * cols + j];
+            if (v == 0.0 || fabs(v) < M_ZERO_REL * big)
+                printf(" 0");
+            else
+                printf(" %.15g", v);
+        }
+        printf(";\n");
+    }
+    printf("];\n");
+}
+
+/* A row cell array of the signals' names (or units) as string literals. */
+static void m_cell(const char *name, const lhq_signal *s, int n, int units)
+{
+    printf("%s = {", name);
+    for (int i = 0; i < n; i++) {
+        if (i)
+            fputs(", ", stdout);
+        esc_m_string(stdout, units ? s[i].unit : s[i].name);
+    }
+    printf("};\n");
+}
+
 static void model_m(const lhq_aircraft *ac, const char *compat, const char *fcs,
                     const lhq_trim *tr, const lhq_ss *ss)
 {
-    /* every data string is comment text (cli/escape.c) */
+    /* every data string is comment text or a string literal (cli/escape.c) */
     fputs("% ", stdout);
     esc_m_comment(stdout, ac->name);
     printf(", n = %g, fcs ", tr->n);
@@ -156,19 +195,18 @@ static void model_m(const lhq_aircraft *ac, const char *compat, const char *fcs,
     printf(" (loadhq %s)\n", LOADHQ_VERSION);
     m_signals("% states:", ss->x, ss->nx);
     m_signals("\n% inputs:", ss->u, ss->nu);
-    printf("\nA = [\n");
-    for (int i = 0; i < ss->nx; i++) {
-        for (int j = 0; j < ss->nx; j++)
-            printf(" %.15g", LHQ_A(ss, i, j) + 0.0);
-        printf(";\n");
-    }
-    printf("];\nB = [\n");
-    for (int i = 0; i < ss->nx; i++) {
-        for (int j = 0; j < ss->nu; j++)
-            printf(" %.15g", LHQ_B(ss, i, j) + 0.0);
-        printf(";\n");
-    }
-    printf("];\n");
+    printf("\n%% outputs: the states (C = eye, D = 0); an entry below %g x its matrix's\n"
+           "%% largest |entry| is written as 0\n", M_ZERO_REL);
+    printf("%% sys = ss(A, B, C, D, 'StateName', states, 'InputName', inputs, "
+           "'OutputName', outputs);\n");
+    m_matrix("A", ss->A, ss->nx, ss->nx);
+    m_matrix("B", ss->B, ss->nx, ss->nu);
+    printf("C = eye(%d);\nD = zeros(%d, %d);\n", ss->nx, ss->nx, ss->nu);
+    m_cell("states", ss->x, ss->nx, 0);
+    m_cell("state_units", ss->x, ss->nx, 1);
+    m_cell("inputs", ss->u, ss->nu, 0);
+    m_cell("input_units", ss->u, ss->nu, 1);
+    printf("outputs = states;\noutput_units = state_units;\n");
 }
 
 static void model_text(const lhq_aircraft *ac, const char *compat, const char *fcs,

@@ -28,9 +28,83 @@ static const char tf_help[] =
     "\n  --trim K  nonlinear: the trim of the 6-DOF equations and their numerical\n"
     "           linearization (table aerodynamics always; docs/cli.md); linear: default";
 
+/* The roots' largest modulus: the scale of "at the origin" below. */
+static double root_scale(const lhq_tf *t)
+{
+    double rho = 0.0;
+    for (int i = 0; i < t->npoles; i++)
+        rho = fmax(rho, hypot(t->pole_re[i], t->pole_im[i]));
+    for (int i = 0; i < t->nzeros; i++)
+        rho = fmax(rho, hypot(t->zero_re[i], t->zero_im[i]));
+    return rho;
+}
+
+/* A real root at the origin: |r| <= 1e-9 (1 + the largest |root|), the
+ * relative size below which lhq_tf_compute's Bode form counts a root as s
+ * (transfer_functions.c, tf_bode_form, there against max |A|). */
+static int at_origin(double re, double im, double rho)
+{
+    return im == 0.0 && fabs(re) <= 1e-9 * (1.0 + rho);
+}
+
+/* One factor in the documented form (docs/cli.md, "tf"): s for a root at the
+ * origin, (s + a) for a real root -a, (s - a) for a real root a, and
+ * (s^2 + b s + c) for a complex pair (b = 2 zeta omega_n, c = omega_n^2; the
+ * sign of b follows the pair's stability). */
+static void factor_text(char *buf, size_t n, double re, double im, double rho)
+{
+    if (at_origin(re, im, rho)) {
+        snprintf(buf, n, "s");
+    } else if (im > 0) {
+        const double b = -2.0 * re, c = re * re + im * im;
+        if (b == 0.0)
+            snprintf(buf, n, "(s^2 + %.6g)", c);
+        else
+            snprintf(buf, n, "(s^2 %c %.6g s + %.6g)", b > 0 ? '+' : '-', fabs(b), c);
+    } else {
+        snprintf(buf, n, "(s %c %.6g)", re < 0 ? '+' : '-', fabs(re));
+    }
+}
+
+/* the product of one root list: s^k first, then the factors in list order;
+ * "1" when there is none */
+static void product_text(const double *re, const double *im, int n, double rho)
+{
+    int k = 0, any = 0;
+    for (int i = 0; i < n; i++)
+        k += at_origin(re[i], im[i], rho);
+    if (k == 1)
+        printf("s");
+    else if (k > 1)
+        printf("s^%d", k);
+    for (int i = 0; i < n; i++) {
+        char f[96];
+        if (im[i] < 0 || at_origin(re[i], im[i], rho))
+            continue;
+        factor_text(f, sizeof f, re[i], im[i], rho);
+        printf("%s%s", k || any ? " " : "", f);
+        any = 1;
+    }
+    if (!k && !any)
+        printf("1");
+}
+
+/* G(s) = K N(s) / D(s) on one line, the gain first */
+static void tf_product(const lhq_tf *t, double rho)
+{
+    printf("  G(s) = %.6g", cli_nz(t->gain));
+    if (t->nzeros) {
+        putchar(' ');
+        product_text(t->zero_re, t->zero_im, t->nzeros, rho);
+    }
+    printf(" / [");
+    product_text(t->pole_re, t->pole_im, t->npoles, rho);
+    printf("]\n");
+}
+
 /* print one factor list: quadratics for complex pairs, (s + 1/T) for real roots */
 static void factors(const char *what, const double *re, const double *im, const int *skip,
-                    int n)
+                    int n, double rho)
 {
     printf("%s:\n", what);
     int any = 0;
@@ -38,13 +112,14 @@ static void factors(const char *what, const double *re, const double *im, const 
         if ((skip && skip[i]) || im[i] < 0)
             continue;
         any = 1;
+        char f[96];
+        factor_text(f, sizeof f, re[i], im[i], rho);
         if (im[i] > 0) {
             double wn = hypot(re[i], im[i]);
-            printf("  (s^2 + %.6g s + %.6g)   omega_n %.5g rad/s, zeta %.5g   [%.6g +- %.6gi]\n",
-                   -2 * re[i], wn * wn, wn, -re[i] / wn, cli_nz(re[i]), im[i]);
+            printf("  %s   omega_n %.5g rad/s, zeta %.5g   [%.6g +- %.6gi]\n", f, wn,
+                   -re[i] / wn, cli_nz(re[i]), im[i]);
         } else {
-            printf("  (s %c %.6g)   1/T %.5g 1/s   [%.6g]\n", re[i] <= 0 ? '+' : '-',
-                   fabs(re[i]), cli_nz(-re[i]), cli_nz(re[i]));
+            printf("  %s   1/T %.5g 1/s   [%.6g]\n", f, cli_nz(-re[i]), cli_nz(re[i]));
         }
     }
     if (!any)
@@ -122,14 +197,29 @@ static void tf_text(const cli_ctx *c, const lhq_point *p, const lhq_output *y, i
         printf("static gain (s -> 0) %.6g %s/%s\n", cli_nz(t->static_gain), y->unit, u->unit);
     else
         printf("static gain: none (a pole at the origin)\n");
+    const double rho = root_scale(t);
+    if (t->identically_zero) {
+        printf("G(s) = 0: no path from the input to the output\n");
+    } else {
+        printf("factored, gain first (s: a root at the origin; (s + a): a real root -a;\n"
+               "(s^2 + b s + c): a complex pair, b = 2 zeta omega_n, c = omega_n^2):\n");
+        tf_product(t, rho);
+        lhq_tf r;
+        lhq_error e;
+        if (t->ncancel && lhq_tf_cancel(t, &r, &e) == LHQ_OK) {
+            printf("after cancelling %d pole-zero pair%s (a zero within %g (1 + |p|) of a "
+                   "pole p):\n", t->ncancel, t->ncancel == 1 ? "" : "s", LHQ_TF_CANCEL_REL);
+            tf_product(&r, rho);
+        }
+    }
     factors("numerator (zeros; cancelled ones listed apart)", t->zero_re, t->zero_im,
-            t->zero_cancels, t->nzeros);
+            t->zero_cancels, t->nzeros, rho);
     int inv[LHQ_MAX_X + 1];
     for (int i = 0; i < t->nzeros; i++)
         inv[i] = !t->zero_cancels[i];
     if (t->ncancel)
-        factors("cancelled pole-zero pairs", t->zero_re, t->zero_im, inv, t->nzeros);
-    factors("denominator (poles)", t->pole_re, t->pole_im, NULL, t->npoles);
+        factors("cancelled pole-zero pairs", t->zero_re, t->zero_im, inv, t->nzeros, rho);
+    factors("denominator (poles)", t->pole_re, t->pole_im, NULL, t->npoles, rho);
 }
 
 /* the model's input named by --in, the output row named by --out: usage errors */

@@ -27,6 +27,35 @@ void esc_m_comment(FILE *fp, const char *s)
     }
 }
 
+/* An Octave/MATLAB string literal: '...' with ' doubled.  A single-quoted
+ * literal has no escapes and cannot hold a line break, so a control
+ * character is spliced in as char(N): ['a' char(10) 'b'] is the same string
+ * in both languages.  An ill-formed UTF-8 sequence is U+FFFD, as in CSV. */
+void esc_m_string(FILE *fp, const char *str)
+{
+    const unsigned char *s = (const unsigned char *)str;
+    int ctl = 0;
+    for (const unsigned char *t = s; *t; t++)
+        ctl |= *t < 0x20 || *t == 0x7f;
+    fputs(ctl ? "['" : "'", fp);
+    while (*s) {
+        int bad = 0, n = cli_utf8_len(s, &bad);
+        if (n == 0) {
+            fputs("\xEF\xBF\xBD", fp);
+            s += bad;
+            continue;
+        }
+        if (*s < 0x20 || *s == 0x7f)
+            fprintf(fp, "' char(%d) '", *s);
+        else if (*s == '\'')
+            fputs("''", fp);
+        else
+            fwrite(s, 1, (size_t)n, fp);
+        s += n;
+    }
+    fputs(ctl ? "']" : "'", fp);
+}
+
 /* s with '"' doubled and each ill-formed UTF-8 sequence as U+FFFD, as the JSON
  * writer does (a file path or a message may carry any bytes; a CSV reader
  * decoding UTF-8 strictly must not fail on them). */

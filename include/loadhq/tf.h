@@ -83,5 +83,19 @@ lhq_status lhq_freq_eval(lhq_freq_work *w, double omega, double *re, double *im)
 lhq_status lhq_bode_point(lhq_freq_work *w, const lhq_tf *tf, double omega, double *mag_db,
                           double *phase_deg);
 
+/* Zeros that cancel a pole: lhq_tf_compute marks a zero (zero_cancels) when
+ * it lies within LHQ_TF_CANCEL_REL (1 + |p|) of a pole p not yet taken, each
+ * pole once, zeros in order: a relative tolerance, not a limit (the roots of
+ * a model with exactly cancelling blocks agree to ~1e-12; a near-cancellation
+ * by 1e-4 is a dipole, kept). */
+#define LHQ_TF_CANCEL_REL 1e-6
+
+/* t with the cancelled pairs removed: the marked zeros and the poles they
+ * cancel (the same pairing), ncancel 0.  The root-locus gain and the static
+ * gain are kept (the same function); the Bode-form gain loses the removed
+ * pairs' factors p/z.  LHQ_EVALUE when a marked zero has no pole within the
+ * tolerance (t not from lhq_tf_compute/lhq_tf_zeros); out must not be t. */
+lhq_status lhq_tf_cancel(const lhq_tf *t, lhq_tf *out, lhq_error *err);
+
 LHQ_END_DECLS
 #endif
