@@ -30,6 +30,92 @@ static int parse_double(const char *s, double *out)
     return 0;
 }
 
+/* A range START:STOP:THIRD (docs/cli.md, "Ranges"): THIRD is step=DX (START,
+ * START + DX, ... up to STOP, STOP included when on the grid within 1e-9 DX),
+ * count=N (N values evenly spaced, both ends included), or a bare number,
+ * which keeps the flag's old meaning: a count where legacy_count (--w, the
+ * sweep's axes), a step elsewhere (--n, --bank, --turn-rate, --beta-deg).
+ * Returns 0 with *r filled, or -1 after a one-line usage message. */
+int cli_parse_range(const char *verb, const char *opt, const char *arg, int legacy_count,
+                    cli_range *r)
+{
+    char buf[LHQ_CLI_LIST_MAX];
+    memset(r, 0, sizeof *r);
+    if (lhq_strlcpy_checked(buf, sizeof buf, arg, strlen(arg))) {
+        cli_error(verb, "%s: a range of %zu bytes exceeds the limit of %d (LHQ_CLI_LIST_MAX)",
+                  opt, strlen(arg), LHQ_CLI_LIST_MAX - 1);
+        return -1;
+    }
+    char *c1 = strchr(buf, ':'), *c2 = c1 ? strchr(c1 + 1, ':') : NULL;
+    if (!c1 || !c2 || strchr(c2 + 1, ':')) {
+        cli_error(verb, "%s: '%s': expected start:stop:step=DX or lo:hi:count=N", opt, arg);
+        return -1;
+    }
+    *c1 = *c2 = '\0';
+    const char *third = c2 + 1;
+    if (parse_double(buf, &r->lo) || parse_double(c1 + 1, &r->hi)) {
+        cli_error(verb, "%s: '%s': the ends of a range must be finite numbers", opt, arg);
+        return -1;
+    }
+    int is_count = legacy_count;
+    if (strncmp(third, "count=", 6) == 0) {
+        is_count = 1;
+        third += 6;
+    } else if (strncmp(third, "step=", 5) == 0) {
+        is_count = 0;
+        third += 5;
+    }
+    r->is_count = is_count;
+    if (is_count) {
+        char *e;
+        errno = 0;
+        long n = strtol(third, &e, 10);
+        if (e == third || *e || errno == ERANGE || n < 1) {
+            cli_error(verb, "%s: '%s': the count must be a positive integer", opt, arg);
+            return -1;
+        }
+        if (n > 1 && r->hi == r->lo) {
+            cli_error(verb, "%s: '%s': %ld values from %g to %g (lo equals hi: give "
+                      "count=1)", opt, arg, n, r->lo, r->hi);
+            return -1;
+        }
+        r->count = n;
+        r->step = n > 1 ? (r->hi - r->lo) / (double)(n - 1) : 0.0;
+        return 0;
+    }
+    if (parse_double(third, &r->step) || !(r->step > 0) || r->hi < r->lo) {
+        cli_error(verb, "%s: '%s': expected start:stop:step (or start:stop:step=DX) with a "
+                  "step > 0 and stop >= start", opt, arg);
+        return -1;
+    }
+    /* the values START + i DX up to STOP: counted here, capped before a
+     * (START, STOP, DX) such as 0:1e300:1e-300 can loop */
+    const double span = (r->hi - r->lo) / r->step;
+    if (!(span < 1e9)) {
+        cli_error(verb, "%s: '%s': more than 1e9 steps", opt, arg);
+        return -1;
+    }
+    long n = (long)floor(span + 1e-9) + 1;
+    /* the rule of the values themselves, as computed (START + i DX up to
+     * STOP + 1e-9 DX): rounding in span moves n by one at most */
+    const double top = r->hi + 1e-9 * r->step;
+    while (r->lo + (double)n * r->step <= top)
+        n++;
+    while (n > 1 && r->lo + (double)(n - 1) * r->step > top)
+        n--;
+    r->count = n;
+    return 0;
+}
+
+/* value i of a range: START + i DX for a step; for a count the last is
+ * exactly STOP */
+double cli_range_value(const cli_range *r, long i)
+{
+    if (r->is_count && r->count > 1 && i == r->count - 1)
+        return r->hi;
+    return r->lo + (double)i * r->step;
+}
+
 static int push_case(const char *verb, const char *opt, cli_opts *o, lhq_turn_kind kind,
                      double value)
 {
@@ -44,7 +130,8 @@ static int push_case(const char *verb, const char *opt, cli_opts *o, lhq_turn_ki
     return 0;
 }
 
-/* "1,1.5,2" or "1:3:0.5" (start:stop:step, inclusive) */
+/* "1,1.5,2", or a range (cli_parse_range): "1:3:0.5" and "1:3:step=0.5"
+ * (start:stop:step, inclusive), "1:3:count=5" */
 static int parse_list(const char *verb, const char *opt, const char *arg, lhq_turn_kind kind,
                       double scale, cli_opts *o)
 {
@@ -55,20 +142,17 @@ static int parse_list(const char *verb, const char *opt, const char *arg, lhq_tu
         return -1;
     }
     if (strchr(buf, ':')) {
-        char *a = strtok(buf, ":"), *b = strtok(NULL, ":"), *c = strtok(NULL, ":");
-        double x0, x1, dx;
-        if (!a || !b || !c || strtok(NULL, ":") || parse_double(a, &x0) || parse_double(b, &x1) ||
-            parse_double(c, &dx) || !(dx > 0) || x1 < x0) {
-            cli_error(verb, "%s: expected start:stop:step with step > 0 (got '%s')", opt, arg);
+        cli_range r;
+        if (cli_parse_range(verb, opt, arg, 0, &r))
+            return -1;
+        if (r.count > CLI_MAX_CASES) {
+            cli_error(verb, "%s: '%s' gives %ld values: more than %d cases exceed the "
+                      "limit (LHQ_CLI_MAX_CASES)", opt, arg, r.count, CLI_MAX_CASES);
             return -1;
         }
-        for (int i = 0;; i++) {
-            double x = x0 + i * dx;
-            if (x > x1 + 1e-9 * fabs(dx))
-                break;
-            if (push_case(verb, opt, o, kind, x * scale))
+        for (long i = 0; i < r.count; i++)
+            if (push_case(verb, opt, o, kind, cli_range_value(&r, i) * scale))
                 return -1;
-        }
         return 0;
     }
     for (char *tok = strtok(buf, ","); tok; tok = strtok(NULL, ",")) {

@@ -99,6 +99,18 @@ void cli_default_case(cli_opts *o);
 
 #define CLI_MAX_FCS LHQ_CLI_MAX_FCS
 
+/* A range START:STOP:step=DX | LO:HI:count=N | START:STOP:X (X a step, or a
+ * count where legacy_count): cli/args.c, docs/cli.md "Ranges".  count is
+ * the number of values; prints a usage error and returns non-zero. */
+typedef struct {
+    double lo, hi, step;
+    long count;
+    int is_count; /* given by a count: the last value is exactly hi */
+} cli_range;
+int cli_parse_range(const char *verb, const char *opt, const char *arg, int legacy_count,
+                    cli_range *r);
+double cli_range_value(const cli_range *r, long i);
+
 /* Resolve o->fcs (comma list) against the file: configuration indices
  * (LHQ_FCS_BASIC for "basic") and names.  Prints a usage error and returns
  * non-zero for an unknown name or too many. */

@@ -20,7 +20,8 @@ static const char bode_help[] =
     "\n"
     "Frequency response (magnitude dB, phase deg) of one output against one input\n"
     "(names as for loadhq tf), one curve per load factor and configuration.\n"
-    "  --w LO:HI:COUNT  rad/s, log-spaced (default 0.01:100:500)\n"
+    "  --w LO:HI:COUNT  rad/s, log-spaced (default 0.01:100:500; also LO:HI:count=N,\n"
+    "                  and LO:HI:step=DX evenly spaced: docs/cli.md, Ranges)\n"
     "  --seed-figure F  the case of the seed's Figure F (Appendix F, docs/figures.md)\n"
     "The response is evaluated from one Hessenberg reduction of A; the phase follows\n"
     "the branch given by the poles and zeros.  CSV columns: case (n/fcs),\n"
@@ -31,6 +32,7 @@ static const char bode_help[] =
 typedef struct {
     char title_fig[96];  /* "seed Figure F1: " with --seed-figure */
     double lo, hi;       /* --w */
+    double step;         /* --w LO:HI:step=DX: evenly spaced; 0: log-spaced */
     int npts;
     int ncurve;
     double *om, *mag[LHQ_PLOT_MAX_SERIES], *ph[LHQ_PLOT_MAX_SERIES];
@@ -118,13 +120,19 @@ static int bode_check(cli_ctx *c)
     st->hi = 100.0;
     st->npts = 500;
     if (o->w) {
-        char *e1, *e2, *e3;
-        st->lo = strtod(o->w, &e1);
-        st->hi = *e1 == ':' ? strtod(e1 + 1, &e2) : (e2 = e1, NAN);
-        st->npts = *e2 == ':' ? (int)strtol(e2 + 1, &e3, 10) : (e3 = e2, 0);
-        if (*e3 || !(st->lo > 0) || !(st->hi > st->lo) || st->npts < 2 || st->npts > 4096)
-            return cli_usage(c, "--w: expected LO:HI:COUNT with 0 < LO < HI, 2 <= COUNT <= 4096 "
-                             "(got '%s')", o->w);
+        /* a bare third number is the count (log-spaced), as before; step=DX
+         * spaces evenly (docs/cli.md, "Ranges") */
+        cli_range r;
+        if (cli_parse_range("bode", "--w", o->w, 1, &r))
+            return CLI_EUSAGE;
+        st->lo = r.lo;
+        st->hi = r.hi;
+        st->step = r.is_count ? 0.0 : r.step;
+        st->npts = r.count > 4096 ? 4097 : (int)r.count;
+        if (!(st->lo > 0) || !(st->hi > st->lo) || st->npts < 2 || st->npts > 4096)
+            return cli_usage(c, "--w: expected LO:HI:COUNT (or LO:HI:count=N, log-spaced, or "
+                             "LO:HI:step=DX) with 0 < LO < HI, 2 <= COUNT <= 4096 (got '%s')",
+                             o->w);
     }
     return CLI_OK;
 }
@@ -270,7 +278,8 @@ static int bode_curves(cli_ctx *c, bode_state *st)
                          LHQ_PLOT_MAX_SERIES);
     const double l0 = log10(st->lo), l1 = log10(st->hi);
     for (int i = 0; i < st->npts; i++)
-        st->om[i] = pow(10.0, l0 + (l1 - l0) * i / (st->npts - 1));
+        st->om[i] = st->step > 0 ? st->lo + i * st->step
+                                 : pow(10.0, l0 + (l1 - l0) * i / (st->npts - 1));
     lhq_point *p = malloc(sizeof *p);
     lhq_freq_work *fw = malloc(sizeof *fw);
     int rc = p && fw ? CLI_OK : CLI_EDATA;

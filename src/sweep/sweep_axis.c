@@ -21,6 +21,29 @@ static int num(const char *s, const char *end, double *x)
     return (e == buf || *e || errno == ERANGE || !isfinite(*x)) ? -1 : 0;
 }
 
+/* lo:hi:step=DX as the count of values lo + i DX up to hi (within 1e-9 DX),
+ * hi moved onto the last of them */
+static lhq_status step_range(const char *what, const char *text, const char *step, double lo,
+                             double hi, double scale, lhq_sweep_axis *out, lhq_error *err)
+{
+    double dx;
+    if (num(step, step + strlen(step), &dx) || !(dx > 0) || hi < lo)
+        return lhq_error_set(err, LHQ_EVALUE, "%s: '%s': expected lo:hi:step=DX with a step "
+                             "DX > 0 and hi >= lo", what, text);
+    const double span = (hi - lo) / dx;
+    if (!(span < (double)LHQ_SWEEP_AXIS_MAX))
+        return lhq_error_set(err, LHQ_EVALUE, "%s: '%s': more than %ld values", what, text,
+                             (long)LHQ_SWEEP_AXIS_MAX);
+    long n = (long)floor(span + 1e-9) + 1;
+    out->is_range = 1;
+    out->count = n;
+    out->lo = lo * scale;
+    out->hi = (lo + (double)(n - 1) * dx) * scale;
+    if (!isfinite(out->lo) || !isfinite(out->hi))
+        return lhq_error_set(err, LHQ_EVALUE, "%s: '%s' is out of range", what, text);
+    return LHQ_OK;
+}
+
 lhq_status lhq_sweep_axis_parse(const char *what, const char *text, double scale,
                                 lhq_sweep_axis *out, lhq_error *err)
 {
@@ -36,9 +59,16 @@ lhq_status lhq_sweep_axis_parse(const char *what, const char *text, double scale
         if (!c2 || strchr(c2 + 1, ':') || num(text, c1, &lo) || num(c1 + 1, c2, &hi))
             return lhq_error_set(err, LHQ_EVALUE, "%s: '%s': expected a range lo:hi:count of "
                                  "finite numbers", what, text);
+        /* the third field: a count, bare as always or spelled count=N, or
+         * step=DX, the values lo, lo + DX, ... up to hi (docs/cli.md, Ranges) */
+        const char *third = c2 + 1;
+        if (strncmp(third, "count=", 6) == 0)
+            third += 6;
+        else if (strncmp(third, "step=", 5) == 0)
+            return step_range(what, text, third + 5, lo, hi, scale, out, err);
         errno = 0;
-        long n = strtol(c2 + 1, &e, 10);
-        if (e == c2 + 1 || *e || errno == ERANGE || n < 1 || n > LHQ_SWEEP_AXIS_MAX)
+        long n = strtol(third, &e, 10);
+        if (e == third || *e || errno == ERANGE || n < 1 || n > LHQ_SWEEP_AXIS_MAX)
             return lhq_error_set(err, LHQ_EVALUE, "%s: '%s': the count must be an integer "
                                  "from 1 to %ld", what, text, (long)LHQ_SWEEP_AXIS_MAX);
         if (n > 1 && hi == lo)
