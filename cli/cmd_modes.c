@@ -121,6 +121,139 @@ static const struct {
                  {LHQ_MODE_DUTCH_ROLL, "DUTCH ROLL", 1}, {LHQ_MODE_SPIRAL, "SPIRAL", 0},
                  {LHQ_MODE_SPIRAL_FCS, "SPIRAL (FCS-COUPLED ROOT)", 0}, {LHQ_MODE_ROLL, "ROLL", 0}};
 
+/* Why a row is "(not found)": the naming rule of src/analysis/modes.c
+ * (name_modes, class_score) in words, and the roots left unnamed with their
+ * share of the rule's states.  The two shares repeat modes.c's
+ * NAME_THRESHOLD and SPIRAL_THRESHOLD: keep them in step. */
+#define NAME_SHARE 0.25
+#define SPIRAL_SHARE 0.05
+
+static const struct {
+    lhq_mode_kind k;
+    const char *name, *states, *rule;
+} why_rule[] = {
+    {LHQ_MODE_PHUGOID, "phugoid", "V+theta",
+     "the complex pair with the largest share of speed and pitch attitude (V + theta) in its "
+     "participation (stability axes), above 25 %; the three oscillatory modes are named "
+     "best share first"},
+    {LHQ_MODE_SHORT_PERIOD, "short period", "alpha+q",
+     "the complex pair with the largest share of alpha + q in its participation (stability "
+     "axes), above 25 %; the three oscillatory modes are named best share first"},
+    {LHQ_MODE_DUTCH_ROLL, "dutch roll", "beta+r",
+     "the complex pair with the largest share of beta + r in its participation (stability "
+     "axes), above 25 %; the three oscillatory modes are named best share first"},
+    {LHQ_MODE_ROLL, "roll", "p",
+     "the real root with the largest share of roll rate p in its participation (stability "
+     "axes), above 25 %, named after the oscillatory modes"},
+    {LHQ_MODE_SPIRAL, "spiral", "phi+V",
+     "the real root left after the roll with the largest share of bank and speed (phi + V; a "
+     "loaded spiral trades one for the other) in its participation, above 5 %, and some "
+     "lateral motion; in an augmented model, failing that, the complex pair with that "
+     "largest share (the spiral coalesced with a control-system root)"},
+    {LHQ_MODE_SPIRAL_FCS, "spiral_fcs", "phi+V",
+     "a second real root with a bank-and-speed (phi + V) share above 5 %, in a model with "
+     "control-system states"},
+};
+
+static double why_share(lhq_mode_kind k, const lhq_mode *md)
+{
+    const double *p = md->participation;
+    switch (k) {
+    case LHQ_MODE_PHUGOID: return p[LHQ_X_V] + p[LHQ_X_THETA];
+    case LHQ_MODE_SHORT_PERIOD: return p[LHQ_X_ALPHA] + p[LHQ_X_Q];
+    case LHQ_MODE_DUTCH_ROLL: return p[LHQ_X_BETA] + p[LHQ_X_R];
+    case LHQ_MODE_ROLL: return p[LHQ_X_P];
+    default: return p[LHQ_X_PHI] + p[LHQ_X_V];
+    }
+}
+
+/* One case's reason: the unnamed roots (the three with the largest share of
+ * the rule's states), and what keeps the best of them from the name. */
+static void why_case(const lhq_point *p, size_t r)
+{
+    const lhq_modal *m = &p->modal;
+    const lhq_mode_kind k = why_rule[r].k;
+    const int osc = k == LHQ_MODE_PHUGOID || k == LHQ_MODE_SHORT_PERIOD ||
+                    k == LHQ_MODE_DUTCH_ROLL;
+    printf("  n = %g g: ", p->trim.n);
+    if (p->model.n_aircraft < LHQ_NX_AIRCRAFT) {
+        printf("the model has %d aircraft states, not the %d the naming reads\n",
+               p->model.n_aircraft, LHQ_NX_AIRCRAFT);
+        return;
+    }
+    if (k == LHQ_MODE_SPIRAL_FCS && p->model.nx == p->model.n_aircraft) {
+        printf("the model has no control-system states\n");
+        return;
+    }
+    int idx[3], n = 0;
+    for (int j = 0; j < m->nmodes; j++) {
+        if (m->modes[j].kind != LHQ_MODE_OTHER)
+            continue;
+        const double s = why_share(k, &m->modes[j]);
+        int at = n < 3 ? n++ : 3;
+        while (at > 0 && why_share(k, &m->modes[idx[at - 1]]) < s) {
+            if (at < 3)
+                idx[at] = idx[at - 1];
+            at--;
+        }
+        if (at < 3)
+            idx[at] = j;
+    }
+    if (!n) {
+        printf("every root is named as another mode\n");
+        return;
+    }
+    printf("unnamed root%s", n > 1 ? "s" : "");
+    for (int i = 0; i < n; i++) {
+        const lhq_mode *md = &m->modes[idx[i]];
+        if (md->oscillatory)
+            printf("%s %.4g +- %.4gi (%s %.0f %%)", i ? "," : "", cli_nz(md->re), md->im,
+                   why_rule[r].states, 100.0 * why_share(k, md));
+        else
+            printf("%s %.4g (%s %.0f %%)", i ? "," : "", cli_nz(md->re), why_rule[r].states,
+                   100.0 * why_share(k, md));
+    }
+    const lhq_mode *best = &m->modes[idx[0]];
+    const double thr = k == LHQ_MODE_SPIRAL || k == LHQ_MODE_SPIRAL_FCS ? SPIRAL_SHARE
+                                                                       : NAME_SHARE;
+    if (osc && !best->oscillatory && why_share(k, best) > thr)
+        printf(": real roots, not an oscillation");
+    else if (!osc && best->oscillatory && why_share(k, best) > thr)
+        printf(": a complex pair, not a real root");
+    else if (why_share(k, best) <= thr)
+        printf(": none above %.0f %%", 100.0 * thr);
+    putchar('\n');
+}
+
+/* After the rows of a mode for configuration k: the rule, then each case
+ * where the mode was not found. */
+static void why_not_found(const cli_ctx *c, const lhq_point *pts, int k, lhq_mode_kind kind)
+{
+    const int nn = c->o.ncases, nf = c->nf;
+    size_t r = 0;
+    while (r < sizeof why_rule / sizeof why_rule[0] && why_rule[r].k != kind)
+        r++;
+    if (r == sizeof why_rule / sizeof why_rule[0])
+        return;
+    int first = 1, plain = kind == LHQ_MODE_SPIRAL_FCS;
+    for (int i = 0; i < nn; i++) /* a model without control-system states: one line */
+        plain &= pts[i * nf + k].model.nx == pts[i * nf + k].model.n_aircraft;
+    if (plain) {
+        printf("  not found: the %s is %s; this model has none\n", why_rule[r].name,
+               why_rule[r].rule);
+        return;
+    }
+    for (int i = 0; i < nn; i++) {
+        const lhq_point *p = &pts[i * nf + k];
+        if (find_nth(&p->modal, kind, 0))
+            continue;
+        if (first)
+            printf("  not found: the %s is %s\n", why_rule[r].name, why_rule[r].rule);
+        first = 0;
+        why_case(p, r);
+    }
+}
+
 /* the rows of one mode kind, for every configuration */
 static void table_mode(const cli_ctx *c, const lhq_point *pts, size_t m)
 {
@@ -144,6 +277,7 @@ static void table_mode(const cli_ctx *c, const lhq_point *pts, size_t m)
             row("time constant (s)", pts, nn, nf, k, kind, 0, cell_tc);
         }
         row("time to half/double (s)", pts, nn, nf, k, kind, 0, cell_t2);
+        why_not_found(c, pts, k, kind);
     }
 }
 
