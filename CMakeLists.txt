@@ -81,7 +81,7 @@ set(LOADHQ_LINEAR    src/linear/linear_model.c src/linear/augmentation.c
                      src/linear/numerical_linearization.c)
 set(LOADHQ_ANALYSIS  src/analysis/point.c src/analysis/modes.c src/analysis/eigenvectors.c
                      src/analysis/transfer_functions.c src/analysis/hq_parameters.c
-                     src/analysis/tf_cancel.c
+                     src/analysis/tf_cancel.c src/analysis/sim_summary.c
                      src/analysis/time_response.c src/analysis/input_history.c
                      src/analysis/flight_test.c src/analysis/figure_list.c
                      src/analysis/input_selection.c src/analysis/roll_response.c

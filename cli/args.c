@@ -394,6 +394,7 @@ static int checked_opt(const char *verb, const char *a, const char *v, cli_opts 
             return -1;
         }
         o->format = v;
+        o->format_given = 1;
     } else if (strcmp(a, "--plot") == 0) {
         lhq_fig_format f;
         if (lhq_fig_format_of(v, &f, &e)) { /* a usage error, before any work */

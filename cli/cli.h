@@ -19,6 +19,7 @@ typedef struct {
     lhq_compat compat;
     int compat_given;
     const char *format;   /* text | json | csv | m */
+    int format_given;     /* --format given (sim: text is then a table and a summary) */
     const char *fcs;      /* comma list */
     const char *out, *in; /* transfer-function output and input names */
     const char *w;        /* frequency range lo:hi:count, rad/s */

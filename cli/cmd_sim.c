@@ -3,6 +3,7 @@
 #include "loadhq/simpreset.h"
 #include "loadhq/inputs.h"
 #include "loadhq/presets.h"
+#include "loadhq/simsummary.h"
 
 #include <ctype.h>
 #include <math.h>
@@ -12,7 +13,7 @@
 static const char *const sim_opts[] = {"--trim", "--allow-extrapolation", "--n", "--bank", "--turn-rate", "--compat", "--fcs",
                                        "--input", "--on", "--magnitude", "--period", "--dt",
                                        "--duration", "--preset", "--csv", "--json", "--plot",
-                                       "--input-csv", "--x0", "--ic", NULL};
+                                       "--input-csv", "--x0", "--ic", "--format", NULL};
 
 static const char sim_help[] =
     "usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json]\n"
@@ -579,6 +580,135 @@ static int sim_rows_write(sim_ctx *c, const sim_run *run, int nout)
     return sim_pass(run, sample_csv, &so, &sst, &c->e) ? CLI_EDATA : CLI_OK;
 }
 
+/* --format text (docs/cli.md, "sim --format text"): the aircraft states and
+ * n_z every stride-th sample (at most SIM_TEXT_ROWS + 1 rows; the CSV has
+ * them all), then a summary of every output (simsummary.h).  Angles and
+ * rates in deg and deg/s, as the strip chart; the rest in the display units. */
+#define SIM_TEXT_ROWS 40
+typedef struct {
+    int nout, stride, nsteps, pass; /* pass 1: summaries; 2: the table and settling */
+    double dt;
+    double f[LHQ_MAX_X + 5];
+    const char *unit[LHQ_MAX_X + 5];
+    lhq_sim_summary *sum;
+    lhq_error *e;
+    int n;                          /* model states: n_z is output n */
+} sim_text;
+
+static int sample_text(void *arg, int k, const double *y)
+{
+    sim_text *st = arg;
+    const double t = k * st->dt;
+    for (int i = 0; i < st->nout; i++) {
+        const double v = y[i] * st->f[i];
+        lhq_status s = st->pass == 1 ? lhq_sim_summary_add(&st->sum[i], t, v, st->e)
+                                     : lhq_sim_summary_settle(&st->sum[i], t, v, st->e);
+        if (s)
+            return 1;
+    }
+    if (st->pass == 2 && (k % st->stride == 0 || k == st->nsteps)) {
+        printf("  %-8.4g", t);
+        for (int j = 0; j <= LHQ_NX_AIRCRAFT; j++)
+            printf(" %-10.4g", cli_nz(y[j < LHQ_NX_AIRCRAFT ? j : st->n] *
+                                      st->f[j < LHQ_NX_AIRCRAFT ? j : st->n]));
+        putchar('\n');
+    }
+    return ferror(stdout);
+}
+
+/* an output's factor and label for reading: rad as deg, rad/s as deg/s */
+static double text_unit(const char *unit, const char **label)
+{
+    if (strcmp(unit, "rad") == 0) {
+        *label = "deg";
+        return 1.0 / LHQ_DEG;
+    }
+    if (strcmp(unit, "rad/s") == 0) {
+        *label = "deg/s";
+        return 1.0 / LHQ_DEG;
+    }
+    return cli_usignal(unit, label);
+}
+
+static void sim_summary_print(const sim_text *st, const char *const *col, int step)
+{
+    printf("\nsummary: peak = the sample farthest from the initial value; final = the value "
+           "at t = %g s;\nsettling = the time from which the output stays within %g %% of the "
+           "change final - initial\n(of the peak excursion when it ends within 2 %% of that), "
+           "\"not settled\" when only in the last 10 %% of the run;\novershoot (a step "
+           "input, a settled output) = how far it goes beyond the final value, in %% of\n"
+           "the change\n",
+           st->sum[0].t_final, 100.0 * LHQ_SIM_SETTLE_BAND);
+    printf("  %-14s %-8s %-11s %-11s %-11s %-11s %-13s %s\n", "output", "unit", "initial",
+           "peak", "t peak (s)", "final", "settling (s)", "overshoot (%)");
+    for (int i = 0; i < st->nout; i++) {
+        const lhq_sim_summary *s = &st->sum[i];
+        char settle[32] = "-", over[32] = "-";
+        if (s->band > 0 && s->settled)
+            snprintf(settle, sizeof settle, "%.4g", s->t_settle);
+        else if (s->band > 0)
+            snprintf(settle, sizeof settle, "not settled");
+        if (step && s->settled && isfinite(s->overshoot_pct)) /* of a settled step */
+            snprintf(over, sizeof over, "%.3g", s->overshoot_pct);
+        printf("  %-14s %-8s %-11.4g %-11.4g %-11.4g %-11.4g %-13s %s\n", col[i], st->unit[i],
+               cli_nz(s->y0), cli_nz(s->peak), s->t_peak, cli_nz(s->final), settle, over);
+    }
+}
+
+/* Returns CLI_OK, -1 with e set, CLI_EDATA. */
+static int sim_text_write(sim_ctx *c, const sim_run *run, int nout)
+{
+    const int n = c->p->model.nx;
+    const int nsteps = run->nsteps;
+    sim_text st = {nout, nsteps > SIM_TEXT_ROWS ? nsteps / SIM_TEXT_ROWS : 1, nsteps, 1,
+                   c->o->dt, {0}, {NULL}, NULL, &c->e, n};
+    const char *col[LHQ_MAX_X + 5];
+    for (int i = 0; i < nout; i++) {
+        st.f[i] = text_unit(c->outs[i].unit, &st.unit[i]);
+        col[i] = i < n ? c->p->model.x[i].name : extra[i - n];
+    }
+    st.sum = malloc(sizeof *st.sum * (size_t)nout);
+    if (!st.sum)
+        return CLI_EDATA;
+    for (int i = 0; i < nout; i++)
+        lhq_sim_summary_init(&st.sum[i]);
+    lhq_status sst;
+    int rc = CLI_OK;
+    if (sim_pass(run, sample_text, &st, &sst, &c->e) || sst)
+        rc = -1;
+    for (int i = 0; rc == CLI_OK && i < nout; i++)
+        if (lhq_sim_summary_band(&st.sum[i], &c->e))
+            rc = -1;
+    if (rc == CLI_OK) {
+        printf("%s — time response at n = %g g, fcs %s: %s (compat: %s)\n", c->ac->name,
+               c->p->trim.n, c->fname, c->o->preset ? c->o->preset
+               : c->o->input ? c->o->input : c->o->input_csv ? "input history" : "free response",
+               lhq_compat_name(c->o->compat));
+        printf("every %d%s sample (dt %g s; --csv gives all)\n", st.stride,
+               st.stride == 1 ? "" : "th", c->o->dt);
+        printf("  %-8s", "t (s)");
+        for (int j = 0; j <= LHQ_NX_AIRCRAFT; j++) {
+            char h[48];
+            const int src = j < LHQ_NX_AIRCRAFT ? j : n;
+            snprintf(h, sizeof h, "%s (%s)", col[src], st.unit[src]);
+            printf(" %-10s", h);
+        }
+        putchar('\n');
+        st.pass = 2;
+        if (sim_pass(run, sample_text, &st, &sst, &c->e))
+            rc = ferror(stdout) ? CLI_EDATA : -1;
+        else if (sst)
+            rc = -1;
+    }
+    for (int i = 0; rc == CLI_OK && i < nout; i++)
+        if (lhq_sim_summary_finish(&st.sum[i], c->ex.kind == LHQ_EXC_STEP, &c->e))
+            rc = -1;
+    if (rc == CLI_OK)
+        sim_summary_print(&st, col, c->ex.kind == LHQ_EXC_STEP);
+    free(st.sum);
+    return rc;
+}
+
 /* Build the run (outputs, input table, the second phase), check that it
  * completes, then write it.  Returns CLI_OK, -1 with e set, CLI_EDATA. */
 static int sim_fly(sim_ctx *c)
@@ -622,6 +752,8 @@ static int sim_fly(sim_ctx *c)
         return -1;
     if (o->plot)
         return sim_plot_write(c, &run, nsteps);
+    if (o->format_given && strcmp(o->format, "text") == 0)
+        return sim_text_write(c, &run, nout);
     return sim_rows_write(c, &run, nout);
 }
 
@@ -634,6 +766,8 @@ static int sim_check(cli_ctx *cc)
         return cli_usage(cc, "give a single operating point");
     if (cli_check_steps("sim", &cc->o))
         return CLI_EUSAGE;
+    if (cc->o.format_given && strcmp(cc->o.format, "m") == 0)
+        return cli_usage(cc, "--format: expected text, csv or json (got 'm')");
     return CLI_OK;
 }
 

@@ -17,6 +17,7 @@ foreach(t
     test_fcs
     test_eigvec
     test_tf
+    test_sim_summary
     test_expm
     test_sim
     test_milspec

@@ -42,6 +42,7 @@
 #include "loadhq/inputs.h"
 #include "loadhq/presets.h"
 #include "loadhq/simpreset.h"
+#include "loadhq/simsummary.h"
 #include "loadhq/hqinputs.h"
 #include "loadhq/uncertainty.h"
 #include "loadhq/sweep.h"
