@@ -130,6 +130,10 @@ add_test(NAME cli_numerics
 add_test(NAME cli_adversarial
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_adversarial.sh $<TARGET_FILE:loadhq_cli>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
+# text outputs (issue 14 item 5): headers, tf's factored forms, --format m, sim's summary, ranges
+add_test(NAME cli_text
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_text.sh $<TARGET_FILE:loadhq_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
 
 # The CLI scripts run python3 ~200 times.  They use Debian's interpreter (what
 # scripts/deps.sh installs) when it is there: a version-manager shim first on
