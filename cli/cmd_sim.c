@@ -16,7 +16,7 @@ static const char *const sim_opts[] = {"--trim", "--allow-extrapolation", "--n",
                                        "--input-csv", "--x0", "--ic", "--format", NULL};
 
 static const char sim_help[] =
-    "usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json]\n"
+    "usage: loadhq sim FILE [--n N] [--fcs NAME] [--compat P] [--csv | --json | --format text]\n"
     "         --input step|pulse|doublet|impulse --on INPUT --magnitude M [--period P]\n"
     "         | --preset NAME [--magnitude M] [--period P]\n"
     "         | --input-csv HISTORY.csv\n"
@@ -46,7 +46,10 @@ static const char sim_help[] =
     "CSV: t_s, every state (rad, rad/s, ft/s), n_z_g, a_y_ft_s2, delta_e_rad,\n"
     "delta_r_rad, delta_a_rad; in SI (the package's units or --units si) V in m/s\n"
     "and a_y_m_s2, and --x0 V=... in m/s.  --plot FILE draws a strip chart (V, alpha, q, theta,\n"
-    "beta, p, r, phi, n_z; angles in deg) instead of printing the table."
+    "beta, p, r, phi, n_z; angles in deg) instead of printing the table.\n"
+    "--format text: a table of those every k-th sample and a summary of every output\n"
+    "(peak, time to peak, final value, settling time in a 2 % band, overshoot of a\n"
+    "step; docs/cli.md, \"sim --format text\"); the default is the CSV."
     "\n  --trim K  nonlinear: the trim of the 6-DOF equations and their numerical\n"
     "           linearization (table aerodynamics always; docs/cli.md); linear: default";
 

@@ -24,7 +24,8 @@ static const char tf_help[] =
     "Zeros are the transmission zeros of the system pencil (LAPACK dggev); zeros\n"
     "that cancel a pole are marked.  Gain: root-locus form K (G = K prod(s-z)/prod(s-p))\n"
     "and Bode form; the factored form gives omega_n, zeta of each quadratic and 1/T\n"
-    "of each first-order factor."
+    "of each first-order factor.  G(s) is printed in one line, gain first, and again\n"
+    "after cancelling the marked pairs (docs/cli.md, \"tf: the factored forms\")."
     "\n  --trim K  nonlinear: the trim of the 6-DOF equations and their numerical\n"
     "           linearization (table aerodynamics always; docs/cli.md); linear: default";
 
