@@ -128,16 +128,22 @@ sed -e "s|^name: .*|name: \"A-7D\\\\nsystem('touch PWNED') % \\\\\"q\\\\\", 'x',
     -e "s|delta_ep: lb |delta_ep: \"lb\\\\r\\\\nA=1;\" |" \
     -e "s|delta_r8|-r8|g" "$a7d" >"$hostile"
 check "the hostile package loads" "\"$bin\" modes \"$hostile\" --fcs full >/dev/null"
-mok() { # FILE: every line a comment or the matrices
+mok() { # FILE: every line a comment, the matrices, or a cell array of string literals
   python3 - "$1" <<'EOF'
 import re, sys
 lines = open(sys.argv[1], encoding='utf-8').read().split('\n')
 assert lines[-1] == '', 'no final newline'
 num = r'-?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?'
-ok = re.compile(r'^(%.*|[AB] = \[|\];|( ' + num + r')+;)$')
+# issue 14 item 5: C, D and the names as cell arrays; a name is only ever inside a
+# single-quoted literal ('' a quote, a control character spliced in as char(N))
+lit = r"'(?:[^'\n]|'')*'"
+strx = r"(?:%s|\[%s(?: char\(\d+\) %s)*\])" % (lit, lit, lit)
+cell = r"(states|state_units|inputs|input_units) = \{%s(, %s)*\};" % (strx, strx)
+ok = re.compile(r'^(%.*|[AB] = \[|\];|( ' + num + r')+;|C = eye\(\d+\);|D = zeros\(\d+, \d+\);|'
+                + cell + r'|outputs = states;|output_units = state_units;)$')
 bad = [l for l in lines[:-1] if not ok.match(l)]
 assert not bad, bad
-assert sum(l.startswith('%') for l in lines) == 3, 'three comment lines'
+assert sum(l.startswith('%') for l in lines) == 6, 'six comment lines'
 assert 'system' in lines[0] and '\\n' in lines[0], lines[0]
 EOF
 }
