@@ -26,13 +26,18 @@ check "bode: omega (rad/s), mag (dB), phase (deg)" "grep -qF 'omega (rad/s)' $tm
 check "hq: lower-case headers" "\"$bin\" hq \"$a7d\" --n 2 | grep -q '^  criterion  *paragraph  *quantity  *value  *level  *decided by'"
 
 # 2. tf: the factored forms evaluated against bode's Hessenberg response
-for c in "--n 3 --fcs full --out alpha --in delta_ep:4" "--n 1 --out phi --in delta_a:4" "--n 2 --out n_z --in delta_e:0" "--n 1 --out beta --in delta_r:4"; do
+for c in "--n 3 --fcs full --out alpha --in delta_ep:4" "--n 1 --out phi --in delta_a:4" "--n 2 --out n_z --in delta_e:0" "--n 1 --out beta --in delta_r:4" "--n 1 --out q --in delta_e:4"; do
   args=${c%:*}; nc=${c##*:}
   "$bin" tf "$a7d" $args >"$tmp/tf.txt"
   "$bin" bode "$a7d" $args --w 0.05:30:9 --json >"$tmp/tf-bode.json"
   check "tf $args: G(s) forms agree with bode" "py tf_vs_bode $tmp/tf.txt $tmp/tf-bode.json $nc"
 done
 "$bin" tf "$a7d" --n 3 --fcs full --out alpha --in delta_ep >"$tmp/tf.txt"
+# q/delta_e has a zero at the origin (theta = q/s integrates it): s, after the gain of --json
+"$bin" tf "$a7d" --n 1 --out q --in delta_e >"$tmp/tfq.txt"
+check "tf: the gain first, then s for the zero at the origin" "\"$bin\" tf \"$a7d\" --n 1 --out q --in delta_e --json | python3 -c \"
+import json,sys; d=json.load(sys.stdin); f=[l for l in open('$tmp/tfq.txt') if 'G(s) =' in l][0].split()
+assert abs(float(f[2])-d['gain'])<=5e-6*abs(d['gain']) and f[3]=='s' and d['origin_order']==1, f[:4]\""
 check "tf: the actuators' exact cancellations are gone from the second form" "[ \$(grep 'G(s) =' $tmp/tf.txt | tail -1 | grep -c '(s + 12.5)') -eq 0 ] && [ \$(grep 'G(s) =' $tmp/tf.txt | head -1 | grep -c '(s + 12.5)') -eq 1 ]"
 
 # 3. linearize --format m: against --format json; Octave when it is installed
