@@ -19,6 +19,7 @@ typedef struct {
     lhq_compat compat;
     int compat_given;
     const char *format;   /* text | json | csv | m */
+    int format_given;     /* --format given (sim: text is then a table and a summary) */
     const char *fcs;      /* comma list */
     const char *out, *in; /* transfer-function output and input names */
     const char *w;        /* frequency range lo:hi:count, rad/s */
@@ -110,6 +111,18 @@ int cli_takes_manoeuvre(const char *verb, const char *const *allowed);
 void cli_default_case(cli_opts *o);
 
 #define CLI_MAX_FCS LHQ_CLI_MAX_FCS
+
+/* A range START:STOP:step=DX | LO:HI:count=N | START:STOP:X (X a step, or a
+ * count where legacy_count): cli/args.c, docs/cli.md "Ranges".  count is
+ * the number of values; prints a usage error and returns non-zero. */
+typedef struct {
+    double lo, hi, step;
+    long count;
+    int is_count; /* given by a count: the last value is exactly hi */
+} cli_range;
+int cli_parse_range(const char *verb, const char *opt, const char *arg, int legacy_count,
+                    cli_range *r);
+double cli_range_value(const cli_range *r, long i);
 
 /* Resolve o->fcs (comma list) against the file: configuration indices
  * (LHQ_FCS_BASIC for "basic") and names.  Prints a usage error and returns
@@ -203,6 +216,8 @@ void cli_beyond_json(jout *j, const char *key, unsigned bits);
 /* Data strings in exported files (cli/escape.c): inside an Octave/MATLAB
  * comment, and as a CSV field. */
 void esc_m_comment(FILE *fp, const char *s);
+/* ... and as an Octave/MATLAB string literal ('it''s'; control characters as char(N)) */
+void esc_m_string(FILE *fp, const char *s);
 
 /* Length of the well-formed UTF-8 sequence at s (1-4), or 0 with *bad the
  * length of the ill-formed subpart to replace by one U+FFFD (jsonout.c). */

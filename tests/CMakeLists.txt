@@ -17,6 +17,7 @@ foreach(t
     test_fcs
     test_eigvec
     test_tf
+    test_sim_summary
     test_expm
     test_sim
     test_milspec
@@ -153,6 +154,10 @@ add_test(NAME cli_numerics
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
 add_test(NAME cli_adversarial
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_adversarial.sh $<TARGET_FILE:loadhq_cli>
+          ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
+# text outputs (issue 14 item 5): headers, tf's factored forms, --format m, sim's summary, ranges
+add_test(NAME cli_text
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_text.sh $<TARGET_FILE:loadhq_cli>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
 
 # The CLI scripts run python3 ~200 times.  They use Debian's interpreter (what

@@ -221,7 +221,7 @@ static lhq_status tf_zeros(const lhq_ss *ss, const lhq_output *y, int in, double
     return LHQ_OK;
 }
 
-/* Zeros that cancel a pole: within 1e-6 (relative) of one, each pole once. */
+/* Zeros that cancel a pole: within LHQ_TF_CANCEL_REL (relative, tf.h) of one, each pole once. */
 static void tf_cancellations(lhq_tf *t)
 {
     int used[LHQ_MAX_X] = {0};
@@ -229,7 +229,7 @@ static void tf_cancellations(lhq_tf *t)
         double zr = t->zero_re[z], zi = t->zero_im[z];
         for (int p = 0; p < t->npoles; p++) {
             double d = hypot(zr - t->pole_re[p], zi - t->pole_im[p]);
-            if (!used[p] && d <= 1e-6 * (1.0 + hypot(t->pole_re[p], t->pole_im[p]))) {
+            if (!used[p] && d <= LHQ_TF_CANCEL_REL * (1.0 + hypot(t->pole_re[p], t->pole_im[p]))) {
                 used[p] = 1;
                 t->zero_cancels[z] = 1;
                 t->ncancel++;
