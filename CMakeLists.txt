@@ -92,7 +92,8 @@ set(LOADHQ_NONLINEAR src/nonlinear/nonlinear_fcs.c
 set(LOADHQ_CRITERIA  src/criteria/mil_f_8785c.c src/criteria/hq_inputs.c)
 set(LOADHQ_SWEEP     src/sweep/sweep_axis.c src/sweep/sweep_open.c src/sweep/sweep_eval.c
                      src/sweep/sweep_chunk.c src/sweep/sweep_stats.c)
-set(LOADHQ_PLOT      src/plot/figures.c src/plot/nlroll_figure.c src/plot/sweep_figures.c)
+set(LOADHQ_PLOT      src/plot/figures.c src/plot/nlroll_figure.c src/plot/sweep_figures.c
+                     src/plot/svg_compact.c src/plot/thin.c)
 set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
                      src/report/report_sections.c src/report/report_eigvec.c
                      src/report/report_flighttest.c src/report/report_hq.c

@@ -73,7 +73,7 @@
 #define LHQ_PLOT_MAX_ROOTS 32      /* roots of one case of a pole map (= LHQ_MAX_X) */
 #define LHQ_PLOT_MAX_PANELS 12     /* panels of one Argand figure */
 #define LHQ_PLOT_MAX_STRIPS 10     /* panels of one strip chart */
-#define LHQ_PLOT_STRIP_POINTS 8192 /* points drawn per strip curve: a longer run is thinned evenly, never cut */
+#define LHQ_PLOT_STRIP_POINTS 8192 /* points drawn per strip curve: a longer run is thinned to its extrema per pixel column (M4), never cut */
 #define LHQ_PLOT_TITLE_MAX 64      /* bytes of an Argand panel title (with NUL): display only, cut at a character */
 #define LHQ_PLOT_MAX_COMPS 8       /* components of one Argand panel: the 8 aircraft states */
 #define LHQ_PLOT_MAP_MAX_PANELS 16 /* panels of one level map: the overall level and the LHQ_SWEEP_NCRIT criteria */

@@ -7,6 +7,8 @@
 
 #include "loadhq/plot.h"
 
+#include <stddef.h>
+
 typedef struct lhq_fig lhq_fig;
 
 /* begin(): the temporary file opened, the PLplot lock taken, the page set
@@ -23,5 +25,24 @@ void lhq_fig_title(const char *xlabel, const char *ylabel, const char *title);
 void lhq_fig_sp_axes(double lx0, double lx1, double ly0, double ly1, const char *title);
 /* The level bounds of lhq_plot_cap (log10 axes) over n/alpha [xlo, xhi]. */
 void lhq_fig_sp_bounds(const lhq_sp_region level[3], double xlo, double xhi);
+
+/* SVG made smaller before it is put in place (svg_compact.c): numbers in
+ * attribute values rounded to 0.01 (trailing zeros dropped), in place; the
+ * new length. */
+size_t lhq_svg_round(char *s, size_t n);
+/* Consecutive stroke-only opaque <path>s of one style and transform joined
+ * into one path of subpaths (the same picture), s[0..n) into out, which holds
+ * 2 n + 64 bytes; the length written. */
+size_t lhq_svg_merge(const char *s, size_t n, char *out);
+/* Then each <path>'s data, in place: the shorter of absolute and relative per
+ * command, numbers at their shortest; one-segment round-capped subpaths that
+ * meet joined (with round joins: the same cover).  The new length. */
+size_t lhq_svg_paths(char *s, size_t n);
+
+/* The indices of the points of (x, y), x non-decreasing, that draw the same
+ * polyline into `buckets` pixel columns (thin.c, M4: per column the first, the
+ * lowest, the highest and the last point, in x order); all n of them when
+ * n <= 4 buckets.  idx holds max(n, 4 buckets) ints; the count. */
+int lhq_thin_m4(const double *x, const double *y, int n, int buckets, int *idx);
 
 #endif

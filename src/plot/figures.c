@@ -46,6 +46,9 @@ typedef struct {
     int fd;
     int err;    /* first errno of a write, fsync or close; 0 if none */
     int closed; /* PLplot's plend closes the stream it was given */
+    int svg;    /* SVG: held in buf and written compacted at the close (svg_compact.c) */
+    char *buf;
+    size_t len, cap;
 } fig_sink;
 
 typedef struct {
@@ -56,9 +59,8 @@ typedef struct {
     FILE *fp;
 } fig_out;
 
-static ssize_t sink_write(void *c, const char *buf, size_t n)
+static int write_all(fig_sink *k, const char *buf, size_t n)
 {
-    fig_sink *k = c;
     size_t done = 0;
     while (done < n) {
         ssize_t w = write(k->fd, buf + done, n - done);
@@ -71,13 +73,56 @@ static ssize_t sink_write(void *c, const char *buf, size_t n)
         }
         done += (size_t)w;
     }
+    return 0;
+}
+
+static ssize_t sink_write(void *c, const char *buf, size_t n)
+{
+    fig_sink *k = c;
+    if (!k->svg)
+        return write_all(k, buf, n) ? -1 : (ssize_t)n;
+    if (k->err)
+        return -1;
+    if (n > k->cap - k->len) {
+        size_t cap = k->cap ? k->cap : 1 << 16;
+        while (n > cap - k->len)
+            cap *= 2;
+        char *b = realloc(k->buf, cap);
+        if (!b) {
+            k->err = ENOMEM;
+            return -1;
+        }
+        k->buf = b;
+        k->cap = cap;
+    }
+    memcpy(k->buf + k->len, buf, n);
+    k->len += n;
     return (ssize_t)n;
+}
+
+/* The SVG held, rounded and merged (svg_compact.c), written out. */
+static void sink_flush_svg(fig_sink *k)
+{
+    if (k->err || !k->len)
+        return;
+    size_t n = lhq_svg_round(k->buf, k->len);
+    char *out = malloc(2 * n + 64);
+    if (!out) {
+        k->err = ENOMEM;
+        return;
+    }
+    write_all(k, out, lhq_svg_paths(out, lhq_svg_merge(k->buf, n, out)));
+    free(out);
 }
 
 static int sink_close(void *c)
 {
     fig_sink *k = c;
     k->closed = 1;
+    if (k->svg)
+        sink_flush_svg(k);
+    free(k->buf);
+    k->buf = NULL;
     if (fsync(k->fd) != 0 && !k->err)
         k->err = errno;
     if (close(k->fd) != 0 && !k->err)
@@ -142,6 +187,7 @@ static lhq_status open_tmp(fig_out *fo, lhq_error *err)
         fo->tmp = NULL;
         return fig_fail(fo, e, err);
     }
+    fo->sink.svg = fo->f == LHQ_FIG_SVG;
     cookie_io_functions_t io = {.write = sink_write, .close = sink_close};
     fo->fp = fopencookie(&fo->sink, "w", io);
     if (!fo->fp) {
@@ -504,13 +550,6 @@ lhq_status lhq_plot_strip(const char *path, const char *title, int np,
                                   err);
 }
 
-/* Sample i of the n drawn of a strip of npts: all of them when they fit, else evenly
- * spaced from the first to the last (a long run is drawn whole, thinned; never cut). */
-static int strip_sample(int i, int n, int npts)
-{
-    return n == npts ? i : (int)((long long)i * (npts - 1) / (n - 1));
-}
-
 lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int np,
                                   const char *const *names, const char *const *units, int npts,
                                   const double *t, const double *const *y,
@@ -528,7 +567,12 @@ lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int np,
     const double top = 0.93, bottom = 0.07, h = (top - bottom) / np;
     static_assert(LHQ_PLOT_STRIP_POINTS >= 2, "a strip needs two points");
     PLFLT xs[LHQ_PLOT_STRIP_POINTS], ys[LHQ_PLOT_STRIP_POINTS];
-    const int n = npts > LHQ_PLOT_STRIP_POINTS ? LHQ_PLOT_STRIP_POINTS : npts;
+    int idx[LHQ_PLOT_STRIP_POINTS];
+    /* one bucket per point of the plot's width (the viewport below, 0.82 of 900): a
+     * run of more than 4 points a column is drawn through each column's first,
+     * lowest, highest and last point (thin.c), the same picture with every peak */
+    enum { cols = 738 };
+    static_assert(4 * cols <= LHQ_PLOT_STRIP_POINTS, "a thinned curve fits the arrays");
     for (int k = 0; k < np; k++) {
         double lo = 1e300, hi = -1e300;
         for (int i = 0; i < npts; i++) { /* the axes hold every sample, drawn or not */
@@ -560,9 +604,10 @@ lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int np,
             mtex_plain("t", y2 ? 2.2 : 1.5, 0.5, 0.5, title);
         if (k == np - 1)
             plmtex("b", 3.0, 0.5, 0.5, "time (s)");
+        int n = lhq_thin_m4(t, y[k], npts, cols, idx);
         for (int i = 0; i < n; i++) {
-            xs[i] = t[strip_sample(i, n, npts)];
-            ys[i] = y[k][strip_sample(i, n, npts)];
+            xs[i] = t[idx[i]];
+            ys[i] = y[k][idx[i]];
         }
         plcol0(y2 ? 1 : 2 + k % 9);
         plwidth(2.0);
@@ -570,8 +615,11 @@ lhq_status lhq_plot_strip_overlay(const char *path, const char *title, int np,
         if (y2) {
             /* the second set dashed in red */
             PLINT mark = 1500, space = 1000;
-            for (int i = 0; i < n; i++)
-                ys[i] = y2[k][strip_sample(i, n, npts)];
+            n = lhq_thin_m4(t, y2[k], npts, cols, idx);
+            for (int i = 0; i < n; i++) {
+                xs[i] = t[idx[i]];
+                ys[i] = y2[k][idx[i]];
+            }
             plcol0(2);
             plstyl(1, &mark, &space);
             plline(n, xs, ys);
