@@ -94,7 +94,8 @@ set(LOADHQ_SWEEP     src/sweep/sweep_axis.c src/sweep/sweep_open.c src/sweep/swe
                      src/sweep/sweep_chunk.c src/sweep/sweep_stats.c)
 set(LOADHQ_PLOT      src/plot/figures.c src/plot/nlroll_figure.c src/plot/sweep_figures.c
                      src/plot/svg_compact.c src/plot/thin.c)
-set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_html.c
+set(LOADHQ_REPORT    src/report/report.c src/report/report_folder.c src/report/report_single.c
+                     src/report/report_html.c
                      src/report/report_sections.c src/report/report_eigvec.c
                      src/report/report_flighttest.c src/report/report_hq.c
                      src/report/report_bode.c src/report/report_sim.c

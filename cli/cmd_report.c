@@ -14,6 +14,7 @@ static const char *const rep_opts[] = {"--trim", "--n", "--fcs", "--out", NULL};
 static void rep_help(void)
 {
     puts("usage: loadhq report [FILE] [--n LIST] [--fcs LIST] [--out DIR] [--force]\n"
+         "       loadhq report [FILE] [--n LIST] [--fcs LIST] --single-file PAGE.html\n"
          "\n"
          "Writes DIR/index.html (default report/): trim (Tables 2-2, 2-4), the A and B\n"
          "matrices, the modal characteristics (Table 3-1), eigenvectors with Argand\n"
@@ -28,6 +29,10 @@ static void rep_help(void)
          "section leaves the previous report as it was.  DIR is replaced only if it is\n"
          "a loadhq report (it holds the marker .loadhq-report and only the files loadhq\n"
          "wrote); --force moves anything else aside to DIR.old-XXXXXX/ and says so.\n"
+         "  --single-file PAGE.html  one self-contained page instead of the folder: every\n"
+         "           figure inline (a data: URI), nothing beside it; written beside PAGE and\n"
+         "           renamed over it (a regular file is replaced; a link or a folder there\n"
+         "           is refused, with or without --force).  Not with --out\n"
          "  --trim K  nonlinear: every section on the trim of the 6-DOF equations (table\n"
          "           aerodynamics always); the sections of the linear trim or the seed are\n"
          "           left out with one line why (docs/cli.md); linear: the default");
@@ -117,7 +122,7 @@ static int rep_setup(rep_job *j, cli_opts *o, lhq_aircraft *ac, char *fcsdef, ch
     return rep_precheck(j, o, o->compat);
 }
 
-static int rep_main(const lhq_report_target *t, cli_opts *o, int force)
+static int rep_main(const lhq_report_target *t, cli_opts *o, int force, int single)
 {
     rep_job j;
     memset(&j, 0, sizeof j);
@@ -134,17 +139,23 @@ static int rep_main(const lhq_report_target *t, cli_opts *o, int force)
                               .fnames = (const char(*)[LHQ_FCS_NAME])j.fnames,
                               .compat = o->compat, .version = LOADHQ_VERSION, .force = force,
                               .note = note, .units = o->units,
-                              .figure_list = ac->report.nseed_configs ? ac->report.figure_list : NULL};
+                              .figure_list = ac->report.nseed_configs ? ac->report.figure_list : NULL,
+                              .single_file = single};
         lhq_report_result res;
         lhq_error e;
         lhq_status st = lhq_report_write(ac, &ro, t, &res, &e);
-        if (st != LHQ_OK && res.refused) {
+        if (st != LHQ_OK && res.refused && single) {
+            cli_error("report", "--single-file: '%s' %s; not replaced (choose another file)",
+                      t->target, res.why);
+            rc = CLI_EDATA;
+        } else if (st != LHQ_OK && res.refused) {
             /* from its parts: a long target would cut e.msg */
             cli_error("report", "--out: '%s' %s; not replaced (choose another --out, or --force "
                                 "to move it aside)", t->target, res.why);
             rc = CLI_EDATA;
         } else if (st != LHQ_OK) {
-            cli_error("report", "%s%s", res.target_error ? "--out: " : "", e.msg);
+            cli_error("report", "%s%s", !res.target_error ? "" : single ? "--single-file: "
+                                                                            : "--out: ", e.msg);
             rc = CLI_EDATA;
         } else {
             fprintf(stderr, "loadhq report: wrote %s\n", res.index);
@@ -159,22 +170,42 @@ static int rep_main(const lhq_report_target *t, cli_opts *o, int force)
     return rc;
 }
 
-/* --force is the report's own flag: taken out before the common parser
- * (an option's value is never taken for it). */
-static int take_force(int argc, char **argv, char **av)
+/* --force and --single-file are the report's own: taken out before the common
+ * parser (an option's value is never taken for them).  *single: the value of
+ * --single-file, NULL if not given; -1 when it has no value. */
+static int take_own(int argc, char **argv, char **av, int *force, const char **single)
 {
-    int n = 0, force = 0;
+    int n = 0;
+    *force = 0;
+    *single = NULL;
     for (int i = 0; i < argc; i++) {
         int value = 0;
         for (const char *const *q = rep_opts; *q; q++)
             value |= i > 2 && strcmp(argv[i - 1], *q) == 0;
         if (i >= 2 && !value && strcmp(argv[i], "--force") == 0)
-            force = 1;
-        else
+            *force = 1;
+        else if (i >= 2 && !value && strcmp(argv[i], "--single-file") == 0) {
+            if (i + 1 >= argc || argv[i + 1][0] == '\0')
+                return -1;
+            *single = argv[++i];
+        } else
             av[n++] = argv[i];
     }
     av[n] = NULL;
-    return force;
+    return 0;
+}
+
+/* The page of --single-file names a file: not a folder's path ("x/", "/", ".") */
+static int single_ok(const char *path, lhq_report_target *t)
+{
+    size_t n = strlen(path);
+    lhq_error e;
+    if (path[n - 1] == '/' || lhq_report_target_parse(path, t, &e)) {
+        cli_error("report", "--single-file: '%s' names no file that a report can replace "
+                            "(give PARENT/NAME.html)", path);
+        return CLI_EUSAGE;
+    }
+    return CLI_OK;
 }
 
 int cmd_report(int argc, char **argv)
@@ -187,7 +218,14 @@ int cmd_report(int argc, char **argv)
         cli_error("report", "out of memory");
         return CLI_EDATA;
     }
-    int force = take_force(argc, argv, av), nav = 0;
+    int force, nav = 0;
+    const char *single;
+    if (take_own(argc, argv, av, &force, &single)) {
+        cli_error("report", "--single-file needs a file name");
+        free(t);
+        free(av);
+        return CLI_EUSAGE;
+    }
     while (av[nav])
         nav++;
     cli_opts o;
@@ -195,11 +233,17 @@ int cmd_report(int argc, char **argv)
     int rc = cli_parse(nav, av, 2, "report", rep_opts, &o) ? CLI_EUSAGE : CLI_OK;
     if (rc == CLI_OK && o.help)
         rep_help();
-    else if (rc == CLI_OK && lhq_report_target_parse(o.out ? o.out : "report", t, &e)) {
+    else if (rc == CLI_OK && single && o.out) {
+        cli_error("report", "--single-file and --out: give one of them");
+        rc = CLI_EUSAGE;
+    } else if (rc == CLI_OK && single) {
+        if ((rc = single_ok(single, t)) == CLI_OK)
+            rc = rep_main(t, &o, force, 1);
+    } else if (rc == CLI_OK && lhq_report_target_parse(o.out ? o.out : "report", t, &e)) {
         cli_error("report", "--out: %s", e.msg);
         rc = CLI_EUSAGE;
     } else if (rc == CLI_OK)
-        rc = rep_main(t, &o, force);
+        rc = rep_main(t, &o, force, 0);
     free(t);
     free(av);
     return rc;

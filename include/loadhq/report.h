@@ -67,6 +67,11 @@ typedef struct {
                               * NULL: that section says none was given */
     lhq_units units;       /* output units of the page's dimensional values and axes
                             * (docs/json.md, Units); 0: English */
+    int single_file;       /* the target names one HTML file, every figure inline as a
+                            * data: URI (docs/report.md, One file); a link, a folder or
+                            * anything but a regular file there is refused (force or
+                            * not); the figures are drawn in a private folder beside it,
+                            * removed however the run ends.  0: the folder form */
 } lhq_report_opts;
 
 typedef struct {
@@ -77,7 +82,8 @@ typedef struct {
     char index[LHQ_REPORT_PATH_MAX]; /* TARGET/index.html, when written */
 } lhq_report_result;
 
-/* Build the report of `ac` and put it in place at t.  Every configuration
+/* Build the report of `ac` and put it in place at t (a folder, or with
+ * o->single_file one file; res->index then names that file).  Every configuration
  * name must use only letters, digits, '_' and '-' (it names figure files).
  * Errors: one line (a section's failure names the section; I/O names the
  * file and the system's reason). */

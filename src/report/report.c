@@ -44,7 +44,8 @@ static lhq_status build(lhq_report_page *pg, lhq_error *err)
     pg->html = NULL;
     if ((st = lhq_rep_close(f, h, "index.html", err)))
         return st;
-    return lhq_rep_finish(f, err);
+    /* one file: the folder is only where the page and figures are drawn */
+    return pg->o->single_file ? LHQ_OK : lhq_rep_finish(f, err);
 }
 
 lhq_status lhq_report_write(const lhq_aircraft *ac, const lhq_report_opts *o,
@@ -74,18 +75,21 @@ lhq_status lhq_report_write(const lhq_aircraft *ac, const lhq_report_opts *o,
     if (!pg->pts || !pg->work)
         st = lhq_error_set(err, LHQ_ENOMEM, "out of memory");
     if (!st)
-        st = lhq_rep_target_ok(&pg->f, res, err);
+        st = o->single_file ? lhq_rep_single_target_ok(&pg->f, res, err)
+                            : lhq_rep_target_ok(&pg->f, res, err);
     if (!st)
         st = lhq_rep_make_tmp(&pg->f, err);
     if (!st)
         st = build(pg, err);
-    if (!st)
+    if (!st && o->single_file)
+        st = lhq_rep_single_install(&pg->f, res, err);
+    else if (!st)
         st = lhq_rep_install(&pg->f, res, err);
-    if (!st)
+    if (!st && !o->single_file)
         st = lhq_rep_join(res->index, sizeof res->index, t->target, "index.html", err);
     if (pg->html)
         fclose(pg->html);
-    if (st && pg->f.tmp[0])
+    if ((st || o->single_file) && pg->f.tmp[0])
         lhq_rep_discard(&pg->f);
     lhq_rep_release(&pg->f);
     free(pg->pts);

@@ -46,4 +46,13 @@ lhq_status lhq_rep_install(lhq_rep_folder *r, lhq_report_result *res, lhq_error 
 void lhq_rep_discard(lhq_rep_folder *r);
 void lhq_rep_release(lhq_rep_folder *r);
 
+/* report_single.c, lhq_report_opts.single_file: the target is one HTML file.
+ * Refuse, before any work, a link, a folder or anything not a regular file
+ * there (res->refused), or a parent folder that cannot be used. */
+lhq_status lhq_rep_single_target_ok(const lhq_rep_folder *r, lhq_report_result *res,
+                                    lhq_error *err);
+/* The private folder's index.html with its figures inlined as data: URIs,
+ * written beside the target and renamed over it. */
+lhq_status lhq_rep_single_install(lhq_rep_folder *r, lhq_report_result *res, lhq_error *err);
+
 #endif
