@@ -34,10 +34,12 @@ size_t lhq_svg_round(char *s, size_t n);
  * into one path of subpaths (the same picture), s[0..n) into out, which holds
  * 2 n + 64 bytes; the length written. */
 size_t lhq_svg_merge(const char *s, size_t n, char *out);
-/* Then each <path>'s data, in place: the shorter of absolute and relative per
- * command, numbers at their shortest; one-segment round-capped subpaths that
- * meet joined (with round joins: the same cover).  The new length. */
-size_t lhq_svg_paths(char *s, size_t n);
+/* Then s[0..n) into out (2 n + 64 bytes): each <path>'s data as the shorter of
+ * absolute and relative per command, numbers at their shortest; one-segment
+ * round-capped subpaths that meet joined (with round joins: the same cover);
+ * glyph outlines in tenths, scaled by 0.1; white space between tags dropped.
+ * The length written. */
+size_t lhq_svg_paths(const char *s, size_t n, char *out);
 
 /* The indices of the points of (x, y), x non-decreasing, that draw the same
  * polyline into `buckets` pixel columns (thin.c, M4: per column the first, the

@@ -100,18 +100,22 @@ static ssize_t sink_write(void *c, const char *buf, size_t n)
     return (ssize_t)n;
 }
 
-/* The SVG held, rounded and merged (svg_compact.c), written out. */
+/* The SVG held, rounded, merged and its paths rewritten (svg_compact.c),
+ * written out. */
 static void sink_flush_svg(fig_sink *k)
 {
     if (k->err || !k->len)
         return;
     size_t n = lhq_svg_round(k->buf, k->len);
-    char *out = malloc(2 * n + 64);
-    if (!out) {
+    char *out = malloc(2 * n + 64), *b = out ? realloc(k->buf, 2 * n + 64) : NULL;
+    if (!b) {
+        free(out);
         k->err = ENOMEM;
         return;
     }
-    write_all(k, out, lhq_svg_paths(out, lhq_svg_merge(k->buf, n, out)));
+    k->buf = b;
+    size_t m = lhq_svg_merge(b, n, out);
+    write_all(k, b, lhq_svg_paths(out, m, b));
     free(out);
 }
 

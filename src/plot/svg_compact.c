@@ -15,6 +15,7 @@
 #include "plot/fig_internal.h"
 
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -141,6 +142,19 @@ size_t lhq_svg_round(char *s, size_t n)
             if (c == '"' || c == '\'') {
                 int plain = names_attr(s + name, namelen);
                 s[w++] = s[r++];
+                /* cairo's glyph names, glyphF-G, as gF-G: in the id and in each
+                 * reference (no other id of cairo's begins with g) */
+                if (plain && r + 6 < n && memcmp(s + r, "glyph", 5) == 0 && is_digit(s[r + 5]) &&
+                    namelen == 2 && memcmp(s + name, "id", 2) == 0) {
+                    s[w++] = 'g';
+                    r += 5;
+                } else if (plain && r + 7 < n && memcmp(s + r, "#glyph", 6) == 0 &&
+                           is_digit(s[r + 6]) && namelen >= 4 &&
+                           memcmp(s + name + namelen - 4, "href", 4) == 0) {
+                    s[w++] = '#';
+                    s[w++] = 'g';
+                    r += 6;
+                }
                 char prev = c;
                 while (r < n && s[r] != c) {
                     char h = s[r];
@@ -265,11 +279,51 @@ static size_t close_path(char *out, size_t o, const svg_path *p)
     return put(out, o, "/>", 2);
 }
 
+/* The group of glyphs open: its style, and whether it holds only <use>s. */
+typedef struct {
+    const char *style;
+    size_t sl;
+    int uses_only;
+} svg_group;
+
+/* The tag at s[*r] (not a mergeable path) copied to out[o]; a glyph group
+ * closed and the next opened with the same style ("</g><g style=S>", cairo's
+ * one group per label) run on as one group: the same glyphs, the same fill.
+ * The new o. */
+static size_t group_tag(const char *s, size_t n, size_t *r, char *out, size_t o, svg_group *g)
+{
+    size_t i = *r;
+    if (i + 4 <= n && memcmp(s + i, "</g>", 4) == 0 && g->uses_only && g->style) {
+        size_t k = i + 4;
+        while (k < n && is_space(s[k]))
+            k++;
+        if (k + 10 + g->sl < n && memcmp(s + k, "<g style=\"", 10) == 0 &&
+            memcmp(s + k + 10, g->style, g->sl) == 0 && s[k + 10 + g->sl] == '"' &&
+            s[k + 11 + g->sl] == '>') {
+            *r = k + 12 + g->sl;
+            return o;
+        }
+    }
+    if (i + 10 < n && memcmp(s + i, "<g style=\"", 10) == 0) {
+        const char *v = s + i + 10, *q = memchr(v, '"', n - (i + 10));
+        g->style = q ? v : NULL;
+        g->sl = q ? (size_t)(q - v) : 0;
+        g->uses_only = 1;
+    } else if (!(i + 4 < n && memcmp(s + i, "<use", 4) == 0 && is_space(s[i + 4]))) {
+        g->uses_only = 0;
+        if (i + 2 < n && s[i + 1] != '/')
+            g->style = NULL;
+    }
+    out[o++] = s[(*r)++];
+    return o;
+}
+
 size_t lhq_svg_merge(const char *s, size_t n, char *out)
 {
     size_t r = 0, o = 0;
     svg_path pend;
     int have = 0;
+    svg_group g = {NULL, 0, 0};
     while (r < n) {
         svg_path p;
         if (s[r] == '<' && mergeable_path(s + r, n - r, &p)) {
@@ -301,7 +355,10 @@ size_t lhq_svg_merge(const char *s, size_t n, char *out)
             o = close_path(out, o, &pend);
             have = 0;
         }
-        out[o++] = s[r++];
+        if (s[r] == '<')
+            o = group_tag(s, n, &r, out, o, &g);
+        else
+            out[o++] = s[r++];
     }
     if (have)
         o = close_path(out, o, &pend);
@@ -338,23 +395,27 @@ static int hundredths(const char *s, size_t n, size_t *i, long long *v)
     return 1;
 }
 
-static size_t fmt_h(char *o, long long v)
+/* v in units of `unit` hundredths (1: hundredths, 10: tenths) at its shortest:
+ * trailing zeros and a leading zero dropped ("-.5"). */
+static size_t fmt_h(char *o, long long v, int unit)
 {
     char b[32];
     size_t n = 0;
     unsigned long long a = v < 0 ? (unsigned long long)(-v) : (unsigned long long)v;
     if (v < 0)
         b[n++] = '-';
-    char ib[24];
-    size_t il = 0;
-    unsigned long long ip = a / 100;
-    do {
-        ib[il++] = (char)('0' + ip % 10);
-        ip /= 10;
-    } while (ip);
-    while (il)
-        b[n++] = ib[--il];
-    unsigned f = (unsigned)(a % 100);
+    unsigned long long ip = unit == 1 ? a / 100 : a;
+    unsigned f = unit == 1 ? (unsigned)(a % 100) : 0;
+    if (ip || !f) {
+        char ib[24];
+        size_t il = 0;
+        do {
+            ib[il++] = (char)('0' + ip % 10);
+            ip /= 10;
+        } while (ip);
+        while (il)
+            b[n++] = ib[--il];
+    }
     if (f) {
         b[n++] = '.';
         b[n++] = (char)('0' + f / 10);
@@ -366,9 +427,11 @@ static size_t fmt_h(char *o, long long v)
 }
 
 typedef struct {
-    char *o;     /* where the next byte goes */
-    char last;   /* the command letter written last (implicit repeats) */
-    int num;     /* a number was written last */
+    char *o;   /* where the next byte goes */
+    char last; /* the command letter written last (implicit repeats) */
+    int num;   /* a number was written last */
+    int dot;   /* ... and it has a '.' */
+    int unit;
 } d_out;
 
 static void d_cmd(d_out *d, char c)
@@ -382,27 +445,84 @@ static void d_cmd(d_out *d, char c)
 
 static void d_num(d_out *d, long long v)
 {
-    if (d->num && v >= 0)
+    char b[32];
+    size_t l = fmt_h(b, v, d->unit);
+    /* a separator unless the sign or a second '.' ends the last number */
+    if (d->num && b[0] != '-' && !(b[0] == '.' && d->dot))
         *d->o++ = ' ';
-    d->o += fmt_h(d->o, v);
+    memcpy(d->o, b, l);
+    d->o += l;
     d->num = 1;
+    d->dot = memchr(b, '.', l) != NULL;
 }
 
-static size_t h_len(long long v)
+static size_t h_len(long long v, int unit)
 {
     char b[32];
-    return fmt_h(b, v);
+    return fmt_h(b, v, unit) + 1;
 }
 
-/* Rewrite the path data s[0..n) in place: M, L, C and Z (cairo writes no other)
+/* hundredths to tenths, half away from zero */
+static long long tenths(long long h)
+{
+    return h >= 0 ? (h + 5) / 10 : -((-h + 5) / 10);
+}
+
+/* Whether (px, py) lies within eps of the segment a-b (all in hundredths). */
+static int near_segment(const long long *a, const long long *b, long long px, long long py,
+                        double eps)
+{
+    double dx = (double)(b[0] - a[0]), dy = (double)(b[1] - a[1]);
+    double ex = (double)(px - a[0]), ey = (double)(py - a[1]);
+    double l2 = dx * dx + dy * dy, t = l2 > 0 ? (ex * dx + ey * dy) / l2 : 0;
+    t = t < 0 ? 0 : t > 1 ? 1 : t;
+    double fx = ex - t * dx, fy = ey - t * dy;
+    return fx * fx + fy * fy <= eps * eps;
+}
+
+/* In each run of linetos, drop a vertex when every vertex skipped lies within
+ * 0.02 pt of the segment that replaces them (greedy, from the run's start):
+ * the stroke moves by no more than that, a fiftieth of a pixel, and a peak
+ * stays where it is to that. */
+enum { SIMPLIFY_EPS_H = 2 }; /* hundredths of a pt */
+
+static void simplify_runs(const char *cmd, long long (*p)[6], unsigned char *drop, size_t nc)
+{
+    size_t i = 0;
+    while (i < nc) {
+        if (!(cmd[i] == 'M' || cmd[i] == 'L')) {
+            i++;
+            continue;
+        }
+        size_t a = i, j = i + 1; /* a: the anchor, kept */
+        while (j < nc && cmd[j] == 'L')
+            j++;
+        /* the run a .. j-1 (its first a moveto or a lineto) */
+        size_t anchor = a;
+        for (size_t k = a + 2; k < j; k++) {
+            int ok = 1;
+            for (size_t m = anchor + 1; m < k && ok; m++)
+                ok = near_segment(p[anchor], p[k], p[m][0], p[m][1], SIMPLIFY_EPS_H);
+            if (ok)
+                drop[k - 1] = 1;
+            else
+                anchor = k - 1;
+        }
+        i = j;
+    }
+}
+
+/* The path data s[0..n) rewritten into o: M, L, C and Z (cairo writes no other)
  * each as the shorter of absolute and relative, numbers at their shortest.
  * `join`: every subpath is one segment with round caps, so a subpath that
  * starts where the last ended continues it (round joins, set by the caller,
- * cover the same).  The new length; n (unchanged) for anything else. */
-static size_t rewrite_d(char *s, size_t n, int join)
+ * cover the same).  `simplify`: a stroked path's nearly straight runs
+ * (simplify_runs).  `unit` 10: in tenths (the caller scales by 0.1).  The
+ * length written, 0 for data of other commands (o untouched). */
+static size_t rewrite_d(const char *s, size_t n, char *o, int join, int simplify, int unit)
 {
     /* a dry run first: only M L C Z and numbers of 2 decimals */
-    size_t i = 0;
+    size_t i = 0, nc = 0;
     for (;;) {
         while (i < n && (is_space(s[i]) || s[i] == ','))
             i++;
@@ -411,64 +531,97 @@ static size_t rewrite_d(char *s, size_t n, int join)
         char c = s[i++];
         int k = c == 'M' || c == 'L' ? 2 : c == 'C' ? 6 : c == 'Z' ? 0 : -1;
         if (k < 0)
-            return n;
+            return 0;
         long long v;
         for (int j = 0; j < k; j++)
             if (!hundredths(s, n, &i, &v))
-                return n;
+                return 0;
+        nc++;
     }
-    d_out d = {s, 0, 0};
-    long long cx = 0, cy = 0, sx = 0, sy = 0;
-    int first = 1, closed = 0;
+    char *cmd = malloc(nc + 1);
+    long long (*p)[6] = malloc(sizeof *p * (nc + 1));
+    unsigned char *drop = calloc(nc + 1, 1);
+    if (!cmd || !p || !drop) { /* out of memory: the data as it is */
+        free(cmd);
+        free(p);
+        free(drop);
+        return 0;
+    }
     i = 0;
-    for (;;) {
+    for (size_t c = 0; c < nc; c++) {
         while (i < n && (is_space(s[i]) || s[i] == ','))
             i++;
-        if (i >= n)
-            break;
-        char c = s[i++];
-        long long p[6];
-        int k = c == 'C' ? 6 : c == 'Z' ? 0 : 2;
+        cmd[c] = s[i++];
+        int k = cmd[c] == 'C' ? 6 : cmd[c] == 'Z' ? 0 : 2;
         for (int j = 0; j < k; j++)
-            hundredths(s, n, &i, &p[j]);
-        if (c == 'Z') {
+            hundredths(s, n, &i, &p[c][j]);
+    }
+    /* a moveto where the last segment ended, in a joined path, is a lineto */
+    for (size_t c = 1; join && c < nc; c++)
+        if (cmd[c] == 'M' && cmd[c - 1] == 'L' && p[c][0] == p[c - 1][0] &&
+            p[c][1] == p[c - 1][1])
+            drop[c] = 2;
+    if (join) { /* drop the repeated points: the run then reads M L L ... */
+        size_t m = 0;
+        for (size_t c = 0; c < nc; c++)
+            if (drop[c] != 2) {
+                cmd[m] = cmd[c];
+                memcpy(p[m], p[c], sizeof p[c]);
+                drop[m] = 0;
+                m++;
+            }
+        nc = m;
+    }
+    if (simplify)
+        simplify_runs(cmd, p, drop, nc);
+    d_out d = {o, 0, 0, 0, unit};
+    long long cx = 0, cy = 0, sx = 0, sy = 0;
+    int first = 1;
+    for (size_t c = 0; c < nc; c++) {
+        if (drop[c])
+            continue;
+        char cc = cmd[c];
+        int k = cc == 'C' ? 6 : cc == 'Z' ? 0 : 2;
+        long long q[6];
+        for (int j = 0; j < k; j++)
+            q[j] = unit == 10 ? tenths(p[c][j]) : p[c][j];
+        if (cc == 'Z') {
             d_cmd(&d, 'z');
             cx = sx, cy = sy;
-            closed = 1;
             continue;
         }
-        if (c == 'M' && join && !first && !closed && p[0] == cx && p[1] == cy)
-            continue; /* the next segment starts where this one ends */
-        if (c == 'M' && first) {
+        if (cc == 'M' && first) {
             d_cmd(&d, 'M');
-            d_num(&d, p[0]);
-            d_num(&d, p[1]);
+            d_num(&d, q[0]);
+            d_num(&d, q[1]);
         } else {
             long long r[6];
             size_t la = 0, lr = 0;
             for (int j = 0; j < k; j++) {
-                r[j] = p[j] - (j % 2 ? cy : cx);
-                la += h_len(p[j]) + 1;
-                lr += h_len(r[j]) + 1;
+                r[j] = q[j] - (j % 2 ? cy : cx);
+                la += h_len(q[j], unit);
+                lr += h_len(r[j], unit);
             }
             int rel = lr < la;
-            char cmd = (char)(rel ? c + ('a' - 'A') : c);
+            char w = (char)(rel ? cc + ('a' - 'A') : cc);
             /* a moveto's implicit repeats are linetos: always write its letter */
-            if (c == 'M')
+            if (cc == 'M')
                 d.last = 0;
-            d_cmd(&d, cmd);
+            d_cmd(&d, w);
             for (int j = 0; j < k; j++)
-                d_num(&d, rel ? r[j] : p[j]);
-            if (c == 'M')
+                d_num(&d, rel ? r[j] : q[j]);
+            if (cc == 'M')
                 d.last = rel ? 'l' : 'L';
         }
         first = 0;
-        closed = 0;
-        cx = p[k - 2], cy = p[k - 1];
-        if (c == 'M')
+        cx = q[k - 2], cy = q[k - 1];
+        if (cc == 'M')
             sx = cx, sy = cy;
     }
-    return (size_t)(d.o - s);
+    free(cmd);
+    free(p);
+    free(drop);
+    return (size_t)(d.o - o);
 }
 
 /* Whether path data is only one-segment subpaths: M x y L x y, repeated. */
@@ -490,12 +643,111 @@ static int one_segment_subpaths(const char *s, size_t n)
     }
 }
 
-size_t lhq_svg_paths(char *s, size_t n)
+/* The value of attribute `name` in the tag s[0..e): its start and length. */
+static int tag_attr(const char *s, size_t e, const char *name, size_t *vb, size_t *vl)
+{
+    size_t nl = strlen(name);
+    for (size_t k = 0; k + nl + 3 <= e; k++)
+        if (is_space(s[k]) && memcmp(s + k + 1, name, nl) == 0 && s[k + 1 + nl] == '=' &&
+            s[k + 2 + nl] == '"') {
+            size_t b = k + nl + 3, l = 0;
+            while (b + l < e && s[b + l] != '"')
+                l++;
+            if (b + l >= e)
+                return 0;
+            *vb = b;
+            *vl = l;
+            return 1;
+        }
+    return 0;
+}
+
+/* A drawn path of cairo's (style, d, and no transform or the page's flip
+ * matrix(1,0,0,-1,0,H)) written in tenths of a pt under a scale of 0.1, its
+ * stroke width scaled up to match: one digit less a number, 0.1 pt (a
+ * seventh of a pixel) the precision of a line on a 900 pt page.  The length
+ * written to o; 0 for any other path (o untouched). */
+static size_t tenths_path(const char *t, size_t tl, char *o, int join, int stroked)
+{
+    size_t sb, sl, db, dl, tb = 0, tlen = 0;
+    if (!tag_attr(t, tl, "style", &sb, &sl) || !tag_attr(t, tl, "d", &db, &dl) || dl == 0)
+        return 0;
+    int has_tr = tag_attr(t, tl, "transform", &tb, &tlen);
+    /* nothing else in the tag: <path style="S" d="D"[ transform="T"]/> */
+    size_t want = 6 + 7 + sl + 1 + 4 + dl + 1 + (has_tr ? 12 + tlen + 1 : 0) + 2;
+    if (tl != want || memcmp(t, "<path style=\"", 13) != 0 || db != 13 + sl + 5 ||
+        memcmp(t + tl - 2, "/>", 2) != 0)
+        return 0;
+    const char *st = t + sb, *tr = t + tb;
+    if (contains(st, sl, "dasharray") ||
+        !(contains(st, sl, "stroke-width:") || contains(st, sl, "stroke:none;")))
+        return 0;
+    const char flip[] = "matrix(1,0,0,-1,0,";
+    if (has_tr && !(tlen > sizeof flip && memcmp(tr, flip, sizeof flip - 1) == 0 &&
+                    tr[tlen - 1] == ')'))
+        return 0;
+    size_t w = 0;
+    memcpy(o + w, "<path style=\"", 13);
+    w += 13;
+    for (size_t k = 0; k < sl;) { /* the style, its stroke width times 10 */
+        if (k + 13 <= sl && memcmp(st + k, "stroke-width:", 13) == 0) {
+            size_t i = k + 13;
+            long long v;
+            if (!hundredths(st, sl, &i, &v) || v < 0)
+                return 0;
+            memcpy(o + w, st + k, 13);
+            w += 13;
+            w += fmt_h(o + w, 10 * v, 1);
+            k = i;
+            continue;
+        }
+        o[w++] = st[k++];
+    }
+    size_t style_end = w;
+    memcpy(o + w, "\" d=\"", 5);
+    w += 5;
+    size_t nl = rewrite_d(t + db, dl, o + w, join, stroked, 10);
+    if (nl == 0)
+        return 0;
+    w += nl;
+    if (has_tr) {
+        size_t hb = sizeof flip - 1; /* H, as it is */
+        static const char m[] = "\" transform=\"matrix(.1,0,0,-.1,0,";
+        memcpy(o + w, m, sizeof m - 1);
+        w += sizeof m - 1;
+        memcpy(o + w, tr + hb, tlen - hb);
+        w += tlen - hb;
+    } else {
+        static const char sc[] = "\" transform=\"scale(.1)";
+        memcpy(o + w, sc, sizeof sc - 1);
+        w += sizeof sc - 1;
+    }
+    memcpy(o + w, "\"/>", 3);
+    w += 3;
+    if (join) /* bevel -> round (rewrite_d joined the segments) */
+        for (size_t k = 13; k + 22 <= style_end; k++)
+            if (memcmp(o + k, "stroke-linejoin:bevel;", 22) == 0) {
+                memcpy(o + k + 16, "round", 5);
+                break;
+            }
+    return w;
+}
+
+size_t lhq_svg_paths(const char *s, size_t n, char *out)
 {
     size_t r = 0, w = 0;
+    int in_symbol = 0, in_text = 0;
     while (r < n) {
-        if (!(s[r] == '<' && r + 5 < n && memcmp(s + r, "<path", 5) == 0 && is_space(s[r + 5]))) {
-            s[w++] = s[r++];
+        if (s[r] != '<') {
+            /* white space between tags is nothing in SVG outside text (cairo writes none) */
+            size_t k = r;
+            while (k < n && is_space(s[k]))
+                k++;
+            if (!in_text && (k == n || s[k] == '<') && w > 0 && out[w - 1] == '>') {
+                r = k;
+                continue;
+            }
+            out[w++] = s[r++];
             continue;
         }
         size_t e = r; /* the end of the tag */
@@ -508,46 +760,71 @@ size_t lhq_svg_paths(char *s, size_t n)
             e++;
         }
         if (e >= n) {
-            s[w++] = s[r++];
-            continue;
+            memcpy(out + w, s + r, n - r);
+            w += n - r;
+            break;
         }
-        const char *st = NULL;
-        size_t stl = 0, db = 0, dl = 0;
-        for (size_t k = r; k + 2 < e; k++) {
-            if (is_space(s[k]) && (memcmp(s + k + 1, "d=\"", 3) == 0) && !db)
-                db = k + 4;
-            if (is_space(s[k]) && k + 8 < e && memcmp(s + k + 1, "style=\"", 7) == 0 && !st)
-                st = s + k + 8;
-        }
-        if (st)
-            while (st + stl < s + e && st[stl] != '"')
-                stl++;
-        if (db)
-            while (db + dl < e && s[db + dl] != '"')
-                dl++;
-        if (!db || db + dl >= e) {
-            memmove(s + w, s + r, e + 1 - r);
-            w += e + 1 - r;
+        const char *t = s + r;
+        size_t tl = e + 1 - r;
+        if (tl > 7 && memcmp(t, "<symbol", 7) == 0)
+            in_symbol = 1;
+        else if (tl > 8 && memcmp(t, "</symbol", 8) == 0)
+            in_symbol = 0;
+        else if (tl > 5 && memcmp(t, "<text", 5) == 0 && t[tl - 2] != '/')
+            in_text = 1;
+        else if (tl > 6 && memcmp(t, "</text", 6) == 0)
+            in_text = 0;
+        size_t db, dl, sb = 0, sl = 0;
+        if (!(tl > 6 && memcmp(t, "<path", 5) == 0 && is_space(t[5])) ||
+            !tag_attr(t, tl, "d", &db, &dl) || dl == 0) {
+            memcpy(out + w, t, tl);
+            w += tl;
             r = e + 1;
             continue;
         }
-        int join = st && contains(st, stl, "fill:none;") &&
-                   contains(st, stl, "stroke-linecap:round;") &&
-                   contains(st, stl, "stroke-linejoin:bevel;") &&
-                   one_segment_subpaths(s + db, dl);
-        if (join) { /* bevel -> round: the same length, written where it is */
-            char *b = strstr(s + (st - s), "stroke-linejoin:bevel;");
-            if (b && b < st + stl)
-                memcpy(b + 16, "round", 5);
+        int have_style = tag_attr(t, tl, "style", &sb, &sl);
+        const char *st = t + sb;
+        size_t tb, tlen;
+        int join = have_style && contains(st, sl, "fill:none;") &&
+                   contains(st, sl, "stroke-linecap:round;") &&
+                   contains(st, sl, "stroke-linejoin:bevel;") &&
+                   one_segment_subpaths(t + db, dl);
+        /* a glyph's outline (filled, unstroked, in its symbol) in tenths, scaled back:
+         * 0.1 pt on a glyph of 14 pt, one digit less a number */
+        int glyph = in_symbol && have_style && sl == 12 && memcmp(st, "stroke:none;", 12) == 0 &&
+                    !tag_attr(t, tl, "transform", &tb, &tlen);
+        int stroked = have_style && contains(st, sl, "fill:none;");
+        size_t tw = tenths_path(t, tl, out + w, join, stroked);
+        if (!glyph && tw) {
+            w += tw;
+            r = e + 1;
+            continue;
         }
-        size_t nl = rewrite_d(s + db, dl, join);
-        /* the tag up to d's value, the new value, the rest of the tag */
-        memmove(s + w, s + r, db - r);
-        w += db - r;
-        memmove(s + w, s + db, nl);
+        size_t o0 = w;
+        memcpy(out + w, t, db);
+        w += db;
+        size_t nl = rewrite_d(t + db, dl, out + w, join, stroked, glyph ? 10 : 1);
+        if (nl == 0) { /* data of other commands: as it is */
+            memcpy(out + o0, t, tl);
+            w = o0 + tl;
+            r = e + 1;
+            continue;
+        }
+        if (join) { /* bevel -> round: the same length, where it is in the style */
+            for (size_t k = sb; k + 22 <= sb + sl; k++)
+                if (memcmp(out + o0 + k, "stroke-linejoin:bevel;", 22) == 0) {
+                    memcpy(out + o0 + k + 16, "round", 5);
+                    break;
+                }
+        }
         w += nl;
-        memmove(s + w, s + db + dl, e + 1 - (db + dl));
-        w += e + 1 - (db + dl);
+        if (glyph) {
+            static const char sc[] = "\" transform=\"scale(.1)";
+            memcpy(out + w, sc, sizeof sc - 1);
+            w += sizeof sc - 1;
+        }
+        memcpy(out + w, t + db + dl, tl - (db + dl));
+        w += tl - (db + dl);
         r = e + 1;
     }
     return w;

@@ -128,8 +128,23 @@ static void put_svg_uri(FILE *f, const char *s, size_t n)
     int swap = memchr(s, '\'', n) == NULL;
     static const char hex[] = "0123456789ABCDEF";
     fputs("data:image/svg+xml,", f);
-    for (size_t i = 0; i < n; i++) {
+    size_t i = 0;
+    /* the XML declaration says what a data: URI of image/svg+xml is already */
+    if (n > 5 && memcmp(s, "<?xml", 5) == 0) {
+        const char *e = strstr(s, "?>");
+        if (e)
+            i = (size_t)(e + 2 - s);
+    }
+    for (; i < n; i++) {
         unsigned char c = (unsigned char)s[i];
+        /* only a browser reads the page: SVG 2's href for xlink:href (SVG 2, 16.1.3:
+         * "xlink:href is deprecated"; every current browser takes href), a sixth of
+         * every glyph drawn */
+        if (c == ' ' && i + 12 < n && memcmp(s + i + 1, "xlink:href=", 11) == 0) {
+            fputs(" href=", f);
+            i += 11;
+            continue;
+        }
         if (c == '"')
             fputs(swap ? "'" : "&quot;", f);
         else if (c == '&')
