@@ -41,13 +41,14 @@ foreach(t
     test_uncertainty
     test_blas_threads
     test_sweep
-    test_sweep_figures)
+    test_sweep_figures
+    test_svg_compact)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE lhq_testref)
-  if(t STREQUAL "test_report" OR t STREQUAL "test_sweep_figures")
+  if(t STREQUAL "test_report" OR t STREQUAL "test_sweep_figures" OR t STREQUAL "test_svg_compact")
     target_link_libraries(${t} PRIVATE loadhq_plot_static) # the report layer draws figures
   endif()
-  if(t STREQUAL "test_mach_tables" OR t STREQUAL "test_trimroute")
+  if(t STREQUAL "test_mach_tables" OR t STREQUAL "test_trimroute" OR t STREQUAL "test_svg_compact")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src) # model/mach_tables.h
   endif()
   add_test(NAME ${t} COMMAND ${t})
