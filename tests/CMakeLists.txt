@@ -95,6 +95,11 @@ add_test(NAME cli_output_errors
 add_test(NAME cli_report
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
+foreach(part a7d other race)
+  add_test(NAME cli_report_single_${part}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_single.sh $<TARGET_FILE:loadhq_cli>
+            ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/f104a.yaml ${part})
+endforeach()
 add_test(NAME cli_envelope
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_envelope.sh $<TARGET_FILE:loadhq_cli>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
