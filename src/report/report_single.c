@@ -283,8 +283,10 @@ lhq_status lhq_rep_single_install(lhq_rep_folder *r, lhq_report_result *res, lhq
         e = errno;
     if (fclose(f) != 0 && !st && !e)
         e = errno;
-    if (!st && e)
+    if (!st && e) {
+        res->target_error = 1;
         st = lhq_error_set(err, LHQ_EIO, "cannot write '%s' (%s)", t->target, strerror(e));
+    }
     /* under the parent's lock, as the folder form: what is at FILE is checked
      * again just before the rename (a link planted meanwhile is refused, not
      * replaced); of two runs, the last rename wins and FILE is one whole page */
