@@ -100,9 +100,10 @@ check "--plot leaves no temporary" "[ \$(ls -A $tmp/links | wc -l) -eq 2 ]"
 for ext in png pdf; do
   check "--plot .$ext is complete" "\"$bin\" modes \"$a7d\" --plot $tmp/links/m.$ext 2>/dev/null && [ -s $tmp/links/m.$ext ]"
 done
-# a full filesystem: mount a 64 KiB tmpfs if allowed (root in a sandbox)
+# a full filesystem: mount a 16 KiB tmpfs if allowed (root in a sandbox); the figure
+# below is 36 KB since its SVG is compacted (docs/figures.md, Size), 213 KB before
 mkdir "$tmp/small"
-if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=64k tmpfs "$tmp/small" 2>/dev/null; then
+if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=16k tmpfs "$tmp/small" 2>/dev/null; then
   mnt=$tmp/small
   echo old >"$mnt/b.svg"
   expect 1 "plot: cannot write '$mnt/b.svg': No space left on device" \
