@@ -8,14 +8,15 @@
 # are refused with one line (exit 1) and left as they were, bad usage exits 2;
 # the figures decoded from the page are the folder form's files (the same
 # package, the folder written independently), but for the two documented
-# rewrites; two runs at once leave one whole page.
+# rewrites; two runs at once leave one whole page; a full disk fails the run
+# with one line and leaves the old page.
 # Part race: a run that fails late (a folder made at FILE) leaves nothing.
 # Usage: cli_report_single.sh LOADHQ A7D OTHER_PACKAGE a7d|other|race
 set -u
 bin=$1; a7d=$2; small=$3; part=$4
 fails=0; n=0
 w=$(mktemp -d)
-trap 'rm -rf "$w"' EXIT
+trap 'umount "$w/small" 2>/dev/null; rm -rf "$w"' EXIT
 out=$w/stdout; err=$w/stderr
 py=/usr/bin/python3
 
@@ -117,6 +118,23 @@ for name, u in zip(names, uris):
     assert svg == f, name
 EOF
   figs=$(check_page "$w/p.html") || fail "the page's figures: $figs"
+
+  # A full disk while the page is written: a tmpfs (if root may mount one) with
+  # room for the private folder (about the page's size) but not for the page
+  # beside it.  Exit 1, one line naming the page and the reason, the old page
+  # as it was, nothing else left.
+  mkdir "$w/small"
+  kb=$(( $(stat -c %s "$w/p.html") * 3 / 2 / 1024 + 8 ))
+  if [ "$(id -u)" -eq 0 ] && mount -t tmpfs -o size=${kb}k tmpfs "$w/small" 2>/dev/null; then
+    echo old >"$w/small/p.html"
+    n=$((n+1))
+    "$bin" report "$small" --single-file "$w/small/p.html" >"$out" 2>"$err"; rc=$?
+    [ "$rc" -eq 1 ] && [ "$(tail -1 "$err")" = "loadhq report: --single-file: cannot write '$w/small/p.html' (No space left on device)" ] ||
+      fail "a full disk: status $rc, $(tail -1 "$err")"
+    [ "$(cat "$w/small/p.html")" = old ] && [ "$(ls -A "$w/small")" = p.html ] ||
+      fail "a full disk: the old page was touched or something was left: $(ls -A "$w/small")"
+    umount "$w/small"
+  fi
 
   # Two runs at once: both finish, the page is one whole page.
   "$bin" report "$small" --single-file "$w/two.html" >"$w/o1" 2>"$w/e1" & p1=$!
