@@ -96,8 +96,15 @@ if [ "$part" = other ]; then
 
   # The figures inline are the folder form's, but for the documented rewrites
   # (no XML declaration, href for xlink:href): decoded here, compared whole.
+  # a killed run's temporary page is removed by the next run, and said; a
+  # user's file of a like name is not
+  echo junk >"$w/.p.html.loadhq-AbCdEf"; echo keep >"$w/.p.html.backup"
   "$bin" report "$small" --single-file "$w/p.html" >"$out" 2>"$err" ||
     fail "report --single-file: status $? $(tail -1 "$err")"
+  grep -qF "loadhq report: removed '$w/.p.html.loadhq-AbCdEf', left by an interrupted run" "$err" &&
+    [ ! -e "$w/.p.html.loadhq-AbCdEf" ] || fail "a killed run's page was not swept"
+  [ "$(cat "$w/.p.html.backup")" = keep ] || fail "a user's file was touched"
+  rm "$w/.p.html.backup"
   "$bin" report "$small" --out "$w/folder" >"$out" 2>"$err" ||
     fail "report --out: status $? $(tail -1 "$err")"
   "$py" - "$w/p.html" "$w/folder" <<'EOF' || fail "the inline figures are not the folder's"

@@ -13,6 +13,7 @@
 #define _GNU_SOURCE
 #include "report/report_page.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <stdint.h>
@@ -210,7 +211,7 @@ static lhq_status put_page(lhq_rep_folder *r, FILE *f, const char *s, size_t n, 
     return LHQ_OK;
 }
 
-/* A new file PARENT/.NAME.XXXXXX beside the target, O_EXCL|O_NOFOLLOW (never an
+/* A new file PARENT/.NAME.loadhq-XXXXXX beside the target, O_EXCL|O_NOFOLLOW (never an
  * existing file, never through a link), mode 0666 less the umask like any file
  * the user makes; its name in tmp. */
 static int create_beside(int pfd, const char *name, char *tmp, size_t n)
@@ -227,7 +228,7 @@ static int create_beside(int pfd, const char *name, char *tmp, size_t n)
             suf[i] = al[(x >> 33) % (sizeof al - 1)];
         }
         suf[6] = '\0';
-        int k = snprintf(tmp, n, ".%s.%s", name, suf);
+        int k = snprintf(tmp, n, ".%s.loadhq-%s", name, suf);
         if (k < 0 || (size_t)k >= n) {
             errno = ENAMETOOLONG;
             return -1;
@@ -238,6 +239,38 @@ static int create_beside(int pfd, const char *name, char *tmp, size_t n)
     }
     errno = EEXIST;
     return -1;
+}
+
+/* The temporary pages PARENT/.NAME.loadhq-XXXXXX of killed runs: a regular file
+ * whose writer holds no lock on it (a running writer locks its page from the
+ * moment it makes it, under the parent's lock, as this runs).  Removed, and
+ * the user told. */
+static void sweep_pages(const lhq_rep_folder *r, int pfd)
+{
+    const char *name = r->t->name;
+    size_t nl = strlen(name);
+    int dfd = dup(pfd);
+    DIR *d = dfd >= 0 ? fdopendir(dfd) : NULL;
+    if (!d) {
+        if (dfd >= 0)
+            close(dfd);
+        return;
+    }
+    for (struct dirent *e; (e = readdir(d));) {
+        const char *s = e->d_name;
+        if (s[0] != '.' || strlen(s) != nl + 15 || memcmp(s + 1, name, nl) != 0 ||
+            memcmp(s + nl + 1, ".loadhq-", 8) != 0)
+            continue;
+        int fd = openat(pfd, s, O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
+        struct stat st;
+        if (fd < 0)
+            continue;
+        if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && flock(fd, LOCK_EX | LOCK_NB) == 0 &&
+            unlinkat(pfd, s, 0) == 0)
+            lhq_rep_note(r, "removed '%s/%s', left by an interrupted run", r->t->parent, s);
+        close(fd);
+    }
+    closedir(d);
 }
 
 lhq_status lhq_rep_single_install(lhq_rep_folder *r, lhq_report_result *res, lhq_error *err)
@@ -256,7 +289,23 @@ lhq_status lhq_rep_single_install(lhq_rep_folder *r, lhq_report_result *res, lhq
                              strerror(errno));
     }
     char tmp[LHQ_REPORT_NAME_MAX + 1];
-    int fd = create_beside(pfd, t->name, tmp, sizeof tmp);
+    /* under the parent's lock: the pages a killed run left swept, ours made and
+     * locked (so no other run's sweep takes it) */
+    int fd = -1, lockfd = -1;
+    if (flock(pfd, LOCK_EX) == 0) {
+        sweep_pages(r, pfd);
+        fd = create_beside(pfd, t->name, tmp, sizeof tmp);
+        if (fd >= 0 && ((lockfd = dup(fd)) < 0 || flock(lockfd, LOCK_EX) != 0)) {
+            int e = errno;
+            close(fd);
+            unlinkat(pfd, tmp, 0);
+            fd = -1;
+            errno = e;
+        }
+        int e = errno;
+        flock(pfd, LOCK_UN);
+        errno = e;
+    }
     FILE *f = fd >= 0 ? fdopen(fd, "w") : NULL;
     lhq_status st = LHQ_OK;
     if (!f) {
@@ -267,6 +316,8 @@ lhq_status lhq_rep_single_install(lhq_rep_folder *r, lhq_report_result *res, lhq
             close(fd);
             unlinkat(pfd, tmp, 0);
         }
+        if (lockfd >= 0)
+            close(lockfd);
         close(pfd);
         free(page);
         return st;
@@ -304,6 +355,7 @@ lhq_status lhq_rep_single_install(lhq_rep_folder *r, lhq_report_result *res, lhq
         unlinkat(pfd, tmp, 0);
     else
         fsync(pfd); /* the rename, durable */
+    close(lockfd);
     close(pfd);
     if (!st)
         snprintf(res->index, sizeof res->index, "%s", t->target);
