@@ -259,7 +259,7 @@ static int mergeable_path(const char *s, size_t n, svg_path *p)
 static int same_key(const svg_path *a, const svg_path *b)
 {
     return a->sl == b->sl && memcmp(a->style, b->style, a->sl) == 0 && a->tl == b->tl &&
-           (!a->tr || memcmp(a->tr, b->tr, a->tl) == 0) && !a->tr == !b->tr;
+           !a->tr == !b->tr && (!a->tr || memcmp(a->tr, b->tr, a->tl) == 0);
 }
 
 static size_t put(char *out, size_t o, const char *s, size_t n)
@@ -321,7 +321,7 @@ static size_t group_tag(const char *s, size_t n, size_t *r, char *out, size_t o,
 size_t lhq_svg_merge(const char *s, size_t n, char *out)
 {
     size_t r = 0, o = 0;
-    svg_path pend;
+    svg_path pend = {NULL, NULL, NULL, 0, 0, 0, 0};
     int have = 0;
     svg_group g = {NULL, 0, 0};
     while (r < n) {
