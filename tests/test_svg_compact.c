@@ -111,6 +111,9 @@ static void test_round(void **state)
                 "<symbol id=\"g0-1\"/><use xlink:href=\"#g0-1\" x=\"1.01\" y=\"2\"/>"
                 "<g style=\"fill:rgb(12.156863%,0%,0%);stroke-width:0.5;\">"
                 "<text x=\"3.14\">3.14159 and 2.71828</text></g></svg>");
+    /* path data without separators: a number after its command letter */
+    check_round("<path d=\"M125.976562,958.078125L1.23456e-05-3.14159z\"/>",
+                "<path d=\"M125.98,958.08L1.23456e-05-3.14z\"/>");
     /* a number with an exponent is left as it is; trailing zeros go */
     check_round("<rect width=\"1.5e-07\" height=\"2.500000\"/>",
                 "<rect width=\"1.5e-07\" height=\"2.5\"/>");

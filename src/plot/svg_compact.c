@@ -155,6 +155,8 @@ size_t lhq_svg_round(char *s, size_t n)
                     s[w++] = 'g';
                     r += 6;
                 }
+                /* in path data a number may follow its command letter ("M1.5") */
+                int isd = namelen == 1 && s[name] == 'd';
                 char prev = c;
                 while (r < n && s[r] != c) {
                     char h = s[r];
@@ -162,7 +164,9 @@ size_t lhq_svg_round(char *s, size_t n)
                               ((h == '-' || h == '+') && r + 1 < n &&
                                (is_digit(s[r + 1]) ||
                                 (s[r + 1] == '.' && r + 2 < n && is_digit(s[r + 2]))));
-                    if (!plain && num && !is_word(prev)) {
+                    int after = !is_word(prev) || (isd && prev != '.' && prev != '_' &&
+                                                   !is_digit(prev));
+                    if (!plain && num && after) {
                         round_token(s, n, &r, &w);
                         prev = s[w - 1];
                     } else {
