@@ -43,16 +43,17 @@ foreach(t
     test_uncertainty
     test_blas_threads
     test_sweep
-    test_sweep_figures)
+    test_sweep_figures
+    test_svg_compact)
   add_executable(${t} ${t}.c)
   target_link_libraries(${t} PRIVATE lhq_testref)
-  if(t STREQUAL "test_report" OR t STREQUAL "test_report_page" OR t STREQUAL "test_sweep_figures" OR t STREQUAL "test_figures")
+  if(t STREQUAL "test_report" OR t STREQUAL "test_report_page" OR t STREQUAL "test_sweep_figures" OR t STREQUAL "test_figures" OR t STREQUAL "test_svg_compact")
     target_link_libraries(${t} PRIVATE loadhq_plot_static) # the report layer draws figures
   endif()
   if(t STREQUAL "test_figures")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src) # plot/fig_layout.h
   endif()
-  if(t STREQUAL "test_mach_tables" OR t STREQUAL "test_trimroute")
+  if(t STREQUAL "test_mach_tables" OR t STREQUAL "test_trimroute" OR t STREQUAL "test_svg_compact")
     target_include_directories(${t} PRIVATE ${PROJECT_SOURCE_DIR}/src) # model/mach_tables.h
   endif()
   add_test(NAME ${t} COMMAND ${t})
@@ -105,6 +106,11 @@ add_test(NAME cli_report
 add_test(NAME cli_report_any
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_any.sh $<TARGET_FILE:loadhq_cli>
           ${PROJECT_SOURCE_DIR}/data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+foreach(part a7d other race)
+  add_test(NAME cli_report_single_${part}
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_report_single.sh $<TARGET_FILE:loadhq_cli>
+            ${PROJECT_SOURCE_DIR}/data/a7d.yaml ${PROJECT_SOURCE_DIR}/data/f104a.yaml ${part})
+endforeach()
 add_test(NAME cli_envelope
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_envelope.sh $<TARGET_FILE:loadhq_cli>
           ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/data/a7d.yaml)
