@@ -178,6 +178,41 @@ static void test_paths(void **state)
 }
 
 /* a strip chart of a dense spiky signal, drawn, parsed, its numbers counted */
+/* A glyph's symbol as its path with the symbol's id (hand-worked); what is
+ * not exactly cairo's glyph symbol stays as it is. */
+static void check_glyphs(const char *in, const char *want)
+{
+    char buf[512];
+    size_t n = strlen(in);
+    assert_true(n < sizeof buf);
+    memcpy(buf, in, n + 1);
+    size_t m = lhq_svg_glyphs(buf, n);
+    buf[m] = '\0';
+    assert_string_equal(buf, want);
+}
+
+static void test_glyphs(void **state)
+{
+    (void)state;
+    check_glyphs("<defs><g><symbol overflow=\"visible\" id=\"g0-1\"><path style=\"stroke:none;\" "
+                 "d=\"M1 2l3 4z\" transform=\"scale(.1)\"/></symbol></g></defs>",
+                 "<defs><g><path id=\"g0-1\" style=\"stroke:none;\" d=\"M1 2l3 4z\" "
+                 "transform=\"scale(.1)\"/></g></defs>");
+    /* two in a row, and the text around them */
+    check_glyphs("a<symbol overflow=\"visible\" id=\"g1-0\"><path d=\"M0 0\"/></symbol>"
+                 "<symbol overflow=\"visible\" id=\"g1-1\"><path d=\"M1 1\"/></symbol>b",
+                 "a<path id=\"g1-0\" d=\"M0 0\"/><path id=\"g1-1\" d=\"M1 1\"/>b");
+    /* a symbol with a viewBox, two children, or cut short: unchanged */
+    const char *keep[] = {
+        "<symbol viewBox=\"0 0 1 1\" id=\"s\"><path d=\"M0 0\"/></symbol>",
+        "<symbol overflow=\"visible\" id=\"s\"><path d=\"M0 0\"/><path d=\"M1 1\"/></symbol>",
+        "<symbol overflow=\"visible\" id=\"s\"><path d=\"M0 0\"/>",
+        "<symbol overflow=\"visible\" id=\"s",
+    };
+    for (size_t i = 0; i < sizeof keep / sizeof keep[0]; i++)
+        check_glyphs(keep[i], keep[i]);
+}
+
 static void test_strip_svg(void **state)
 {
     (void)state;
@@ -216,7 +251,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_m4_spikes), cmocka_unit_test(test_round),
         cmocka_unit_test(test_merge),     cmocka_unit_test(test_paths),
-        cmocka_unit_test(test_strip_svg),
+        cmocka_unit_test(test_strip_svg), cmocka_unit_test(test_glyphs),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

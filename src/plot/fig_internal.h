@@ -40,6 +40,9 @@ size_t lhq_svg_merge(const char *s, size_t n, char *out);
  * glyph outlines in tenths, scaled by 0.1; white space between tags dropped.
  * The length written. */
 size_t lhq_svg_paths(const char *s, size_t n, char *out);
+/* Then each glyph's <symbol> as its <path> with the symbol's id (the same
+ * picture), in place; the new length. */
+size_t lhq_svg_glyphs(char *s, size_t n);
 
 /* The indices of the points of (x, y), x non-decreasing, that draw the same
  * polyline into `buckets` pixel columns (thin.c, M4: per column the first, the

@@ -116,7 +116,7 @@ static void sink_flush_svg(fig_sink *k)
     }
     k->buf = b;
     size_t m = lhq_svg_merge(b, n, out);
-    write_all(k, b, lhq_svg_paths(out, m, b));
+    write_all(k, b, lhq_svg_glyphs(b, lhq_svg_paths(out, m, b)));
     free(out);
 }
 

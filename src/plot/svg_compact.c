@@ -833,3 +833,59 @@ size_t lhq_svg_paths(const char *s, size_t n, char *out)
     }
     return w;
 }
+
+/* A glyph of cairo's, <symbol overflow="visible" id="I"><path .../></symbol>,
+ * as the path alone with the symbol's id: a <use> may reference any element,
+ * and a symbol without viewBox and with visible overflow only translates by
+ * the use's x, y, as a path does (SVG 1.1 5.6, 5.5).  In place; the new
+ * length.  About 35 bytes a glyph, a third of a figure's definitions. */
+size_t lhq_svg_glyphs(char *s, size_t n)
+{
+    static const char sym[] = "<symbol overflow=\"visible\" id=\"", end[] = "</symbol>";
+    const size_t ls = sizeof sym - 1, le = sizeof end - 1;
+    size_t r = 0, w = 0;
+    while (r < n) {
+        const char *p = r + ls <= n ? memchr(s + r, '<', n - r) : NULL;
+        size_t at = p ? (size_t)(p - s) : n;
+        memmove(s + w, s + r, at - r);
+        w += at - r;
+        r = at;
+        if (r >= n)
+            break;
+        /* <symbol overflow="visible" id="I"><path X/></symbol>, I without quotes */
+        size_t id = r + ls, q = id, pe = 0;
+        if (r + ls <= n && memcmp(s + r, sym, ls) == 0) {
+            while (q < n && s[q] != '"' && s[q] != '>')
+                q++;
+            if (q + 8 < n && memcmp(s + q, "\"><path ", 8) == 0) {
+                pe = q + 8;
+                while (pe < n && s[pe] != '>' && s[pe] != '<')
+                    pe++;
+            }
+        }
+        if (!pe || pe >= n || s[pe] != '>' || s[pe - 1] != '/' || pe + 1 + le > n ||
+            memcmp(s + pe + 1, end, le) != 0) {
+            s[w++] = s[r++]; /* anything else: as it is */
+            continue;
+        }
+        /* <path id="I" X/>: "<path id=\"" + I + "\" " + X + "/>" */
+        size_t il = q - id, xl = pe - (q + 8); /* X with its closing '/' */
+        char idb[64];
+        if (il >= sizeof idb) {
+            s[w++] = s[r++];
+            continue;
+        }
+        memcpy(idb, s + id, il);
+        size_t x0 = q + 8;
+        memcpy(s + w, "<path id=\"", 10);
+        w += 10;
+        memcpy(s + w, idb, il);
+        w += il;
+        s[w++] = '"';
+        s[w++] = ' ';
+        memmove(s + w, s + x0, xl + 1); /* X, "/>" */
+        w += xl + 1;
+        r = pe + 1 + le;
+    }
+    return w;
+}
