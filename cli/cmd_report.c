@@ -16,12 +16,18 @@ static void rep_help(void)
     puts("usage: loadhq report [FILE] [--n LIST] [--fcs LIST] [--out DIR] [--force]\n"
          "       loadhq report [FILE] [--n LIST] [--fcs LIST] --single-file PAGE.html\n"
          "\n"
-         "Writes DIR/index.html (default report/): trim (Tables 2-2, 2-4), the A and B\n"
-         "matrices, the modal characteristics (Table 3-1), eigenvectors with Argand\n"
-         "diagrams, the pole map, the seed's Bode figures F1-F46, the Table 3-7 time\n"
-         "histories, the MIL-F-8785C levels, the flight-test comparison and the\n"
-         "differences between loadhq's physics and the thesis's (riemer1984).  FILE\n"
-         "defaults to the package data/defaults.yaml names; --n and --fcs to the file's report: section (without\n"
+         "Writes DIR/index.html (default report/): handling qualities at a glance (the\n"
+         "worst MIL-F-8785C level per criterion, load factor and configuration; the\n"
+         "modes' trends with n), the steady-turn trim, the A and B matrices, the modal\n"
+         "characteristics and pole map, eigenvectors with Argand diagrams, Bode plots,\n"
+         "time histories, the MIL-F-8785C levels, the flight test (report.flight_test),\n"
+         "the non-linear trim and step rolls and an envelope sweep, as the package's\n"
+         "report: section asks (docs/report.md).  A package with report: riemer1984: true\n"
+         "(the A-7D's) also gets the thesis reproduction: its trim tables, Figures\n"
+         "F1-F46 and the differences between loadhq's physics and the thesis's.\n"
+         "A section that does not\n"
+         "apply is one line saying why.  FILE defaults to the package\n"
+         "data/defaults.yaml names; --n and --fcs to the file's report: section (without\n"
          "one: 1,2,3 and basic).  Figures are SVG files beside the page.  One progress\n"
          "line per stage on stderr.\n"
          "\n"
@@ -40,6 +46,7 @@ static void rep_help(void)
     /* tests/cli_help.sh runs each line */
     puts("\nExamples:\n"
          "  loadhq report data/a7d.yaml --out a7d-report   # a7d-report/index.html\n"
+         "  loadhq report data/f16.yaml --single-file f16-report.html   # one file\n"
          "  loadhq report data/nt33a.yaml --units si --out nt33a-report   # another aircraft");
 }
 
