@@ -52,6 +52,12 @@ sed 's/input: delta_ep,$/input: delta_xp,/' "$a7d" >"$tmp/bad2.yaml"
 expect 1 "presets.pitch-doublet.input: 'delta_xp' is not a pilot input" sim "$tmp/bad2.yaml" --preset bank-20
 sed 's/    full: cas-no-ay /    full: autopilot /' "$a7d" >"$tmp/bad3.yaml"
 expect 1 "flight_control.simulate_as.full: 'autopilot' is not a configuration" sim "$tmp/bad3.yaml" --preset bank-20
+# a preset name names figure files and is typed after --preset: a name that
+# HTML, a URL or a path would read is refused where the package is read
+for bad in 'p<script>' 'a/b' 'st&ep' 'x#y' 'pitch doublet'; do
+  sed "s|name: pitch-doublet,|name: '${bad//&/\\&}',|" "$a7d" >"$tmp/bad4.yaml" # & is sed's match
+  expect 1 "presets[0].name: '$bad' may hold only letters, digits, '_' and '-'" sim "$tmp/bad4.yaml" --preset bank-20
+done
 
 echo "$((n - fails))/$n preset checks passed"
 [ "$fails" -eq 0 ]

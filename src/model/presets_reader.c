@@ -64,6 +64,15 @@ static lhq_status read_preset(rd *r, const lhq_aircraft *ac, struct fy_node *m, 
     if ((st = lhq_yr_check_keys(r, m, field, keys)) ||
         (st = pstr(r, m, field, "name", REQUIRED, p->name)))
         return st;
+    /* a preset names the report's figure files and is typed after --preset:
+     * the configurations' alphabet (fcs_reader.c), nothing HTML, a URL or a
+     * path would read */
+    for (const char *c = p->name; *c; c++)
+        if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+              *c == '_' || *c == '-'))
+            return lhq_error_set(r->err, LHQ_EVALUE, "%s: %s.name: '%s' may hold only letters, "
+                                 "digits, '_' and '-' (it names figure files)", r->file, field,
+                                 p->name);
     snprintf(field, sizeof field, "presets.%s", p->name);
     if ((st = pword(r, m, field, "for", verbs, &verb)) ||
         (st = pword(r, m, field, "kind", kinds, &kind)))
