@@ -116,10 +116,30 @@ static lhq_status bode_figures(lhq_report_page *pg, const lhq_figure_list *fl, b
     const double l0 = log10(0.01), l1 = log10(100.0);
     for (int i = 0; i < BODE_NPTS; i++)
         w->om[i] = pow(10.0, l0 + (l1 - l0) * i / (BODE_NPTS - 1));
+    /* a fold per run of the list's figures on one configuration (the
+     * page's height: 46 figures a row each), closed */
     lhq_status st = LHQ_OK;
-    for (int k = 0; !st && k < fl->nfig; k++)
-        if (wanted(pg->ac, fl->fig[k].fcs))
+    for (int k = 0; !st && k < fl->nfig;) {
+        if (!wanted(pg->ac, fl->fig[k].fcs)) {
+            k++;
+            continue;
+        }
+        int end = k + 1;
+        while (end < fl->nfig && strcmp(fl->fig[end].fcs, fl->fig[k].fcs) == 0)
+            end++;
+        char id[32], summary[3 * LHQ_NAME_MAX + 64];
+        snprintf(id, sizeof id, "bode-fig-%d", k);
+        if (end - k == 1)
+            snprintf(summary, sizeof summary, "Figure %s, configuration %s (1 Bode plot)",
+                     fl->fig[k].id, fl->fig[k].fcs);
+        else
+            snprintf(summary, sizeof summary, "Figures %s-%s, configuration %s (%d Bode plots)",
+                     fl->fig[k].id, fl->fig[end - 1].id, fl->fig[k].fcs, end - k);
+        lhq_rep_fold_begin(pg, id, summary, 0);
+        for (; !st && k < end; k++)
             st = one_figure(pg, &fl->fig[k], compat, w, err);
+        lhq_rep_fold_end(pg);
+    }
     return st;
 }
 
@@ -305,6 +325,12 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
     for (int k = 0; !st && k < o->nf; k++) {
         for (int i = 0; i < 8 * o->ncases; i++)
             pk[i] = NAN;
+        /* a fold per configuration (the page's height), the first open */
+        char id[32], summary[LHQ_FCS_NAME + 96];
+        snprintf(id, sizeof id, "bode-cfg-%d", k);
+        snprintf(summary, sizeof summary, "Configuration %s: Bode plots of q, n_z, p and beta, "
+                 "and their peaks", o->fnames[k]);
+        lhq_rep_fold_begin(pg, id, summary, k == 0);
         fputs("<p>Configuration <b>", h);
         lhq_rep_esc(h, o->fnames[k]);
         fputs("</b>:</p>\n", h);
@@ -318,6 +344,7 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
         lhq_rep_grid_end(pg);
         if (!st)
             peaks_table(pg, k, w);
+        lhq_rep_fold_end(pg);
     }
     free(w);
     free(pk);

@@ -24,7 +24,7 @@ static lhq_status failed(const char *section, const lhq_error *e, lhq_error *err
 static void ev_table(FILE *h, const lhq_point *p, const char *fname, const lhq_mode *md,
                      const lhq_eigvec *ev)
 {
-    fprintf(h, "<p>%s, n = %g g, fcs ", lhq_mode_name(md->kind), p->trim.n);
+    fprintf(h, "<div><p>%s, n = %g g, fcs ", lhq_mode_name(md->kind), p->trim.n);
     lhq_rep_esc(h, fname);
     fprintf(h, ": lambda = %.4f %+.4fi, normalized by ", md->re, md->im);
     lhq_rep_esc(h, p->model.x[ev->ref].name);
@@ -37,7 +37,7 @@ static void ev_table(FILE *h, const lhq_point *p, const char *fname, const lhq_m
                    "<td class=\"n\">%05.1f</td></tr>\n",
                 nz(ev->re[s]), nz(ev->im[s]), ev->mag[s], ev->phase_deg[s]);
     }
-    fputs("</table>\n", h);
+    fputs("</table></div>\n", h);
 }
 
 /* The Argand figure of one mode: a panel per case, configurations down. */
@@ -97,8 +97,21 @@ lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err)
     fputs("<p>", h);
     lhq_rep_esc(h, pg->ac->name);
     fprintf(h, " — mode eigenvectors (compat: %s)</p>\n", lhq_compat_name(o->compat));
+    /* a fold per case (the page's height: five or six tables a case), closed,
+     * its four-column tables side by side */
     for (int i = 0; i < o->ncases * o->nf; i++) {
         const lhq_point *p = &pg->pts[i];
+        int nm = 0;
+        for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
+            nm += lhq_modes_find(&p->modal, kinds[k]) != NULL;
+        if (!nm)
+            continue;
+        char id[32], summary[LHQ_FCS_NAME + 80];
+        snprintf(id, sizeof id, "eigvec-%d", i);
+        snprintf(summary, sizeof summary, "Eigenvectors at n = %g g, %s (%d mode%s)", p->trim.n,
+                 o->fnames[i % o->nf], nm, nm == 1 ? "" : "s");
+        lhq_rep_fold_begin(pg, id, summary, 0);
+        lhq_rep_tgrid_begin(pg);
         for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
             const lhq_mode *md = lhq_modes_find(&p->modal, kinds[k]);
             lhq_eigvec ev;
@@ -109,6 +122,8 @@ lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err)
                 return failed("eigenvectors", &e, err);
             ev_table(h, p, o->fnames[i % o->nf], md, &ev);
         }
+        lhq_rep_grid_end(pg);
+        lhq_rep_fold_end(pg);
     }
     /* the oscillatory modes of the seed's Argand diagrams */
     static const lhq_mode_kind ag[3] = {LHQ_MODE_PHUGOID, LHQ_MODE_SHORT_PERIOD,

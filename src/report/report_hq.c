@@ -69,13 +69,19 @@ void lhq_rep_level_legend(FILE *h)
           "<span><span class=\"lv l0\">-</span> not rated</span></div>\n", h);
 }
 
-static void levels_table(FILE *h, const lhq_hq_eval *ev, double n, const char *fname)
+/* a fold per case (the page's height; the summary at the top has the
+ * worst levels), closed, its summary the case's overall level */
+static void levels_table(lhq_report_page *pg, int i, const lhq_hq_eval *ev, double n,
+                         const char *fname)
 {
-    fprintf(h, "<h3>n = %g g, configuration ", n);
-    lhq_rep_esc(h, fname);
-    fprintf(h, ": overall Level %d%s</h3>\n<table><tr><th>criterion</th><th>paragraph</th>"
-               "<th>quantity</th><th>value</th><th>level</th><th>decided by</th></tr>\n",
-            ev->overall, ev->overall == 4 ? " (worse than Level 3)" : "");
+    FILE *h = pg->html;
+    char id[32], summary[LHQ_FCS_NAME + 96];
+    snprintf(id, sizeof id, "hq-case-%d", i);
+    snprintf(summary, sizeof summary, "n = %g g, configuration %s: overall Level %d%s", n, fname,
+             ev->overall, ev->overall == 4 ? " (worse than Level 3)" : "");
+    lhq_rep_fold_begin(pg, id, summary, 0);
+    fputs("<table><tr><th>criterion</th><th>paragraph</th>"
+          "<th>quantity</th><th>value</th><th>level</th><th>decided by</th></tr>\n", h);
     for (int k = 0; k < ev->n; k++) {
         const lhq_hq_result *r = &ev->r[k];
         /* a criterion whose mode was not found has no value (NaN): '-', never
@@ -96,6 +102,7 @@ static void levels_table(FILE *h, const lhq_hq_eval *ev, double n, const char *f
         fprintf(h, "%s</td></tr>\n", r->confirmed ? "" : " (unconfirmed)");
     }
     fputs("</table>\n", h);
+    lhq_rep_fold_end(pg);
 }
 
 static void pcell(FILE *h, double v, int prec)
@@ -227,7 +234,7 @@ static lhq_status hq_body(lhq_report_page *pg, lhq_hqparams *hs, lhq_hq_eval *ev
             lhq_class_name(rt->cls), 'A' + rt->cat, rt->from, lhq_compat_name(o->compat));
     lhq_rep_level_legend(h);
     for (int i = 0; i < o->ncases * o->nf; i++)
-        levels_table(h, &ev[i], pg->pts[i].trim.n, o->fnames[i % o->nf]);
+        levels_table(pg, i, &ev[i], pg->pts[i].trim.n, o->fnames[i % o->nf]);
     char path[LHQ_REPORT_PATH_MAX];
     if (lhq_rep_fig_path(pg, path, sizeof path, "short-period-cap.svg", &e) ||
         cap_chart(pg, hs, rt->cls, rt->cat, path, &e))

@@ -109,7 +109,18 @@ static const char page_css[] =
     ".grid{display:grid;grid-template-columns:minmax(0,1fr);gap:0 16px;align-items:start}"
     "@media (min-width:1000px){.grid{grid-template-columns:repeat(2,minmax(0,1fr))}"
     ".grid figure.wide{grid-column:1/-1}}"
-    "@media print{nav.toc{display:none}body{max-width:none;margin:0;padding:0;color:#000;"
+    "details.fold{border:1px solid #cfd8e3;border-radius:4px;margin:.4em 0;padding:0 .6em}"
+    "details.fold>summary{cursor:pointer;padding:.35em 0;font-weight:600;color:#1f4e79}"
+    "details.fold[open]>summary{border-bottom:1px solid #e1e6ed;margin-bottom:.4em}"
+    ".tgrid{display:grid;grid-template-columns:repeat(auto-fill,minmax(330px,1fr));gap:0 16px;"
+    "align-items:start}.tgrid>div{min-width:0}.tgrid p{margin:.5em 0 .2em;font-size:13px}"
+    "@media print{nav.toc{display:none}"
+    /* a printed report holds everything: a closed fold's content is shown
+     * (::details-content, Chromium 131+) and the beforeprint handler opens
+     * every fold for browsers without it */
+    "details.fold{border:none;padding:0}details.fold>summary{list-style:none;color:#000}"
+    "details::details-content{content-visibility:visible;display:contents}"
+    ".tgrid{display:block}body{max-width:none;margin:0;padding:0;color:#000;"
     "background:#fff;font-size:11pt}a{color:inherit;text-decoration:none}"
     "h2{break-before:page;border-bottom:1px solid #000}h2#glance{break-before:auto}"
     "h2,h3{break-after:avoid}figure,tr{break-inside:avoid}"
@@ -120,6 +131,17 @@ static const char page_css[] =
     "th,td.n{white-space:normal}th{background:#fff}tr:nth-child(even) td{background:#fff}"
     ".grid{display:block}figure img{border:none;max-height:24cm;width:auto}"
     "code,pre{background:#fff}}";
+
+/* Printing opens every fold and closing the print dialog restores those the
+ * reader had closed (the HTML standard's beforeprint / afterprint events,
+ * as the body's window event handlers: the page has no <script> element);
+ * without script a fold still opens by clicking and the print style sheet
+ * shows its content. */
+static const char print_js[] =
+    " onbeforeprint=\"document.querySelectorAll('details:not([open])').forEach(function(d)"
+    "{d.open=true;d.setAttribute('data-print','')})\""
+    " onafterprint=\"document.querySelectorAll('details[data-print]').forEach(function(d)"
+    "{d.open=false;d.removeAttribute('data-print')})\"";
 
 /* The table of contents: the sections the page writes, in the order of
  * report.c's list; the differences from the thesis only when the package
@@ -151,7 +173,7 @@ void lhq_rep_head(lhq_report_page *pg)
                "<meta name=\"viewport\" content=\"width=device-width,initial-scale=1\">"
                "<title>loadhq report: ");
     lhq_rep_esc(h, pg->ac->name);
-    fprintf(h, "</title><style>%s</style></head><body>\n", page_css);
+    fprintf(h, "</title><style>%s</style></head><body%s>\n", page_css, print_js);
     fputs("<h1>loadhq report: ", h);
     lhq_rep_esc(h, pg->ac->name);
     fprintf(h, "</h1>\n<p>Data package <code>");
@@ -260,4 +282,24 @@ void lhq_rep_grid_begin(lhq_report_page *pg)
 void lhq_rep_grid_end(lhq_report_page *pg)
 {
     fputs("</div>\n", pg->html);
+}
+
+void lhq_rep_tgrid_begin(lhq_report_page *pg)
+{
+    fputs("<div class=\"tgrid\">\n", pg->html);
+}
+
+void lhq_rep_fold_begin(lhq_report_page *pg, const char *id, const char *summary, int open)
+{
+    FILE *h = pg->html;
+    fputs("<details class=\"fold\" id=\"", h);
+    lhq_rep_esc(h, id);
+    fputs(open ? "\" open><summary>" : "\"><summary>", h);
+    lhq_rep_esc(h, summary);
+    fputs("</summary>\n", h);
+}
+
+void lhq_rep_fold_end(lhq_report_page *pg)
+{
+    fputs("</details>\n", pg->html);
 }

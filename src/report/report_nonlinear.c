@@ -254,9 +254,18 @@ static lhq_status one_roll(lhq_report_page *pg, const lhq_preset *pr, int k, int
         st = lhq_rep_fig_path(pg, path, sizeof path, name, e);
     if (!st)
         st = lhq_rep_nl_summarize(&w->run, path, &w->sm, e);
-    if (!st)
-        roll_table(pg->html, &w->sm, k, i);
-    return st ? st : lhq_rep_img(pg, name, alt, "49%", e);
+    if (st)
+        return st;
+    /* a fold per roll (the page's height), the first open */
+    char id[32], summary[LHQ_NAME_MAX + 96];
+    snprintf(id, sizeof id, "nlroll-fold-%d-%d", k, i);
+    snprintf(summary, sizeof summary, "Step roll: configuration %s, n = %g g (table and figure)",
+             fcn, g);
+    lhq_rep_fold_begin(pg, id, summary, k == 0 && i == 0);
+    roll_table(pg->html, &w->sm, k, i);
+    st = lhq_rep_img(pg, name, alt, "49%", e);
+    lhq_rep_fold_end(pg);
+    return st;
 }
 
 static lhq_status nl_rolls(lhq_report_page *pg, lhq_error *e)

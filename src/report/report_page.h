@@ -88,5 +88,14 @@ lhq_status lhq_rep_sec_glance(lhq_report_page *pg, lhq_error *err);
 /* report_html.c: a grid of figures (lhq_rep_img inside it) */
 void lhq_rep_grid_begin(lhq_report_page *pg);
 void lhq_rep_grid_end(lhq_report_page *pg);
+/* report_html.c: a fold (issue 14, the page's height): a <details> with id
+ * (unique on the page: the caller builds it from its section and indices,
+ * never from a name) whose <summary> says what is inside (HTML-escaped);
+ * closed unless open.  Without script it opens by clicking; printing opens
+ * every fold (the head's beforeprint handler and print style sheet). */
+void lhq_rep_fold_begin(lhq_report_page *pg, const char *id, const char *summary, int open);
+void lhq_rep_fold_end(lhq_report_page *pg);
+/* a grid of narrow tables side by side (the eigenvectors' four columns) */
+void lhq_rep_tgrid_begin(lhq_report_page *pg);
 
 #endif

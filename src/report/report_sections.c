@@ -197,6 +197,11 @@ lhq_status lhq_rep_sec_matrices(lhq_report_page *pg, lhq_error *err)
          * page's second work point (its model is rebuilt by the next section that uses it) */
         lhq_ss_units(&p->model, pg->o->units, &pg->work[1].model);
         const lhq_ss *ss = &pg->work[1].model;
+        /* a fold per load factor (the page's height), the first open */
+        char id[32], summary[64];
+        snprintf(id, sizeof id, "matrices-%d", i);
+        snprintf(summary, sizeof summary, "A and B at n = %g g", t->n);
+        lhq_rep_fold_begin(pg, id, summary, i == 0);
         fputs("<p>", h);
         lhq_rep_esc(h, ac->name);
         fprintf(h, " — A and B matrices at n = %g g, fcs basic (compat: %s)<br>\n"
@@ -207,6 +212,7 @@ lhq_status lhq_rep_sec_matrices(lhq_report_page *pg, lhq_error *err)
                ss->x, ss->x);
         matrix(h, "B-MATRIX (row: state derivative; column: input, unit)", ss->B, ss->nx, ss->nu,
                ss->x, ss->u);
+        lhq_rep_fold_end(pg);
     }
     return LHQ_OK;
 }

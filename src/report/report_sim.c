@@ -308,14 +308,31 @@ lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
     sim_work *w = malloc(sizeof *w);
     lhq_error e;
     lhq_status st = w ? inputs_table(pg, w, &e) : lhq_error_set(&e, LHQ_ENOMEM, "out of memory");
+    /* a fold per preset and configuration (the page's height: a figure a
+     * run), closed */
     for (int fi = 0; !st && fi < pg->o->nf; fi++)
         for (int h = 0; !st && h < ac->report.nhist; h++) {
             const lhq_preset *pr;
             st = lhq_preset_find(&ac->presets, ac->source, LHQ_PRESET_FOR_SIM,
                                  ac->report.hist[h].preset, &pr, &e);
-            for (int i = 0; !st && i < ac->report.hist[h].nn; i++)
+            if (st)
+                break;
+            const int nn = ac->report.hist[h].nn;
+            char id[32], summary[LHQ_NAME_MAX + LHQ_FCS_NAME + 200];
+            int a = snprintf(summary, sizeof summary, "Time histories: %s, configuration %s, "
+                             "n = ", pr->name, pg->o->fnames[fi]);
+            for (int i = 0; i < nn && a > 0 && (size_t)a < sizeof summary; i++)
+                a += snprintf(summary + a, sizeof summary - (size_t)a, "%s%g", i ? ", " : "",
+                              ac->report.hist[h].n[i]);
+            if (a > 0 && (size_t)a < sizeof summary)
+                snprintf(summary + a, sizeof summary - (size_t)a, " g (%d figure%s)", nn,
+                         nn == 1 ? "" : "s");
+            snprintf(id, sizeof id, "sim-%d-%d", fi, h);
+            lhq_rep_fold_begin(pg, id, summary, 0);
+            for (int i = 0; !st && i < nn; i++)
                 st = one_run(pg, pr, fi, ac->report.hist[h].n[i], ac->report.hist[h].duration,
                              w, &e);
+            lhq_rep_fold_end(pg);
         }
     free(w);
     if (st)
