@@ -7,8 +7,14 @@
 #     <= clientWidth); if it does, the widest element that sticks out (and is
 #     not inside a box that scrolls or clips) is named,
 #   - the sections are there;
+#   - the page is not endless: its height (document.documentElement.scrollHeight,
+#     every fold as the page opens it) is printed and must not exceed
+#     MAX_HEIGHT_PX (default 60000; the A-7D's is about 30,000 at 1400 px);
+#   - every fold (<details>) has a summary and the beforeprint event opens
+#     them all (the page's print handler), afterprint closing them again;
 # then screenshots at both widths, and, when this Chromium can print, a PDF
-# under print emulation that must be a non-empty PDF.  The screenshots and
+# under print emulation that must be a non-empty PDF with as many pages as
+# the same page with every fold open (a printed report holds everything).  The screenshots and
 # the PDF go beside the report folder, as REPORT_DIR.screenshot-1400.png,
 # REPORT_DIR.screenshot-800.png and REPORT_DIR.print.pdf: a file left inside
 # the folder would make it no longer a loadhq report, which the next
@@ -39,11 +45,13 @@ dir=$(cd "$dir" && pwd)
 # could take the folder for a report.
 check="$dir/.browser-check.html"
 log=$(mktemp)
-trap 'rm -f "$check" "$log"' EXIT
+opened="$dir/.browser-check-open.html"
+trap 'rm -f "$check" "$opened" "$log"' EXIT
 flags=(--headless --no-sandbox --disable-gpu --hide-scrollbars --allow-file-access-from-files
        --virtual-time-budget=30000)
 status=0
 min_images=${MIN_IMAGES:-10}
+max_height=${MAX_HEIGHT_PX:-60000}
 
 # One width: a page that loads the report in a frame WIDTH px wide and
 # inspects it once every figure has loaded or failed.
@@ -90,7 +98,20 @@ document.getElementById('f').addEventListener('load', function () {
         var c = figs[f].querySelector('figcaption'), g = figs[f].querySelector('img');
         if (!c || !c.textContent.trim() || !g || !g.getAttribute('alt')) nocap++;
       }
-      out.textContent = 'images=' + im.length + ' broken=' + bad.length +
+      var folds = d.querySelectorAll('details'), nosum = 0, shut = 0, reclosed = 0;
+      var height = de.scrollHeight;
+      for (var q = 0; q < folds.length; q++) {
+        var su = folds[q].querySelector(':scope > summary');
+        if (!su || !su.textContent.trim()) nosum++;
+      }
+      var was = Array.prototype.map.call(folds, function (x) { return x.open; });
+      w.dispatchEvent(new w.Event('beforeprint'));
+      for (var q = 0; q < folds.length; q++) if (!folds[q].open) shut++;
+      w.dispatchEvent(new w.Event('afterprint'));
+      for (var q = 0; q < folds.length; q++) if (folds[q].open !== was[q]) reclosed++;
+      out.textContent = 'height=' + height + ' folds=' + folds.length + ' unsummarized=' + nosum +
+        ' closed-in-print=' + shut + ' not-restored=' + reclosed +
+        ' images=' + im.length + ' broken=' + bad.length +
         ' sections=' + d.querySelectorAll('h2').length + ' scroll=' + sw + ' client=' + cw +
         ' uncaptioned=' + nocap + ' outside-figure=' + d.querySelectorAll('img:not(figure img)').length +
         (bad.length ? ' first-broken=' + bad[0] : '') +
@@ -116,10 +137,20 @@ for width in 1400 800; do
         "file://$dir/index.html" >/dev/null 2>&1 || true
     echo "headless Chromium at $width px: $result console-messages=$console screenshot=$shot"
     case "$result" in
-        images=*' end') ;;
+        height=*' end') ;;
         *) echo "FAIL: the report did not load at $width px" >&2; status=1; continue ;;
     esac
-    n_img=$(field " $result" images); broken=$(field "$result" broken)
+    height=$(field " $result" height); nosum=$(field "$result" unsummarized)
+    shut=$(field "$result" closed-in-print); restored=$(field "$result" not-restored)
+    if [ "$height" -gt "$max_height" ]; then
+        echo "FAIL: the page is $height px tall at $width px (MAX_HEIGHT_PX $max_height)" >&2
+        status=1
+    fi
+    if [ "$nosum" -ne 0 ] || [ "$shut" -ne 0 ] || [ "$restored" -ne 0 ]; then
+        echo "FAIL: folds: $nosum without a summary, $shut not opened by beforeprint," \
+             "$restored not as before after afterprint" >&2; status=1
+    fi
+    n_img=$(field "$result" images); broken=$(field "$result" broken)
     sections=$(field "$result" sections); sw=$(field "$result" scroll); cw=$(field "$result" client)
     nocap=$(field "$result" uncaptioned); bare=$(field "$result" outside-figure)
     if [ "$broken" -ne 0 ]; then
@@ -150,8 +181,26 @@ rm -f "$pdf"
 # (every headless Chromium since 59 has --print-to-pdf).
 timeout 120 "$browser" "${flags[@]}" --no-pdf-header-footer --print-to-pdf="$pdf" \
     "file://$dir/index.html" >/dev/null 2>&1 || true
+# The pages of a PDF: Chromium's writer gives each page object "/Type /Page".
+pages() { grep -ac '/Type */Page\b' "$1" || true; }
 if [ -s "$pdf" ] && [ "$(head -c 5 "$pdf")" = "%PDF-" ]; then
-    echo "print emulation: $pdf ($(stat -c %s "$pdf") bytes)"
+    # Everything printed: the same page with every fold open (the open
+    # attribute on each <details>, the page's own handler and print style
+    # sheet aside) must not print more pages.  Closed and unprinted, the
+    # A-7D's folds would leave 32 of its 125 pages.
+    sed 's/<details class="fold" id="\([^"]*\)">/<details class="fold" id="\1" open>/g' \
+        "$dir/index.html" >"$opened"
+    ref="$dir.print-open.pdf"
+    rm -f "$ref"
+    timeout 120 "$browser" "${flags[@]}" --no-pdf-header-footer --print-to-pdf="$ref" \
+        "file://$opened" >/dev/null 2>&1 || true
+    np=$(pages "$pdf"); nr=$(pages "$ref")
+    rm -f "$ref"
+    echo "print emulation: $pdf ($(stat -c %s "$pdf") bytes, $np pages; every fold open: $nr pages)"
+    if [ "$nr" -eq 0 ] || [ "$np" -lt "$nr" ]; then
+        echo "FAIL: the printed page leaves out folded content ($np pages, $nr with every" \
+             "fold open)" >&2; status=1
+    fi
 else
     echo "FAIL: --print-to-pdf wrote no PDF ($pdf)" >&2; status=1
 fi
