@@ -227,6 +227,92 @@ static void check_figures(const page *pg)
     assert_int_equal(nfig, nimg);
 }
 
+/* The folds (the page's height): every <details> is one of the page's
+ * folds, not nested, with a <summary> that says something and content after
+ * it; every id on the page is unique; the folds per section are what the
+ * package asks for (counted from ac->report, not from the page): a fold per
+ * load factor of report.matrices_n (the first open), per configuration of
+ * the Bode pairs (the first open), per preset and configuration of the time
+ * histories, per case of the levels and at most one per case of the
+ * eigenvectors; printing opens them (the body's beforeprint handler and the
+ * print style sheet). */
+static void check_folds(const lhq_aircraft *ac, const char *html)
+{
+    int nmat = 0, nbode = 0, nsim = 0, nhq = 0, neig = 0, nfold = 0;
+    for (const char *d = strstr(html, "<details"); d; d = strstr(d + 1, "<details")) {
+        char id[64], rest[8];
+        assert_int_equal(sscanf(d, "<details class=\"fold\" id=\"%63[^\"]\"%7[^>]", id, rest) >= 1,
+                         1);
+        const char *gt = strchr(d, '>');
+        assert_non_null(gt);
+        const int open = strncmp(gt - 6, "\" open", 6) == 0;
+        assert_true(open || gt[-1] == '"');
+        assert_int_equal(strncmp(gt + 1, "<summary>", 9), 0);
+        const char *se = strstr(gt, "</summary>"), *end = strstr(gt, "</details>"),
+                   *next = strstr(gt, "<details");
+        assert_true(se && end && se < end && (!next || end < next));
+        int text = 0;
+        for (const char *c = gt + 10; c < se; c++)
+            text |= *c != ' ' && *c != '\n' && *c != '\t';
+        assert_true(text);
+        assert_null(memchr(gt + 10, '<', (size_t)(se - gt - 10))); /* plain text */
+        const char *body = se + 10;
+        while (body < end && (*body == '\n' || *body == ' '))
+            body++;
+        assert_true(body < end && *body == '<');
+        int k = -1, j = -1;
+        if (sscanf(id, "matrices-%d", &k) == 1) {
+            assert_int_equal(k, nmat); /* in report.matrices_n's order */
+            assert_int_equal(open, k == 0);
+            nmat++;
+        } else if (sscanf(id, "bode-cfg-%d", &k) == 1) {
+            assert_int_equal(open, k == 0);
+            nbode++;
+        } else if (sscanf(id, "sim-%d-%d", &k, &j) == 2) {
+            assert_false(open);
+            nsim++;
+        } else if (sscanf(id, "hq-case-%d", &k) == 1) {
+            assert_false(open);
+            nhq++;
+        } else if (sscanf(id, "eigvec-%d", &k) == 1) {
+            assert_false(open);
+            neig++;
+        }
+        nfold++;
+    }
+    int hist = 0;
+    for (int h = 0; h < ac->report.nhist; h++)
+        hist += ac->report.hist[h].nn > 0;
+    assert_int_equal(nmat, ac->report.nmatrices_n);
+    assert_int_equal(nbode, NF);
+    assert_true(hist > 0); /* the A-7D names its time histories */
+    assert_int_equal(nsim, NF * hist);
+    assert_true(neig >= 1 && neig <= NN * NF);
+    if (strstr(html, "glance-levels"))
+        assert_int_equal(nhq, NN * NF);
+    assert_int_equal(nfold, nmat + nbode + nsim + nhq + neig);
+    /* ids unique on the whole page */
+    enum { MAXID = 1024 };
+    char(*ids)[64] = malloc(MAXID * sizeof *ids);
+    assert_non_null(ids);
+    int nid = 0;
+    for (const char *a = strstr(html, " id=\""); a; a = strstr(a + 1, " id=\"")) {
+        assert_true(nid < MAXID);
+        assert_int_equal(sscanf(a, " id=\"%63[^\"]\"", ids[nid]), 1);
+        for (int q = 0; q < nid; q++)
+            if (strcmp(ids[q], ids[nid]) == 0)
+                fail_msg("id '%s' twice on the page", ids[nid]);
+        nid++;
+    }
+    free(ids);
+    /* printing opens every fold */
+    assert_non_null(strstr(html, "<body onbeforeprint=\"document.querySelectorAll('details:not("
+                                 "[open])')"));
+    const char *pr = strstr(html, "@media print{"), *sty = strstr(html, "</style>");
+    const char *dc = pr ? strstr(pr, "details::details-content{content-visibility:visible;") : NULL;
+    assert_true(pr && sty && dc && dc < sty);
+}
+
 static void test_page(void **state)
 {
     (void)state;
@@ -245,6 +331,7 @@ static void test_page(void **state)
     check_levels(ac, pg.html, LHQ_CLASS_IV, LHQ_CAT_A);
     assert_non_null(strstr(pg.html, "Class IV, Category A (from the package's handling_qualities)"));
     check_figures(&pg);
+    check_folds(ac, pg.html);
     /* the trends: one figure per configuration, in the summary's grid */
     const char *g = strstr(pg.html, "<h2 id=\"glance\">");
     const char *trim = strstr(pg.html, "<h2 id=\"trim\">");
@@ -287,6 +374,7 @@ static void test_page(void **state)
     assert_null(strstr(pg.html, "glance-levels"));
     assert_non_null(strstr(g, "<img src=\"trend-basic.svg\""));
     check_figures(&pg);
+    check_folds(ac, pg.html);
     drop_page(&pg);
     free(ac);
 }
