@@ -9,7 +9,7 @@
 #   - the sections are there;
 #   - the page is not endless: its height (document.documentElement.scrollHeight,
 #     every fold as the page opens it) is printed and must not exceed
-#     MAX_HEIGHT_PX (default 60000; the A-7D's is about 30,000 at 1400 px);
+#     MAX_HEIGHT_PX (default 60000; the A-7D's is about 28,000 at 1400 px);
 #   - every fold (<details>) has a summary and the beforeprint event opens
 #     them all (the page's print handler), afterprint closing them again;
 # then screenshots at both widths, and, when this Chromium can print, a PDF

@@ -116,28 +116,36 @@ static lhq_status bode_figures(lhq_report_page *pg, const lhq_figure_list *fl, b
     const double l0 = log10(0.01), l1 = log10(100.0);
     for (int i = 0; i < BODE_NPTS; i++)
         w->om[i] = pow(10.0, l0 + (l1 - l0) * i / (BODE_NPTS - 1));
-    /* a fold per run of the list's figures on one configuration (the
-     * page's height: 46 figures a row each), closed */
+    /* a fold per configuration (the page's height: 46 figures a row each;
+     * the list alternates configurations), closed, the figures in the
+     * list's order within it; the summary names every figure it holds */
     lhq_status st = LHQ_OK;
-    for (int k = 0; !st && k < fl->nfig;) {
-        if (!wanted(pg->ac, fl->fig[k].fcs)) {
-            k++;
+    for (int k = 0; !st && k < fl->nfig; k++) {
+        const char *fcs = fl->fig[k].fcs;
+        int seen = !wanted(pg->ac, fcs), nf = 0;
+        for (int j = 0; !seen && j < k; j++)
+            seen = strcmp(fl->fig[j].fcs, fcs) == 0;
+        if (seen)
             continue;
-        }
-        int end = k + 1;
-        while (end < fl->nfig && strcmp(fl->fig[end].fcs, fl->fig[k].fcs) == 0)
-            end++;
-        char id[32], summary[3 * LHQ_NAME_MAX + 64];
+        char id[32], list[1024] = "";
+        size_t a = 0;
+        for (int j = k; j < fl->nfig; j++)
+            if (strcmp(fl->fig[j].fcs, fcs) == 0) {
+                if (a + strlen(fl->fig[j].id) + 8 < sizeof list)
+                    a += (size_t)snprintf(list + a, sizeof list - a, "%s%s", nf ? ", " : "",
+                                          fl->fig[j].id);
+                else if (!strstr(list, ", ..."))
+                    a += (size_t)snprintf(list + a, sizeof list - a, ", ...");
+                nf++;
+            }
+        char summary[sizeof list + LHQ_NAME_MAX + 64];
+        snprintf(summary, sizeof summary, "Configuration %s: %d Bode plot%s (%s %s)", fcs, nf,
+                 nf == 1 ? "" : "s", nf == 1 ? "Figure" : "Figures", list);
         snprintf(id, sizeof id, "bode-fig-%d", k);
-        if (end - k == 1)
-            snprintf(summary, sizeof summary, "Figure %s, configuration %s (1 Bode plot)",
-                     fl->fig[k].id, fl->fig[k].fcs);
-        else
-            snprintf(summary, sizeof summary, "Figures %s-%s, configuration %s (%d Bode plots)",
-                     fl->fig[k].id, fl->fig[end - 1].id, fl->fig[k].fcs, end - k);
         lhq_rep_fold_begin(pg, id, summary, 0);
-        for (; !st && k < end; k++)
-            st = one_figure(pg, &fl->fig[k], compat, w, err);
+        for (int j = k; !st && j < fl->nfig; j++)
+            if (strcmp(fl->fig[j].fcs, fcs) == 0)
+                st = one_figure(pg, &fl->fig[j], compat, w, err);
         lhq_rep_fold_end(pg);
     }
     return st;
