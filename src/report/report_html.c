@@ -112,8 +112,9 @@ static const char page_css[] =
     "details.fold{border:1px solid #cfd8e3;border-radius:4px;margin:.4em 0;padding:0 .6em}"
     "details.fold>summary{cursor:pointer;padding:.35em 0;font-weight:600;color:#1f4e79}"
     "details.fold[open]>summary{border-bottom:1px solid #e1e6ed;margin-bottom:.4em}"
-    ".tgrid{display:grid;grid-template-columns:repeat(auto-fill,minmax(330px,1fr));gap:0 16px;"
+    ".tgrid{display:grid;grid-template-columns:repeat(auto-fill,minmax(420px,1fr));gap:0 16px;"
     "align-items:start}.tgrid>div{min-width:0}.tgrid p{margin:.5em 0 .2em;font-size:13px}"
+    ".tgrid th{white-space:normal}"
     "@media print{nav.toc{display:none}"
     /* a printed report holds everything: a closed fold's content is shown
      * (::details-content, Chromium 131+) and the beforeprint handler opens
