@@ -116,10 +116,38 @@ static lhq_status bode_figures(lhq_report_page *pg, const lhq_figure_list *fl, b
     const double l0 = log10(0.01), l1 = log10(100.0);
     for (int i = 0; i < BODE_NPTS; i++)
         w->om[i] = pow(10.0, l0 + (l1 - l0) * i / (BODE_NPTS - 1));
+    /* a fold per configuration (the page's height: 46 figures a row each;
+     * the list alternates configurations), closed, the figures in the
+     * list's order within it; the summary names every figure it holds */
     lhq_status st = LHQ_OK;
-    for (int k = 0; !st && k < fl->nfig; k++)
-        if (wanted(pg->ac, fl->fig[k].fcs))
-            st = one_figure(pg, &fl->fig[k], compat, w, err);
+    for (int k = 0; !st && k < fl->nfig; k++) {
+        const char *fcs = fl->fig[k].fcs;
+        int seen = !wanted(pg->ac, fcs), nf = 0;
+        for (int j = 0; !seen && j < k; j++)
+            seen = strcmp(fl->fig[j].fcs, fcs) == 0;
+        if (seen)
+            continue;
+        char id[32], list[1024] = "";
+        size_t a = 0;
+        for (int j = k; j < fl->nfig; j++)
+            if (strcmp(fl->fig[j].fcs, fcs) == 0) {
+                if (a + strlen(fl->fig[j].id) + 8 < sizeof list)
+                    a += (size_t)snprintf(list + a, sizeof list - a, "%s%s", nf ? ", " : "",
+                                          fl->fig[j].id);
+                else if (!strstr(list, ", ..."))
+                    a += (size_t)snprintf(list + a, sizeof list - a, ", ...");
+                nf++;
+            }
+        char summary[sizeof list + LHQ_NAME_MAX + 64];
+        snprintf(summary, sizeof summary, "Configuration %s: %d Bode plot%s (%s %s)", fcs, nf,
+                 nf == 1 ? "" : "s", nf == 1 ? "Figure" : "Figures", list);
+        snprintf(id, sizeof id, "bode-fig-%d", k);
+        lhq_rep_fold_begin(pg, id, summary, 0);
+        for (int j = k; !st && j < fl->nfig; j++)
+            if (strcmp(fl->fig[j].fcs, fcs) == 0)
+                st = one_figure(pg, &fl->fig[j], compat, w, err);
+        lhq_rep_fold_end(pg);
+    }
     return st;
 }
 
@@ -305,6 +333,12 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
     for (int k = 0; !st && k < o->nf; k++) {
         for (int i = 0; i < 8 * o->ncases; i++)
             pk[i] = NAN;
+        /* a fold per configuration (the page's height), the first open */
+        char id[32], summary[LHQ_FCS_NAME + 96];
+        snprintf(id, sizeof id, "bode-cfg-%d", k);
+        snprintf(summary, sizeof summary, "Configuration %s: Bode plots of q, n_z, p and beta, "
+                 "and their peaks", o->fnames[k]);
+        lhq_rep_fold_begin(pg, id, summary, k == 0);
         fputs("<p>Configuration <b>", h);
         lhq_rep_esc(h, o->fnames[k]);
         fputs("</b>:</p>\n", h);
@@ -318,6 +352,7 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
         lhq_rep_grid_end(pg);
         if (!st)
             peaks_table(pg, k, w);
+        lhq_rep_fold_end(pg);
     }
     free(w);
     free(pk);
