@@ -71,6 +71,18 @@ if [ "$part" = a7d ]; then
   [ "${figs:-0}" -ge 80 ] 2>/dev/null || fail "only ${figs:-0} figures inline"
   no_leftovers "a whole run"
   echo "a7d page: $size bytes, $figs figures"
+  # issue 14 item 3: the non-linear roll figures (1.35 MB each before the
+  # thinning and the compaction) at most 200 KB each
+  "$bin" report "$a7d" --out "$w/a7d-folder" >"$out" 2>"$err" ||
+    fail "report --out: status $? $(tail -1 "$err")"
+  nroll=0
+  for f in "$w"/a7d-folder/nl_roll_*.svg; do
+    [ -f "$f" ] || continue
+    nroll=$((nroll + 1))
+    [ "$(stat -c %s "$f")" -le 200000 ] || fail "$(basename "$f") is $(stat -c %s "$f") bytes (more than 200 KB)"
+  done
+  [ "$nroll" -ge 1 ] || fail "the A-7D's report drew no non-linear roll figure"
+  rm -rf "$w/a7d-folder"
 fi
 
 if [ "$part" = other ]; then

@@ -80,6 +80,25 @@ static void test_m4_spikes(void **state)
     assert_int_equal(lhq_thin_m4(x, y, ns, COLS, idx), ns);
     for (int i = 0; i < ns; i++)
         assert_int_equal(idx[i], i);
+    /* where M4's premise fails the series is drawn whole: a gap (NaN) inside a
+     * column would be bridged, an infinite sample dropped, x out of order or
+     * without a span has no columns */
+    double keep_y = y[1234], keep_x = x[N - 1];
+    y[1234] = NAN;
+    assert_int_equal(lhq_thin_m4(x, y, N, COLS, idx), N);
+    y[1234] = INFINITY;
+    assert_int_equal(lhq_thin_m4(x, y, N, COLS, idx), N);
+    y[1234] = keep_y;
+    x[N - 1] = x[0];
+    assert_int_equal(lhq_thin_m4(x, y, N, COLS, idx), N);
+    x[N - 1] = NAN;
+    assert_int_equal(lhq_thin_m4(x, y, N, COLS, idx), N);
+    x[N - 1] = keep_x;
+    double t = x[7];
+    x[7] = x[8], x[8] = t; /* two samples out of order */
+    assert_int_equal(lhq_thin_m4(x, y, N, COLS, idx), N);
+    for (int i = 0; i < N; i++)
+        assert_int_equal(idx[i], i);
     free(x);
     free(y);
     free(idx);
@@ -117,6 +136,10 @@ static void test_round(void **state)
     /* a number with an exponent is left as it is; trailing zeros go */
     check_round("<rect width=\"1.5e-07\" height=\"2.500000\"/>",
                 "<rect width=\"1.5e-07\" height=\"2.5\"/>");
+    /* a transform's factor below 1 is not rounded (0.004 is not 0); its
+     * translation is (review of issue 14) */
+    check_round("<g transform=\"matrix(0.004,0,0,-0.004,12.3456,800.001)\"/>",
+                "<g transform=\"matrix(0.004,0,0,-0.004,12.35,800)\"/>");
 }
 
 static void test_merge(void **state)
@@ -138,6 +161,13 @@ static void test_merge(void **state)
     size_t n = lhq_svg_merge(s, strlen(s), out);
     out[n] = '\0';
     assert_string_equal(out, want);
+    /* a group that also clips (or moves) its content is never run on with the
+     * next group of the same style: the glyph after it is not clipped */
+    const char *c = "<g style=\"fill:red;\" clip-path=\"url(#c1)\"><use x=\"1\"/></g>"
+                    "<g style=\"fill:red;\"><use x=\"50\"/></g>";
+    n = lhq_svg_merge(c, strlen(c), out);
+    out[n] = '\0';
+    assert_string_equal(out, c);
 }
 
 static void check_paths(const char *in, const char *want)

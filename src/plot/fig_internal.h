@@ -47,7 +47,9 @@ size_t lhq_svg_glyphs(char *s, size_t n);
 /* The indices of the points of (x, y), x non-decreasing, that draw the same
  * polyline into `buckets` pixel columns (thin.c, M4: per column the first, the
  * lowest, the highest and the last point, in x order); all n of them when
- * n <= 4 buckets.  idx holds max(n, 4 buckets) ints; the count. */
+ * n <= 4 buckets, or when x is not finite and non-decreasing over a span or a
+ * y is not finite (a gap would be bridged).  idx holds max(n, 4 buckets) ints;
+ * the count. */
 int lhq_thin_m4(const double *x, const double *y, int n, int buckets, int *idx);
 
 #endif

@@ -28,8 +28,10 @@ static int is_space(char c) { return c == ' ' || c == '\n' || c == '\t' || c == 
 
 /* Round the number at s[*r] (sign, digits, '.', digits; the caller saw it is one)
  * to 2 decimals into s[*w]; *r and *w moved past it.  w <= r throughout: the
- * result is never longer than the token when it changes, else it is copied. */
-static void round_token(char *s, size_t n, size_t *r, size_t *w)
+ * result is never longer than the token when it changes, else it is copied.
+ * keep_small: a number below 1 in magnitude is copied (a transform's scale
+ * factor, where 0.004 is not 0). */
+static void round_token(char *s, size_t n, size_t *r, size_t *w, int keep_small)
 {
     size_t i = *r, start = i;
     int neg = 0;
@@ -49,7 +51,9 @@ static void round_token(char *s, size_t n, size_t *r, size_t *w)
      * not a coordinate, and its digits are how readers match a colour), or 2
      * decimals or fewer: as it is */
     int expo = i < n && (s[i] == 'e' || s[i] == 'E' || s[i] == '%');
-    if (expo || fe - fb <= 2 || ie - ib > 40) {
+    for (size_t k = ib; keep_small && k < ie; k++)
+        keep_small = s[k] == '0';
+    if (expo || keep_small || fe - fb <= 2 || ie - ib > 40) {
         memmove(s + *w, s + start, i - start);
         *w += i - start;
         *r = i;
@@ -157,6 +161,7 @@ size_t lhq_svg_round(char *s, size_t n)
                 }
                 /* in path data a number may follow its command letter ("M1.5") */
                 int isd = namelen == 1 && s[name] == 'd';
+                int istr = namelen == 9 && memcmp(s + name, "transform", 9) == 0;
                 char prev = c;
                 while (r < n && s[r] != c) {
                     char h = s[r];
@@ -167,7 +172,7 @@ size_t lhq_svg_round(char *s, size_t n)
                     int after = !is_word(prev) || (isd && prev != '.' && prev != '_' &&
                                                    !is_digit(prev));
                     if (!plain && num && after) {
-                        round_token(s, n, &r, &w);
+                        round_token(s, n, &r, &w, istr);
                         prev = s[w - 1];
                     } else {
                         prev = s[w++] = s[r++];
@@ -309,9 +314,12 @@ static size_t group_tag(const char *s, size_t n, size_t *r, char *out, size_t o,
         }
     }
     if (i + 10 < n && memcmp(s + i, "<g style=\"", 10) == 0) {
+        /* only <g style="S"> itself: a group that also clips or moves its
+         * content (clip-path, transform) is never run on with another */
         const char *v = s + i + 10, *q = memchr(v, '"', n - (i + 10));
-        g->style = q ? v : NULL;
-        g->sl = q ? (size_t)(q - v) : 0;
+        int plain = q && (size_t)(q + 1 - s) < n && q[1] == '>';
+        g->style = plain ? v : NULL;
+        g->sl = plain ? (size_t)(q - v) : 0;
         g->uses_only = 1;
     } else if (!(i + 4 < n && memcmp(s + i, "<use", 4) == 0 && is_space(s[i + 4]))) {
         g->uses_only = 0;

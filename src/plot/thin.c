@@ -8,9 +8,23 @@
 
 #include <math.h>
 
+/* Whether M4's premise holds: x finite and non-decreasing over a span, y
+ * finite.  A gap (NaN) inside a bucket would be bridged by the polyline
+ * through the bucket's points, an infinite y has no pixel, and x out of order
+ * has no columns: such a series is drawn whole (review of issue 14). */
+static int m4_applies(const double *x, const double *y, int n)
+{
+    if (!(isfinite(x[0]) && isfinite(x[n - 1]) && x[n - 1] > x[0]))
+        return 0;
+    for (int i = 0; i < n; i++)
+        if (!isfinite(y[i]) || !isfinite(x[i]) || (i > 0 && x[i] < x[i - 1]))
+            return 0;
+    return 1;
+}
+
 int lhq_thin_m4(const double *x, const double *y, int n, int buckets, int *idx)
 {
-    if (buckets < 1 || n <= 4 * buckets) {
+    if (buckets < 1 || n <= 4 * buckets || !m4_applies(x, y, n)) {
         for (int i = 0; i < n; i++)
             idx[i] = i;
         return n;

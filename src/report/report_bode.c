@@ -182,17 +182,18 @@ static lhq_status pair_curve(lhq_report_page *pg, const lhq_point *p, const lhq_
         return st;
     const char *ulab;
     const double fy = lhq_unit_signal(pg->o->units, y->unit, &ulab);
-    for (int i = 0; i < BODE_NPTS; i++) {
-        lhq_status bs = lhq_bode_point(&w->fw, &w->tf, w->om[i], &w->mag[c][i], &w->ph[c][i]);
-        if (bs == LHQ_OK && fy != 1.0)
-            w->mag[c][i] += 20.0 * log10(fy);
-        if (bs == LHQ_ESINGULAR)
-            w->mag[c][i] = w->ph[c][i] = NAN; /* a pole on the j omega axis: a gap */
-        else if (bs)
-            return lhq_error_set(err, bs, "the response of %s to %s at n = %g g, %g rad/s is "
-                                 "not finite", y->name, p->model.u[in].name, p->trim.n,
-                                 w->om[i]);
-    }
+    /* the conventional branch, as `loadhq bode` draws it (docs/figures.md, "Phase");
+     * the seed's figures above keep the seed's */
+    int bad = -1;
+    lhq_status bs = lhq_bode_curve(&w->fw, &w->tf, LHQ_PHASE_CONVENTIONAL, BODE_NPTS, w->om,
+                                   w->mag[c], w->ph[c], &bad);
+    if (bs)
+        return lhq_error_set(err, bs, "the response of %s to %s at n = %g g, %g rad/s is "
+                             "not finite", y->name, p->model.u[in].name, p->trim.n,
+                             bad >= 0 ? w->om[bad] : NAN);
+    if (fy != 1.0)
+        for (int i = 0; i < BODE_NPTS; i++)
+            w->mag[c][i] += 20.0 * log10(fy); /* NaN (a gap) stays NaN */
     return LHQ_OK;
 }
 

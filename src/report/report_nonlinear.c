@@ -204,9 +204,13 @@ static void roll_table(FILE *h, const lhq_rep_nlsum *sm, int k, int i)
     const lhq_signal *in = &r->pt->model.u[r->ex.input];
     fputs("<p>", h);
     lhq_rep_esc(h, ac->name);
-    fprintf(h, " — non-linear time response at n = %g g, fcs %s (surfaces within "
-               "surface_limits)<br>\ninput: %s on %s, %.4g ", rr->n, rr->fname, rr->preset,
-            in->name, r->basic ? r->ex.magnitude / LHQ_DEG : r->ex.magnitude);
+    fprintf(h, " — non-linear time response at n = %g g, fcs ", rr->n);
+    lhq_rep_esc(h, rr->fname);
+    fputs(" (surfaces within surface_limits)<br>\ninput: ", h);
+    lhq_rep_esc(h, rr->preset);
+    fputs(" on ", h);
+    lhq_rep_esc(h, in->name);
+    fprintf(h, ", %.4g ", r->basic ? r->ex.magnitude / LHQ_DEG : r->ex.magnitude);
     lhq_rep_esc(h, r->basic ? "deg" : in->unit);
     fprintf(h, "%s; dt %g s, %g s; %d samples at a surface limit, %d limit events; %ld "
                "right-hand-side evaluations<br>\nalpha visited %.2f to %.2f deg</p>\n",

@@ -249,8 +249,11 @@ static lhq_status input_row(lhq_report_page *pg, const lhq_preset *pr, int fi, d
         return st;
     FILE *h = pg->html;
     const lhq_excitation *ex = &w->ex;
-    fprintf(h, "<tr><td>%s</td><td>%s</td><td class=\"n\">%g</td><td>", pr->name,
-            pg->o->fnames[fi], n);
+    fputs("<tr><td>", h);
+    lhq_rep_esc(h, pr->name);
+    fputs("</td><td>", h);
+    lhq_rep_esc(h, pg->o->fnames[fi]);
+    fprintf(h, "</td><td class=\"n\">%g</td><td>", n);
     lhq_rep_esc(h, ex->input >= 0 ? w->p.model.u[ex->input].name : "-");
     fputs("</td>", h);
     const int in = ex->input >= 0 && ex->kind != LHQ_EXC_NONE;

@@ -9,7 +9,8 @@
  * is renamed over FILE.  A figure stays a document of its own inside an <img>
  * (never pasted as <svg>): cairo names the glyphs of every SVG glyph0-1, ...,
  * and in one document the names of two figures would collide.  The private
- * folder is removed whether the run succeeds or fails. */
+ * folder is removed whether the run succeeds or fails (a run killed by a
+ * signal leaves it to the next run's sweep). */
 #define _GNU_SOURCE
 #include "report/report_page.h"
 
