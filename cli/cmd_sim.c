@@ -681,7 +681,7 @@ static int sim_text_write(sim_ctx *c, const sim_run *run, int nout)
     if (sim_pass(run, sample_text, &st, &sst, &c->e) || sst)
         rc = -1;
     for (int i = 0; rc == CLI_OK && i < nout; i++)
-        if (lhq_sim_summary_band(&st.sum[i], &c->e))
+        if (lhq_sim_summary_band(&st.sum[i], c->ex.kind == LHQ_EXC_STEP, &c->e))
             rc = -1;
     if (rc == CLI_OK) {
         printf("%s — time response at n = %g g, fcs %s: %s (compat: %s)\n", c->ac->name,

@@ -194,14 +194,14 @@ def sim_summary(text, csv, step):
         assert abs(float(f[4]) - t[ip]) <= 1e-9 + 1e-3 * t[ip], (key, f, t[ip])
         assert close(float(f[5]), yf), (key, f, yf)
         ch, ex = abs(yf - y0), abs(y[ip] - y0)
-        band = 0.02 * (ch if ch > 0.02 * ex else ex)
+        band = 0.02 * (ch if step == '1' and ch > 0 else ex)
         if band == 0:
             assert f[6] == '-', (key, f)
             continue
         ks = len(y) - 1
         while ks > 0 and abs(y[ks - 1] - yf) <= band:
             ks -= 1
-        if t[ks] > 0.9 * T:
+        if t[ks] > t[0] + 0.5 * (T - t[0]):
             assert f[6] == 'not settled', (key, f, t[ks])
             assert f[7] == '-'
             continue

@@ -25,7 +25,7 @@ static void summarize(double (*f)(double), double dt, double T, int step, lhq_si
     lhq_sim_summary_init(s);
     for (long k = 0; k <= n; k++)
         assert_int_equal(lhq_sim_summary_add(s, k * dt, f(k * dt), &e), LHQ_OK);
-    assert_int_equal(lhq_sim_summary_band(s, &e), LHQ_OK);
+    assert_int_equal(lhq_sim_summary_band(s, step, &e), LHQ_OK);
     for (long k = 0; k <= n; k++)
         assert_int_equal(lhq_sim_summary_settle(s, k * dt, f(k * dt), &e), LHQ_OK);
     assert_int_equal(lhq_sim_summary_finish(s, step, &e), LHQ_OK);
@@ -94,7 +94,24 @@ static void test_returning(void **state)
     assert_true(s.t_settle >= lo - 1e-9 && s.t_settle <= lo + dt);
 }
 
-/* entering the band only in the run's last 10 %: not settled */
+/* an oscillation slower than the run, ending near its peak (the A-7D's
+ * phugoid in a 42 s run; review of issue 14): it enters the band of y(T)
+ * just before the end, and has not settled */
+static double slow(double t) { return sin(2.0 * LHQ_PI * t / 40.0); }
+
+static void test_slow_oscillation(void **state)
+{
+    (void)state;
+    lhq_sim_summary s;
+    for (double T = 38.0; T <= 46.0; T += 0.5) {
+        summarize(slow, 1e-2, T, 0, &s);
+        assert_false(s.settled);
+        summarize(slow, 1e-2, T, 1, &s);
+        assert_false(s.settled);
+    }
+}
+
+/* entering the band only in the run's second half: not settled */
 static double late(double t) { return t < 9.5 ? 0.0 : 1.0; }
 
 static void test_not_settled(void **state)
@@ -105,7 +122,7 @@ static void test_not_settled(void **state)
     assert_false(s.settled);
     lhq_error e;
     lhq_sim_summary_init(&s);
-    assert_int_equal(lhq_sim_summary_band(&s, &e), LHQ_EINVAL);
+    assert_int_equal(lhq_sim_summary_band(&s, 1, &e), LHQ_EINVAL);
     assert_int_equal(lhq_sim_summary_add(&s, 0.0, NAN, &e), LHQ_EVALUE);
 }
 
@@ -189,7 +206,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_first_order), cmocka_unit_test(test_second_order),
-        cmocka_unit_test(test_returning),   cmocka_unit_test(test_not_settled),
+        cmocka_unit_test(test_returning),   cmocka_unit_test(test_not_settled), cmocka_unit_test(test_slow_oscillation),
         cmocka_unit_test(test_cancel),      cmocka_unit_test(test_cancel_a7d),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -9,13 +9,14 @@
  *   peak      the sample farthest from the initial value y(0) (the first of
  *             equals), with its time
  *   final     the last sample, y(T): the run's end, not a limit
- *   band      2 % of |y(T) - y(0)|, the change; for a response that ends
- *             within 2 % of its peak excursion |peak - y(0)| of where it
- *             began (a pulse, a doublet, a free response) 2 % of that
- *             excursion; 0 for a constant output
+ *   band      for a step input, 2 % of |y(T) - y(0)|, the change; for any
+ *             other input (a pulse, a doublet, a free response) or a step
+ *             whose output ends where it began, 2 % of the peak excursion
+ *             |peak - y(0)|; 0 for a constant output
  *   settling  the time of the first sample from which every later sample
- *             lies within the band of y(T); `settled` is 0 when that is in
- *             the last 10 % of the run (the run is too short to tell)
+ *             lies within the band of y(T); `settled` is 0 unless that is
+ *             in the first half of the run (y(T) is the run's end, not a
+ *             limit: a response must stay in the band for the second half)
  *   overshoot of a step: how far the response goes beyond y(T), as a
  *             percentage of the change y(T) - y(0) (0 when it never does);
  *             NaN when not a step or when the change is 0 */
@@ -47,8 +48,9 @@ void lhq_sim_summary_init(lhq_sim_summary *s);
 /* Pass 1: sample (t, y), t increasing.  LHQ_EVALUE for a non-finite y. */
 lhq_status lhq_sim_summary_add(lhq_sim_summary *s, double t, double y, lhq_error *err);
 
-/* Between the passes: fix the band.  LHQ_EINVAL without a sample. */
-lhq_status lhq_sim_summary_band(lhq_sim_summary *s, lhq_error *err);
+/* Between the passes: fix the band (`step` non-zero: the input is a step).
+ * LHQ_EINVAL without a sample. */
+lhq_status lhq_sim_summary_band(lhq_sim_summary *s, int step, lhq_error *err);
 
 /* Pass 2: the same samples again. */
 lhq_status lhq_sim_summary_settle(lhq_sim_summary *s, double t, double y, lhq_error *err);

@@ -33,16 +33,16 @@ lhq_status lhq_sim_summary_add(lhq_sim_summary *s, double t, double y, lhq_error
     return LHQ_OK;
 }
 
-lhq_status lhq_sim_summary_band(lhq_sim_summary *s, lhq_error *err)
+lhq_status lhq_sim_summary_band(lhq_sim_summary *s, int step, lhq_error *err)
 {
     if (s->n == 0)
         return lhq_error_set(err, LHQ_EINVAL, "sim summary: no sample");
-    /* 2 % of the change; of the peak excursion for a response that returns
-     * to within that of its start (else a pulse's band would be 2 % of its
-     * last rounding) */
+    /* a step: 2 % of the change y(T) - y(0) (Ogata 5-3); any other input, or a
+     * step whose output ends where it began: 2 % of the peak excursion (a
+     * pulse's change is only its last rounding).  One rule per kind of input,
+     * so the band never jumps with the length of the run. */
     const double change = fabs(s->final - s->y0), excursion = fabs(s->peak - s->y0);
-    s->band = LHQ_SIM_SETTLE_BAND *
-              (change > LHQ_SIM_SETTLE_BAND * excursion ? change : excursion);
+    s->band = LHQ_SIM_SETTLE_BAND * (step && change > 0.0 ? change : excursion);
     s->n2 = 0;
     s->t_settle = NAN;
     return LHQ_OK;
@@ -66,9 +66,11 @@ lhq_status lhq_sim_summary_finish(lhq_sim_summary *s, int step, lhq_error *err)
     if (s->n == 0 || s->n2 != s->n)
         return lhq_error_set(err, LHQ_EINVAL, "sim summary: pass 2 saw %ld samples, pass 1 "
                              "%ld", s->n2, s->n);
-    /* the last sample is the final value: always in the band, so t_settle
-     * is a time; entering it only in the last 10 % of the run says nothing */
-    s->settled = s->t_settle <= s->t0 + 0.9 * (s->t_final - s->t0);
+    /* the last sample stands for the final value, so t_settle is always a
+     * time; only a response that has stayed in the band for the second half
+     * of the run has settled (an oscillation slower than the run, ending near
+     * a peak, would otherwise seem to settle just before the end) */
+    s->settled = s->t_settle <= s->t0 + 0.5 * (s->t_final - s->t0);
     const double d = s->final - s->y0;
     if (step && d != 0.0) {
         const double beyond = d > 0 ? s->ymax - s->final : s->final - s->ymin;
