@@ -225,6 +225,7 @@ int cmd_report(int argc, char **argv)
         for (const char *const *q = rep_opts; *q; q++)
             cli_list_option(*q);
         puts("--force"); /* take_force's: a flag */
+        puts("--single-file VALUE"); /* a file name, parsed below */
         for (const char *const *q = cli_common_opts; *q; q++)
             cli_list_option(*q);
         cli_list_option("--units");

@@ -29,7 +29,7 @@ gen() {
   cat <<'EOF'
 # bash completion for loadhq(1): the verbs, each verb's options, the values
 # of the options that take a word from a fixed set, and file names for FILE,
-# --plot, --data, --input-csv and the --out of report and sweep.
+# --plot, --data, --input-csv, --nichols, --single-file and the --out of report and sweep.
 # GENERATED at build time by scripts/gen-completion.sh from `loadhq
 # --list-verbs` and `loadhq VERB --list-options` (the CLI's own tables).
 # Installed as PREFIX/share/bash-completion/completions/loadhq; to try it
@@ -87,7 +87,8 @@ _loadhq() {
             --category) words="A B C" ;;
             --speed-range) words="VL L M H" ;;
             --condition) words="all" ;;
-            --plot|--data|--input-csv)
+            --phase-branch) words="conventional seed" ;;
+            --plot|--data|--input-csv|--nichols|--single-file)
                 COMPREPLY=($(compgen -f -- "$cur"))
                 return 0 ;;
             --out)

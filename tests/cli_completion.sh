@@ -60,6 +60,10 @@ expect_lacks "another verb's option" --roll-input loadhq modes --r
 expect_has "hq's own option" --roll-input loadhq hq data/a7d.yaml --r
 expect_has "sweep's own parser" --resume loadhq sweep data/a7d.yaml --re
 expect_has "report's --force" --force loadhq report --f
+expect_has "report's --single-file" --single-file loadhq report data/a7d.yaml --si
+expect_has "--single-file: a file" docs/loadhq.1 loadhq report --single-file docs/loadhq
+expect_has "bode's phase branches" seed loadhq bode data/a7d.yaml --phase-branch ""
+expect_has "--nichols: a file" docs/loadhq.1 loadhq bode data/a7d.yaml --nichols docs/loadhq
 expect_has "a class" II-C loadhq hq data/a7d.yaml --class ""
 expect_has "a unit system" si loadhq trim data/a7d.yaml --units s
 expect_has "sweep's formats" jsonl loadhq sweep data/a7d.yaml --format j
