@@ -179,6 +179,12 @@ static int bode_curve(cli_ctx *c, bode_state *st, int k, lhq_point *p, lhq_freq_
     if (lhq_tf_compute(&p->model, &y, in, &t, &e) != LHQ_OK ||
         lhq_freq_prepare(&p->model, &y, in, fw, &e) != LHQ_OK)
         return cli_fail(&e);
+    if (t.identically_zero) { /* no magnitude in dB to draw or print */
+        lhq_error_set(&e, LHQ_EVALUE, "%s: bode: %s does not respond to %s at n = %g g, fcs %s: "
+                      "G(s) = 0, no path from the input to the output (loadhq tf)",
+                      c->ac->source, o->out, o->in, p->trim.n, c->fnames[k % nf]);
+        return cli_fail(&e);
+    }
     double *mag = st->mag[k] = malloc(sizeof(double) * (size_t)npts);
     double *ph = st->ph[k] = malloc(sizeof(double) * (size_t)npts);
     if (!mag || !ph)

@@ -230,6 +230,11 @@ static void tf_text(const cli_ctx *c, const lhq_point *p, const lhq_output *y, i
     const lhq_signal *u = &p->model.u[in];
     printf("%s — %s/%s (%s per %s) at n = %g g, fcs %s (compat: %s)\n", c->ac->name, y->name,
            u->name, y->unit, u->unit, p->trim.n, c->fnames[0], lhq_compat_name(c->o.compat));
+    if (t->identically_zero) { /* its "zeros" are rounding: nothing to factor */
+        printf("G(s) = 0: no path from the input to the output\n");
+        factors("denominator (poles)", t->pole_re, t->pole_im, NULL, t->npoles, root_scale(t));
+        return;
+    }
     printf("gain K (root-locus form) %.6g; Bode-form gain %.6g with s^%d\n", t->gain,
            t->bode_gain, t->origin_order);
     if (isfinite(t->static_gain))

@@ -76,5 +76,11 @@ echo keep >"$tmp/target"
 ln -s "$tmp/target" "$tmp/link.svg"
 check "--nichols replaces a symlink, never writes through it" "\"$bin\" ${case3[*]@Q} --nichols $tmp/link.svg && [ ! -L $tmp/link.svg ] && [ \"\$(cat $tmp/target)\" = keep ]"
 
+# G(s) = 0 (the speed does not respond to the aileron at 1 g): one line saying so,
+# not "not finite"; tf prints no factors of a zero numerator
+expect 1 "bode: V does not respond to delta_a at n = 1 g, fcs basic: G(s) = 0" \
+  bode "$a7d" --n 1 --out V --in delta_a
+check "tf of G = 0 lists no zeros" "\"$bin\" tf \"$a7d\" --n 1 --out V --in delta_a | grep -q '^G(s) = 0' && ! \"$bin\" tf \"$a7d\" --n 1 --out V --in delta_a | grep -q '^numerator'"
+
 echo "$((n-fails)) passed, $fails failed"
 [ "$fails" -eq 0 ]
