@@ -69,14 +69,24 @@ int cli_parse_range(const char *verb, const char *opt, const char *arg, int lega
     if (is_count) {
         char *e;
         errno = 0;
-        long n = strtol(third, &e, 10);
-        if (e == third || *e || errno == ERANGE || n < 1) {
+        /* digits only: strtol would also take blanks and a sign before them */
+        long n = third[0] >= '0' && third[0] <= '9' ? strtol(third, &e, 10) : (e = NULL, 0);
+        if (!e || e == third || *e || errno == ERANGE || n < 1) {
             cli_error(verb, "%s: '%s': the count must be a positive integer", opt, arg);
             return -1;
         }
         if (n > 1 && r->hi == r->lo) {
             cli_error(verb, "%s: '%s': %ld values from %g to %g (lo equals hi: give "
                       "count=1)", opt, arg, n, r->lo, r->hi);
+            return -1;
+        }
+        /* as a step's: from lo up to hi, both in it (count=1: lo alone, so
+         * lo must equal hi, else hi would be dropped without a word) */
+        if (r->hi < r->lo || (n == 1 && r->hi != r->lo)) {
+            cli_error(verb, "%s: '%s': %s", opt, arg,
+                      r->hi < r->lo ? "expected lo <= hi (a range runs upwards)"
+                                    : "count=1 gives lo alone: give lo:lo:count=1 or a count "
+                                      "of 2 or more");
             return -1;
         }
         r->count = n;

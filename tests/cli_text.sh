@@ -84,7 +84,7 @@ expect 2 "--format: expected text, csv or json (got 'm')" sim "$a7d" --input ste
 # 6. ranges: one syntax, the old spellings kept
 ns() { "$bin" trim "$a7d" "$@" --json | python3 -c "import json,sys; print(' '.join('%g' % c['n'] for c in json.load(sys.stdin)['cases']))"; }
 check "--n 1:3:0.5 = 1:3:step=0.5 = 1:3:count=5 = 1 1.5 2 2.5 3" "[ \"\$(ns --n 1:3:0.5)\" = '1 1.5 2 2.5 3' ] && [ \"\$(ns --n 1:3:step=0.5)\" = '1 1.5 2 2.5 3' ] && [ \"\$(ns --n 1:3:count=5)\" = '1 1.5 2 2.5 3' ]"
-check "--n 1:2:step=0.3 stops below STOP; count=1 is START" "[ \"\$(ns --n 1:2:step=0.3)\" = '1 1.3 1.6 1.9' ] && [ \"\$(ns --n 2:3:count=1)\" = '2' ]"
+check "--n 1:2:step=0.3 stops below STOP; count=1 is START = STOP" "[ \"\$(ns --n 1:2:step=0.3)\" = '1 1.3 1.6 1.9' ] && [ \"\$(ns --n 2:2:count=1)\" = '2' ]"
 check "--bank 0:60:count=3" "[ \"\$(\"$bin\" trim \"$a7d\" --bank 0:60:count=3 --json | python3 -c \"import json,sys; print(' '.join('%.4g' % c['phi_stab_deg'] for c in json.load(sys.stdin)['cases']))\")\" = '0 30 60' ]"
 check "bode --w LO:HI:COUNT = LO:HI:count=N (log-spaced); step=DX evenly" "\"$bin\" bode \"$a7d\" --out q --in delta_e --w 0.1:10:3 --csv | cmp -s - <(\"$bin\" bode \"$a7d\" --out q --in delta_e --w 0.1:10:count=3 --csv) && [ \"\$(\"$bin\" bode \"$a7d\" --out q --in delta_e --w 0.1:1:step=0.3 --csv | cut -d, -f2 | tail -n +2 | tr '\n' ' ')\" = '0.1 0.4 0.7 1 ' ]"
 check "sweep --n 1:3:5 = 1:3:count=5 = 1:3:step=0.5" "\"$bin\" sweep \"$a7d\" --n 1:3:5 --format csv >$tmp/s1.csv && \"$bin\" sweep \"$a7d\" --n 1:3:count=5 --format csv | cmp -s - $tmp/s1.csv && \"$bin\" sweep \"$a7d\" --n 1:3:step=0.5 --format csv | cmp -s - $tmp/s1.csv"
@@ -92,13 +92,17 @@ expect 2 "--n: '1:3:step=0': expected start:stop:step" trim "$a7d" --n 1:3:step=
 expect 2 "--n: '1:3:count=0': the count must be a positive integer" trim "$a7d" --n 1:3:count=0
 expect 2 "--n: '1:3:count=2.5': the count must be a positive integer" trim "$a7d" --n 1:3:count=2.5
 expect 2 "--n: '1:1:count=3': 3 values from 1 to 1" trim "$a7d" --n 1:1:count=3
+expect 2 "--n: '2:3:count=1': count=1 gives lo alone" trim "$a7d" --n 2:3:count=1
+expect 2 "--n: '3:1:count=3': expected lo <= hi" trim "$a7d" --n 3:1:count=3
+expect 2 "--n: '1:3:count= 3': the count must be a positive integer" trim "$a7d" --n "1:3:count= 3"
+expect 2 "--n: '1:3:count=+3': the count must be a positive integer" trim "$a7d" --n 1:3:count=+3
 expect 2 "--n: '1:3': expected start:stop:step=DX or lo:hi:count=N" trim "$a7d" --n 1:3
 expect 2 "--n: '1:3:1:2': expected start:stop:step=DX or lo:hi:count=N" trim "$a7d" --n 1:3:1:2
 expect 2 "--n: 'x:3:count=2': the ends of a range must be finite numbers" trim "$a7d" --n x:3:count=2
 expect 2 "--n: '0:1e300:1e-300': more than 1e9 steps" trim "$a7d" --n 0:1e300:1e-300
 expect 2 "more than 256 cases exceed the limit (LHQ_CLI_MAX_CASES)" trim "$a7d" --n 1:3:count=300
 expect 2 "--beta-deg: '1:3:count=x'" trim "$a7d" --manoeuvre sideslip --beta-deg 1:3:count=x
-expect 2 "--w: expected LO:HI:COUNT" bode "$a7d" --out q --in delta_e --w 0.1:10:count=1
+expect 2 "--w: '0.1:10:count=1': count=1 gives lo alone" bode "$a7d" --out q --in delta_e --w 0.1:10:count=1
 expect 2 "--w: '0.1:10:step=-1'" bode "$a7d" --out q --in delta_e --w 0.1:10:step=-1
 expect 2 "--w: expected LO:HI:COUNT" bode "$a7d" --out q --in delta_e --w 0.1:10:step=0.001
 expect 2 "--n: '1:3:step=0': expected lo:hi:step=DX with a step DX > 0" sweep "$a7d" --n 1:3:step=0
