@@ -177,5 +177,17 @@ bad_key "category: D" "report.category: expected A, B or C"
 bad_key "categories: A" "report.categories"
 [ -e "$w/bad-rep" ] && fail "a refused package made a report folder"
 
+# half a rating (a class without a category): not rated, and the page says
+# which half is missing
+{ cat "$nofcs"; printf 'report:\n  class: IV\n'; } >"$w/half.yaml"
+n=$((n + 1))
+if "$bin" report "$w/half.yaml" --out "$w/half-rep" >/dev/null 2>"$err"; then
+  grep -q "gives no MIL-F-8785C category (" "$w/half-rep/index.html" &&
+    grep -q "Not rated: the data package gives no category (" "$w/half-rep/index.html" ||
+    { fails=$((fails + 1)); echo "FAIL: a class without a category: the page does not say the category is missing"; }
+else
+  fails=$((fails + 1)); echo "FAIL: report of a class without a category: $(tail -1 "$err")"
+fi
+
 echo "cli_report_any: ${#pkgs[@]} packages, $n checks, $fails failures"
 [ "$fails" -eq 0 ]

@@ -103,9 +103,9 @@ static lhq_status levels(lhq_report_page *pg, lhq_error *err)
     if (st)
         return st;
     if (!rt.rated) {
-        fputs("<p>Levels not rated: the data package gives no MIL-F-8785C class and category "
-              "(<code>handling_qualities</code> or <code>report: class, category</code>).</p>\n",
-              h);
+        fprintf(h, "<p>Levels not rated: the data package gives no MIL-F-8785C %s "
+                "(<code>handling_qualities</code> or <code>report: class, category</code>).</p>\n",
+                rt.missing);
         return LHQ_OK;
     }
     int nc = pg->o->ncases * pg->o->nf;

@@ -201,8 +201,10 @@ lhq_status lhq_rep_hq_rating(const lhq_report_page *pg, lhq_rep_rating *r, lhq_e
     int rc = ac->report.hq_class[0] != 0, rk = ac->report.hq_category[0] != 0;
     const char *c = rc ? ac->report.hq_class : ac->hq_class;
     const char *k = rk ? ac->report.hq_category : ac->hq_category;
-    if (!c[0] || !k[0])
+    if (!c[0] || !k[0]) {
+        r->missing = !c[0] && !k[0] ? "class and category" : !c[0] ? "class" : "category";
         return LHQ_OK;
+    }
     lhq_error e;
     if (lhq_class_parse(c, &r->cls, &e) || lhq_category_parse(k, &r->cat, &e))
         return lhq_error_set(err, e.code, "section 'MIL-F-8785C' failed (no report written): "
@@ -254,9 +256,9 @@ lhq_status lhq_rep_sec_hq(lhq_report_page *pg, lhq_error *err)
     if (st)
         return st;
     if (!rt.rated) {
-        fputs("<h2 id=\"hq\">MIL-F-8785C</h2>\n<p>Not rated: the data package gives no "
-              "class and category (<code>handling_qualities</code> or <code>report: class, "
-              "category</code>, docs/data-format.md).</p>\n", pg->html);
+        fprintf(pg->html, "<h2 id=\"hq\">MIL-F-8785C</h2>\n<p>Not rated: the data package "
+                "gives no %s (<code>handling_qualities</code> or <code>report: class, "
+                "category</code>, docs/data-format.md).</p>\n", rt.missing);
         return LHQ_OK;
     }
     fprintf(pg->html, "<h2 id=\"hq\">MIL-F-8785C (Class %s, Category %c)</h2>\n",

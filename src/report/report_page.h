@@ -57,6 +57,7 @@ typedef struct {
     lhq_ac_class cls;
     lhq_category cat;
     char from[160];
+    const char *missing; /* not rated: "class", "category" or "class and category" */
 } lhq_rep_rating;
 lhq_status lhq_rep_hq_rating(const lhq_report_page *pg, lhq_rep_rating *r, lhq_error *err);
 /* The parameters and levels of every case of pg->pts (o->ncases x o->nf),
