@@ -25,11 +25,14 @@ int lhq_fig_place_labels(int n, const double *x, const double *y, const double *
      * point counter-clockwise */
     static const int dir[8][2] = {{1, 0},  {1, 1},   {0, 1},  {-1, 1},
                                   {-1, 0}, {-1, -1}, {0, -1}, {1, -1}};
-    static const double far[3] = {1.0, 2.0, 4.0};
+    /* rings further out (with a leader line) for a cluster: nine CAP points of
+     * one aircraft lie within a few per cent of each other on log axes */
+    static const double far[] = {1.0, 2.0, 4.0, 6.0, 8.0, 12.0};
+    const int nfar = (int)(sizeof far / sizeof far[0]);
     int placed = 0;
     for (int i = 0; i < n; i++) {
         ring[i] = 0;
-        for (int k = 0; k < 3 && !ring[i]; k++)
+        for (int k = 0; k < nfar && !ring[i]; k++)
             for (int c = 0; c < 8 && !ring[i]; c++) {
                 const double d = far[k] * (r + gap);
                 const int dx = dir[c][0], dy = dir[c][1];

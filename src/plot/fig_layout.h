@@ -17,11 +17,11 @@ int lhq_fig_boxes_overlap(const lhq_fig_box *a, const lhq_fig_box *b);
 /* Greedy label placement: label i, w[i] x h[i], beside the point (x[i], y[i])
  * whose marker is a box of half-size r.  Candidate positions, in order: right,
  * above right, above, above left, left, below left, below, below right of the
- * marker, at a gap `gap`, then the same eight twice and four times as far.
+ * marker, at a gap `gap`, then the same eight 2, 4, 6, 8 and 12 times as far.
  * Each label takes the first candidate that lies inside `frame`, overlaps no
  * label placed before it, no marker (every point's, the label's own
  * included) and none of the navoid boxes `avoid` (a legend; may be NULL),
- * else it is left out.  box[i] the box taken, ring[i] 1, 2 or 3
+ * else it is left out.  box[i] the box taken, ring[i] 1 to 6
  * (the distance; a caller may draw a leader line beyond the first), 0 when
  * left out.  Returns the number placed.  Labels go in the order given, so
  * the first ones are never left out for later ones. */
