@@ -222,6 +222,10 @@ void esc_m_string(FILE *fp, const char *s);
 /* Length of the well-formed UTF-8 sequence at s (1-4), or 0 with *bad the
  * length of the ill-formed subpart to replace by one U+FFFD (jsonout.c). */
 int cli_utf8_len(const unsigned char *s, int *bad);
+/* The length of the well-formed UTF-8 sequence at *s, left for the caller to
+ * write; 0 after writing U+FFFD for an ill-formed subpart to fp and stepping
+ * *s past it (jsonout.c). */
+int cli_utf8_take(FILE *fp, const unsigned char **s);
 void esc_csv(FILE *fp, const char *s);
 /* A number as a CSV field, in the JSON writer's format (%.15g, -0 as 0), so
  * that a verb's CSV holds the same numbers as its JSON; not finite (a

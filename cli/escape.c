@@ -39,12 +39,9 @@ void esc_m_string(FILE *fp, const char *str)
         ctl |= *t < 0x20 || *t == 0x7f;
     fputs(ctl ? "['" : "'", fp);
     while (*s) {
-        int bad = 0, n = cli_utf8_len(s, &bad);
-        if (n == 0) {
-            fputs("\xEF\xBF\xBD", fp);
-            s += bad;
-            continue;
-        }
+        int n = cli_utf8_take(fp, &s);
+        if (n == 0)
+            continue; /* an ill-formed sequence, written as U+FFFD */
         if (*s < 0x20 || *s == 0x7f)
             fprintf(fp, "' char(%d) '", *s);
         else if (*s == '\'')
@@ -63,12 +60,9 @@ static void put_csv_text(FILE *fp, const char *str)
 {
     const unsigned char *s = (const unsigned char *)str;
     while (*s) {
-        int bad = 0, n = cli_utf8_len(s, &bad);
-        if (n == 0) {
-            fputs("\xEF\xBF\xBD", fp);
-            s += bad;
-            continue;
-        }
+        int n = cli_utf8_take(fp, &s);
+        if (n == 0)
+            continue; /* an ill-formed sequence, written as U+FFFD */
         if (*s == '"')
             fputc('"', fp);
         fwrite(s, 1, (size_t)n, fp);

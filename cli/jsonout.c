@@ -147,6 +147,16 @@ int cli_utf8_len(const unsigned char *s, int *bad)
     return n;
 }
 
+int cli_utf8_take(FILE *fp, const unsigned char **s)
+{
+    int bad = 0, n = cli_utf8_len(*s, &bad);
+    if (n == 0) {
+        fputs("\xEF\xBF\xBD", fp);
+        *s += bad;
+    }
+    return n;
+}
+
 /* A JSON string: '"' and '\\' escaped, control characters (C0, DEL, C1) and
  * U+2028/U+2029 as \uXXXX (\b \t \n \f \r short), other valid UTF-8 as is,
  * each ill-formed sequence as U+FFFD.  Written whole: never cut. */
@@ -155,12 +165,9 @@ static void put_string(FILE *fp, const char *str)
     const unsigned char *s = (const unsigned char *)(str ? str : "");
     fputc('"', fp);
     while (*s) {
-        int bad = 0, n = cli_utf8_len(s, &bad);
-        if (n == 0) {
-            fputs("\xEF\xBF\xBD", fp);
-            s += bad;
-            continue;
-        }
+        int n = cli_utf8_take(fp, &s);
+        if (n == 0)
+            continue; /* an ill-formed sequence, written as U+FFFD */
         unsigned cp = s[0];
         if (n == 2)
             cp = (unsigned)(s[0] & 0x1F) << 6 | (s[1] & 0x3F);

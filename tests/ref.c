@@ -172,3 +172,35 @@ char *ref_slurp(const char *path, size_t *len)
         *len = (size_t)n;
     return b;
 }
+
+/* The companion form of a monic denominator s^n + den[n-1] s^(n-1) + ... +
+ * den[0] with numerator num[n-1] s^(n-1) + ... + num[0] and feedthrough d:
+ * a single-input, single-output model whose transfer function is known
+ * exactly (test_tf.c, test_figures.c). */
+void ref_companion(lhq_ss *ss, lhq_output *y, int n, const double *den, const double *num,
+                   double d)
+{
+    memset(ss, 0, sizeof *ss);
+    memset(y, 0, sizeof *y);
+    ss->nx = n;
+    ss->nu = 1;
+    for (int i = 0; i + 1 < n; i++)
+        LHQ_A(ss, i, i + 1) = 1.0;
+    for (int j = 0; j < n; j++)
+        LHQ_A(ss, n - 1, j) = -den[j];
+    LHQ_B(ss, n - 1, 0) = 1.0;
+    for (int j = 0; j < n; j++)
+        y->c[j] = num[j];
+    y->d[0] = d;
+}
+
+/* An SVG file an XML parser accepts, with an <svg> root of more than 20
+ * elements (python3's xml.etree: an independent reader). */
+void ref_svg_valid(const char *path)
+{
+    char cmd[512];
+    snprintf(cmd, sizeof cmd, "/usr/bin/python3 -c \"import sys,xml.etree.ElementTree as E; "
+             "r=E.parse(sys.argv[1]).getroot(); assert r.tag.endswith('svg') and "
+             "len(list(r.iter()))>20\" '%s'", path);
+    assert_int_equal(system(cmd), 0);
+}

@@ -51,4 +51,10 @@ extern const char *const ref_mode_keys[5];
  * its length in *len when len is not NULL.  Fails the test when unreadable. */
 char *ref_slurp(const char *path, size_t *len);
 
+/* A SISO model of a known transfer function in companion form (ref.c). */
+void ref_companion(lhq_ss *ss, lhq_output *y, int n, const double *den, const double *num,
+                   double d);
+/* The file parses as XML with an <svg> root of more than 20 elements. */
+void ref_svg_valid(const char *path);
+
 #endif

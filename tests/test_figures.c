@@ -113,24 +113,6 @@ static void test_refusals(void **state)
 
 /* ---- the phase branch (issue 14 item 4; tf.h lhq_bode_curve) ---- */
 
-/* companion form of a monic denominator s^n + den[n-1] s^(n-1) + ... + den[0],
- * numerator num[n-1] s^(n-1) + ... + num[0], feedthrough d */
-static void companion(lhq_ss *ss, lhq_output *y, int n, const double *den, const double *num,
-                      double d)
-{
-    memset(ss, 0, sizeof *ss);
-    memset(y, 0, sizeof *y);
-    ss->nx = n;
-    ss->nu = 1;
-    for (int i = 0; i + 1 < n; i++)
-        LHQ_A(ss, i, i + 1) = 1.0;
-    for (int j = 0; j < n; j++)
-        LHQ_A(ss, n - 1, j) = -den[j];
-    LHQ_B(ss, n - 1, 0) = 1.0;
-    for (int j = 0; j < n; j++)
-        y->c[j] = num[j];
-    y->d[0] = d;
-}
 
 enum { NW = 801 };
 
@@ -153,7 +135,7 @@ static void curve(int n, const double *den, const double *num, double d,
     int bad;
     assert_non_null(ss);
     assert_non_null(w);
-    companion(ss, &y, n, den, num, d);
+    ref_companion(ss, &y, n, den, num, d);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, t, &e), LHQ_OK);
     assert_int_equal(lhq_freq_prepare(ss, &y, 0, w, &e), LHQ_OK);
     assert_int_equal(lhq_bode_curve(w, t, branch, NW, om, mag, ph, &bad), LHQ_OK);
@@ -388,14 +370,6 @@ static void test_axis_steps(void **state)
 
 /* ---- the Nichols chart ---- */
 
-static void svg_valid(const char *path)
-{
-    char cmd[512];
-    snprintf(cmd, sizeof cmd, "/usr/bin/python3 -c \"import sys,xml.etree.ElementTree as E; "
-             "r=E.parse(sys.argv[1]).getroot(); assert r.tag.endswith('svg') and "
-             "len(list(r.iter()))>20\" '%s'", path);
-    assert_int_equal(system(cmd), 0);
-}
 
 static void test_nichols(void **state)
 {
@@ -422,7 +396,7 @@ static void test_nichols(void **state)
     assert_int_equal(lhq_plot_nichols(path, "Nichols test", 2, labels, NW, om,
                                       (const double *const *)mag, (const double *const *)ph,
                                       &e), LHQ_OK);
-    svg_valid(path);
+    ref_svg_valid(path);
     /* refused: frequencies not increasing, nothing finite */
     double om2[3] = {1, 0.5, 2}, m2[3] = {0, 0, 0}, p2[3] = {0, 0, 0};
     const double *mp[1] = {m2}, *pp[1] = {p2};

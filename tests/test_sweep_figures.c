@@ -48,14 +48,6 @@ static int count_fill(const char *svg, int r, int g, int b)
     return n;
 }
 
-static void svg_valid(const char *path)
-{
-    char cmd[512];
-    snprintf(cmd, sizeof cmd, "/usr/bin/python3 -c \"import sys,xml.etree.ElementTree as E; "
-             "r=E.parse(sys.argv[1]).getroot(); assert r.tag.endswith('svg') and "
-             "len(list(r.iter()))>20\" '%s'", path);
-    assert_int_equal(system(cmd), 0);
-}
 
 enum { NN = 5, NC = 3, NP = 2 };
 
@@ -83,7 +75,7 @@ static void test_level_map(void **state)
     lhq_error e;
     if (lhq_plot_level_map(path, "synthetic # map", &m, &e))
         fail_msg("%s", e.msg);
-    svg_valid(path);
+    ref_svg_valid(path);
     char *svg = slurp(path);
     /* the colours of sweep_figures.c; +1 each: the legend's swatch */
     assert_int_equal(count_fill(svg, 26, 152, 80), want[1] + 1);
@@ -175,7 +167,7 @@ static void test_cloud(void **state)
                          LHQ_OK);
     if (lhq_plot_cloud(path, "cloud", &c, &e))
         fail_msg("%s", e.msg);
-    svg_valid(path);
+    ref_svg_valid(path);
     unlink(path);
     c.nsamples = 0;
     c.nnominal = 0;

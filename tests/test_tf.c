@@ -11,23 +11,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* companion form of a monic denominator, numerator coefficients in c */
-static void companion(lhq_ss *ss, lhq_output *y, int n, const double *den, const double *num,
-                      double d)
-{
-    memset(ss, 0, sizeof *ss);
-    memset(y, 0, sizeof *y);
-    ss->nx = n;
-    ss->nu = 1;
-    for (int i = 0; i + 1 < n; i++)
-        LHQ_A(ss, i, i + 1) = 1.0;
-    for (int j = 0; j < n; j++)
-        LHQ_A(ss, n - 1, j) = -den[j]; /* s^n + den[n-1] s^(n-1) + ... + den[0] */
-    LHQ_B(ss, n - 1, 0) = 1.0;
-    for (int j = 0; j < n; j++)
-        y->c[j] = num[j];
-    y->d[0] = d;
-}
 
 static int has_root(const double *re, const double *im, int n, double complex r, double tol)
 {
@@ -45,7 +28,7 @@ static void test_known_zeros(void **state)
     lhq_tf t;
     lhq_error e;
     /* (s + 2) / ((s + 1)(s + 3)) */
-    companion(ss, &y, 2, (double[]){3, 4}, (double[]){2, 1}, 0);
+    ref_companion(ss, &y, 2, (double[]){3, 4}, (double[]){2, 1}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(t.nzeros, 1);
     check_close("zero -2", t.zero_re[0], -2.0, 1e-10);
@@ -54,7 +37,7 @@ static void test_known_zeros(void **state)
     check_close("Bode gain 2/3", t.bode_gain, 2.0 / 3.0, 1e-10);
     assert_int_equal(t.ncancel, 0);
     /* (s + 1) / ((s + 1)(s + 3)): the zero cancels the pole at -1 */
-    companion(ss, &y, 2, (double[]){3, 4}, (double[]){1, 1}, 0);
+    ref_companion(ss, &y, 2, (double[]){3, 4}, (double[]){1, 1}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(t.nzeros, 1);
     check_close("cancelling zero -1", t.zero_re[0], -1.0, 1e-10);
@@ -62,25 +45,25 @@ static void test_known_zeros(void **state)
     assert_int_equal(t.zero_cancels[0], 1);
     check_close("static gain 1/3", t.static_gain, 1.0 / 3.0, 1e-10);
     /* 1 / ((s + 1)(s + 2)(s + 3)): no finite zeros */
-    companion(ss, &y, 3, (double[]){6, 11, 6}, (double[]){1, 0, 0}, 0);
+    ref_companion(ss, &y, 3, (double[]){6, 11, 6}, (double[]){1, 0, 0}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(t.nzeros, 0);
     check_close("K", t.gain, 1.0, 1e-10);
     /* (s^2 + 2 s + 5) / ((s + 1)(s + 2)(s + 3)): zeros -1 +- 2i */
-    companion(ss, &y, 3, (double[]){6, 11, 6}, (double[]){5, 2, 1}, 0);
+    ref_companion(ss, &y, 3, (double[]){6, 11, 6}, (double[]){5, 2, 1}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(t.nzeros, 2);
     assert_true(has_root(t.zero_re, t.zero_im, 2, -1.0 + 2.0 * I, 1e-10));
     assert_true(has_root(t.zero_re, t.zero_im, 2, -1.0 - 2.0 * I, 1e-10));
     check_close("static gain 5/6", t.static_gain, 5.0 / 6.0, 1e-10);
     /* feedthrough: 2 + 1/(s + 1) = (2 s + 3)/(s + 1) */
-    companion(ss, &y, 1, (double[]){1}, (double[]){1}, 2);
+    ref_companion(ss, &y, 1, (double[]){1}, (double[]){1}, 2);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(t.nzeros, 1);
     check_close("zero -1.5", t.zero_re[0], -1.5, 1e-10);
     check_close("K = d", t.gain, 2.0, 1e-10);
     /* integrator: 1/s has no static gain, its Bode form has k = -1 */
-    companion(ss, &y, 1, (double[]){0}, (double[]){1}, 0);
+    ref_companion(ss, &y, 1, (double[]){0}, (double[]){1}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(t.origin_order, -1);
     assert_true(isnan(t.static_gain));
@@ -260,7 +243,7 @@ static void test_hessenberg_vs_band(void **state)
     assert_non_null(ss);
     lhq_output y;
     const double w0 = 3.0, z = 0.2, den[2] = {w0 * w0, 2.0 * z * w0}, num[2] = {1.0, 0.0};
-    companion(ss, &y, 2, den, num, 0.0);
+    ref_companion(ss, &y, 2, den, num, 0.0);
     assert_int_equal(lhq_freq_prepare(ss, &y, 0, w, &e), LHQ_OK);
     for (int k = 0; k <= 40; k++) {
         double om = pow(10.0, -1.0 + 3.0 * k / 40.0), re, im;
@@ -283,7 +266,7 @@ static void test_phase_unwrapping(void **state)
     lhq_tf t;
     lhq_error e;
     /* 1/s^3: -270 deg at every frequency (not +90) */
-    companion(ss, &y, 3, (double[]){0, 0, 0}, (double[]){1, 0, 0}, 0);
+    ref_companion(ss, &y, 3, (double[]){0, 0, 0}, (double[]){1, 0, 0}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(lhq_freq_prepare(ss, &y, 0, w, &e), LHQ_OK);
     for (double om = 0.01; om < 100; om *= 1.7) {
@@ -293,7 +276,7 @@ static void test_phase_unwrapping(void **state)
         check_close("1/s^3 magnitude", mag, -60.0 * log10(om), 1e-8);
     }
     /* lightly damped pair wn = 1, zeta = .01: 0 -> -180 deg through -90 at wn, monotonic */
-    companion(ss, &y, 2, (double[]){1, 0.02}, (double[]){1, 0}, 0);
+    ref_companion(ss, &y, 2, (double[]){1, 0.02}, (double[]){1, 0}, 0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, &t, &e), LHQ_OK);
     assert_int_equal(lhq_freq_prepare(ss, &y, 0, w, &e), LHQ_OK);
     double last = 1.0, mag, ph;
@@ -502,11 +485,11 @@ static void test_not_finite(void **state)
     lhq_tf *t = malloc(sizeof *t);
     lhq_error e;
     const double den1[2] = {2e-5, 3.0}, num1[2] = {1e308, 1e308};
-    companion(ss, &y, 2, den1, num1, 0.0);
+    ref_companion(ss, &y, 2, den1, num1, 0.0);
     assert_int_equal(lhq_tf_compute(ss, &y, 0, t, &e), LHQ_EVALUE);
     assert_non_null(strstr(e.msg, "is not finite"));
     const double den2[2] = {2.0, 3.0}, num2[2] = {1e300, 1e300};
-    companion(ss, &y, 2, den2, num2, 0.0);
+    ref_companion(ss, &y, 2, den2, num2, 0.0);
     if (lhq_tf_compute(ss, &y, 0, t, &e))
         fail_msg("%s", e.msg);
     check_close("static gain 1e300/2", t->static_gain, 5e299, 1e-12 * 5e299);
