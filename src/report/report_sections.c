@@ -52,12 +52,17 @@ static void th_row(FILE *h, const char *const *cols)
  * numbering only on a page of the thesis reproduction, issue 14). */
 static void table22(FILE *h, const lhq_trim *tr, int nn, const char *tag, int thesis)
 {
+    /* the thesis's page keeps the thesis's headers; any other page reads as prose */
     fprintf(h, "<p>Delta alpha solver (%sdeltas from the 1 g trim)</p>\n"
-          "<table id=\"trim22-%s\"><tr><th rowspan=\"2\">DELTA ALPHA (DEG)</th><th rowspan=\"2\">DELTA STAB "
-          "(DEG)</th><th colspan=\"2\">STABILITY AXIS</th><th colspan=\"2\">BODY AXIS</th></tr>\n",
-          thesis ? "seed Table 2-2 layout; " : "", tag);
+          "<table id=\"trim22-%s\"><tr><th rowspan=\"2\">%s</th><th rowspan=\"2\">%s"
+          "</th><th colspan=\"2\">%s</th><th colspan=\"2\">%s</th></tr>\n",
+          thesis ? "seed Table 2-2 layout; " : "", tag,
+          thesis ? "DELTA ALPHA (DEG)" : "&Delta;alpha (deg)",
+          thesis ? "DELTA STAB (DEG)" : "&Delta;elevator (deg)",
+          thesis ? "STABILITY AXIS" : "stability axes", thesis ? "BODY AXIS" : "body axes");
     static const char *const c22[] = {"LOAD (G)", "BANK (DEG)", "LOAD (G)", "BANK (DEG)", NULL};
-    th_row(h, c22);
+    static const char *const c22p[] = {"n (g)", "bank (deg)", "n (g)", "bank (deg)", NULL};
+    th_row(h, thesis ? c22 : c22p);
     for (int i = 0; i < nn; i++) {
         const lhq_trim *t = &tr[i];
         fputs("<tr>", h);
@@ -109,7 +114,11 @@ static lhq_status trim_tables(lhq_report_page *pg, lhq_compat compat, const char
         "LOAD (G)", "ALPHA (DEG)", "BETA (DEG)", "BANK (DEG)", "P (DEG/S)", "Q (DEG/S)",
         "R (DEG/S)", "ELEV (DEG)", "RUDDER (DEG)", "AILERON (DEG)", "THETA (DEG)",
         "TURN RATE (DEG/S)", "CL", "CD", "ITER", NULL};
-    th_row(h, c24);
+    static const char *const c24p[] = {
+        "n (g)", "alpha (deg)", "beta (deg)", "bank (deg)", "p (deg/s)", "q (deg/s)",
+        "r (deg/s)", "elevator (deg)", "rudder (deg)", "aileron (deg)", "theta (deg)",
+        "turn rate (deg/s)", "CL", "CD", "iterations", NULL};
+    th_row(h, pg->thesis ? c24 : c24p);
     for (int i = 0; i < nn; i++) {
         const lhq_trim *t = &tr[i];
         fputs("<tr>", h);
