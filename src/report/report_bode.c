@@ -127,7 +127,7 @@ static lhq_status bode_figures(lhq_report_page *pg, const lhq_figure_list *fl, b
             seen = strcmp(fl->fig[j].fcs, fcs) == 0;
         if (seen)
             continue;
-        char id[32], list[1024] = "";
+        char id[48], list[1024] = "";
         size_t a = 0;
         for (int j = k; j < fl->nfig; j++)
             if (strcmp(fl->fig[j].fcs, fcs) == 0) {
@@ -335,7 +335,7 @@ static lhq_status pairs_section(lhq_report_page *pg, lhq_error *err)
         for (int i = 0; i < 8 * o->ncases; i++)
             pk[i] = NAN;
         /* a fold per configuration (the page's height), the first open */
-        char id[32], summary[LHQ_FCS_NAME + 96];
+        char id[48], summary[LHQ_FCS_NAME + 96];
         snprintf(id, sizeof id, "bode-cfg-%d", k);
         snprintf(summary, sizeof summary, "Configuration %s: Bode plots of q, n_z, p and beta, "
                  "and their peaks", o->fnames[k]);

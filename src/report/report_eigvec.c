@@ -106,7 +106,7 @@ lhq_status lhq_rep_sec_eigvec(lhq_report_page *pg, lhq_error *err)
             nm += lhq_modes_find(&p->modal, kinds[k]) != NULL;
         if (!nm)
             continue;
-        char id[32], summary[LHQ_FCS_NAME + 80];
+        char id[48], summary[LHQ_FCS_NAME + 80];
         snprintf(id, sizeof id, "eigvec-%d", i);
         snprintf(summary, sizeof summary, "Eigenvectors at n = %g g, %s (%d mode%s)", p->trim.n,
                  o->fnames[i % o->nf], nm, nm == 1 ? "" : "s");

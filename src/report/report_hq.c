@@ -75,7 +75,7 @@ static void levels_table(lhq_report_page *pg, int i, const lhq_hq_eval *ev, doub
                          const char *fname)
 {
     FILE *h = pg->html;
-    char id[32], summary[LHQ_FCS_NAME + 96];
+    char id[48], summary[LHQ_FCS_NAME + 96];
     snprintf(id, sizeof id, "hq-case-%d", i);
     snprintf(summary, sizeof summary, "n = %g g, configuration %s: overall Level %d%s", n, fname,
              ev->overall, ev->overall == 4 ? " (worse than Level 3)" : "");

@@ -261,7 +261,7 @@ static lhq_status one_roll(lhq_report_page *pg, const lhq_preset *pr, int k, int
     if (st)
         return st;
     /* a fold per roll (the page's height), the first open */
-    char id[32], summary[LHQ_NAME_MAX + 96];
+    char id[48], summary[LHQ_NAME_MAX + 96];
     snprintf(id, sizeof id, "nlroll-fold-%d-%d", k, i);
     snprintf(summary, sizeof summary, "Step roll: configuration %s, n = %g g (table and figure)",
              fcn, g);

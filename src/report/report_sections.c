@@ -207,7 +207,7 @@ lhq_status lhq_rep_sec_matrices(lhq_report_page *pg, lhq_error *err)
         lhq_ss_units(&p->model, pg->o->units, &pg->work[1].model);
         const lhq_ss *ss = &pg->work[1].model;
         /* a fold per load factor (the page's height), the first open */
-        char id[32], summary[64];
+        char id[48], summary[64];
         snprintf(id, sizeof id, "matrices-%d", i);
         snprintf(summary, sizeof summary, "A and B at n = %g g", t->n);
         lhq_rep_fold_begin(pg, id, summary, i == 0);

@@ -321,7 +321,7 @@ lhq_status lhq_rep_sec_sim(lhq_report_page *pg, lhq_error *err)
             if (st)
                 break;
             const int nn = ac->report.hist[h].nn;
-            char id[32], summary[LHQ_NAME_MAX + LHQ_FCS_NAME + 200];
+            char id[48], summary[LHQ_NAME_MAX + LHQ_FCS_NAME + 200];
             int a = snprintf(summary, sizeof summary, "Time histories: %s, configuration %s, "
                              "n = ", pr->name, pg->o->fnames[fi]);
             for (int i = 0; i < nn && a > 0 && (size_t)a < sizeof summary; i++)
