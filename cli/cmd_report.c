@@ -212,8 +212,17 @@ static int single_ok(const char *path, lhq_report_target *t)
     size_t n = strlen(path);
     lhq_error e;
     if (path[n - 1] == '/' || lhq_report_target_parse(path, t, &e)) {
-        cli_error("report", "--single-file: '%s' names no file that a report can replace "
-                            "(give PARENT/NAME.html)", path);
+        /* a name too long says so (the private folder beside it needs room),
+         * anything else is not a file's name */
+        if (path[n - 1] != '/' && strstr(e.msg, "folder name"))
+            cli_error("report", "--single-file: '%s': the file name is longer than the limit "
+                      "of %d bytes (a private folder beside it takes 16 more)", path,
+                      LHQ_REPORT_NAME_MAX - 16);
+        else if (path[n - 1] != '/' && strstr(e.msg, "longer than"))
+            cli_error("report", "--single-file: '%s': %s", path, e.msg);
+        else
+            cli_error("report", "--single-file: '%s' names no file that a report can replace "
+                                "(give PARENT/NAME.html)", path);
         return CLI_EUSAGE;
     }
     return CLI_OK;

@@ -100,6 +100,8 @@ if [ "$part" = other ]; then
   expect 2 "names no file" report "$small" --single-file "$w/p.html/"
   expect 2 "names no file" report "$small" --single-file /
   expect 2 "needs a file name" report "$small" --single-file
+  long=$(printf 'p%.0s' $(seq 1 240)).html
+  expect 2 "the file name is longer than the limit of 239 bytes" report "$small" --single-file "$w/$long"
   [ "$(cat "$w/keep.html")" = keep ] && [ "$(readlink "$w/link.html")" = "$w/keep.html" ] &&
     [ -d "$w/adir" ] && [ -z "$(ls -A "$w/adir")" ] && [ -p "$w/fifo.html" ] ||
     fail "a refused target was touched"
