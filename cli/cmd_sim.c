@@ -594,6 +594,7 @@ typedef struct {
     double dt;
     double f[LHQ_MAX_X + 5];
     const char *unit[LHQ_MAX_X + 5];
+    const char *const *name;        /* the outputs' names */
     lhq_sim_summary *sum;
     lhq_error *e;
     int n;                          /* model states: n_z is output n */
@@ -605,6 +606,12 @@ static int sample_text(void *arg, int k, const double *y)
     const double t = k * st->dt;
     for (int i = 0; i < st->nout; i++) {
         const double v = y[i] * st->f[i];
+        if (!isfinite(v) && isfinite(y[i])) { /* finite in the model, not in the display */
+            lhq_error_set(st->e, LHQ_EVALUE, "sim --format text: %s at t = %g s, %g in the "
+                          "model's units, is beyond double precision in %s (--csv and --json "
+                          "print the model's units)", st->name[i], t, y[i], st->unit[i]);
+            return 1;
+        }
         lhq_status s = st->pass == 1 ? lhq_sim_summary_add(&st->sum[i], t, v, st->e)
                                      : lhq_sim_summary_settle(&st->sum[i], t, v, st->e);
         if (s)
@@ -665,8 +672,9 @@ static int sim_text_write(sim_ctx *c, const sim_run *run, int nout)
     const int n = c->p->model.nx;
     const int nsteps = run->nsteps;
     sim_text st = {nout, nsteps > SIM_TEXT_ROWS ? nsteps / SIM_TEXT_ROWS : 1, nsteps, 1,
-                   c->o->dt, {0}, {NULL}, NULL, &c->e, n};
+                   c->o->dt, {0}, {NULL}, NULL, NULL, &c->e, n};
     const char *col[LHQ_MAX_X + 5];
+    st.name = col;
     for (int i = 0; i < nout; i++) {
         st.f[i] = text_unit(c->outs[i].unit, &st.unit[i]);
         col[i] = i < n ? c->p->model.x[i].name : extra[i - n];

@@ -80,6 +80,8 @@ for c in "--n 2 --input step --on delta_e --magnitude -1:1" "--n 2 --input doubl
 done
 check "sim: the default output is still the CSV" "\"$bin\" sim \"$a7d\" --n 2 --input step --on delta_e --magnitude 1 --duration 1 | cmp -s - <(\"$bin\" sim \"$a7d\" --n 2 --input step --on delta_e --magnitude 1 --duration 1 --csv)"
 expect 2 "--format: expected text, csv or json (got 'm')" sim "$a7d" --input step --on delta_e --magnitude 1 --format m
+# finite in the model (rad/s), beyond double precision in the text's deg/s: one line naming it
+expect 1 "sim --format text: q at t = 0.2 s" sim "$a7d" --n 2 --input step --on delta_e --magnitude 1e308 --duration 1 --format text
 
 # 6. ranges: one syntax, the old spellings kept
 ns() { "$bin" trim "$a7d" "$@" --json | python3 -c "import json,sys; print(' '.join('%g' % c['n'] for c in json.load(sys.stdin)['cases']))"; }
