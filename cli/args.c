@@ -518,9 +518,27 @@ static int manoeuvre_finish(const char *verb, cli_opts *o)
     return 0;
 }
 
+/* --json, --csv and --format choose one output: two that disagree are a
+ * usage error, not "the last wins" (the same choice twice is fine). */
+static int format_clash(const char *verb, const char *a, const cli_opts *o, const char **by,
+                        const char **was)
+{
+    if (strcmp(a, "--json") && strcmp(a, "--csv") && strcmp(a, "--format"))
+        return 0;
+    if (*by && strcmp(*was, o->format) != 0) {
+        cli_error(verb, "%s and %s choose different outputs (%s, %s): give one", *by, a, *was,
+                  o->format);
+        return -1;
+    }
+    *by = a;
+    *was = o->format;
+    return 0;
+}
+
 int cli_parse_options(int argc, char **argv, int first, const char *verb,
                       const char *const *allowed, cli_opts *o)
 {
+    const char *fmt_by = NULL, *fmt_was = NULL;
     memset(o, 0, sizeof *o);
     o->format = "text";
     o->fcs = "basic";
@@ -562,13 +580,16 @@ int cli_parse_options(int argc, char **argv, int first, const char *verb,
             cli_error(verb, "unknown option '%s' (see loadhq %s --help)", a, verb);
             return -1;
         }
-        if (flag_opt(a, o))
+        if (flag_opt(a, o)) {
+            if (format_clash(verb, a, o, &fmt_by, &fmt_was))
+                return -1;
             continue;
+        }
         if (i + 1 >= argc) {
             cli_error(verb, "%s needs a value", a);
             return -1;
         }
-        if (value_opt(verb, a, argv[++i], o))
+        if (value_opt(verb, a, argv[++i], o) || format_clash(verb, a, o, &fmt_by, &fmt_was))
             return -1;
     }
     /* --trim of the analysis verbs; linearize keeps its own (cmd_linearize.c) */

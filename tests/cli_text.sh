@@ -80,6 +80,10 @@ for c in "--n 2 --input step --on delta_e --magnitude -1:1" "--n 2 --input doubl
 done
 check "sim: the default output is still the CSV" "\"$bin\" sim \"$a7d\" --n 2 --input step --on delta_e --magnitude 1 --duration 1 | cmp -s - <(\"$bin\" sim \"$a7d\" --n 2 --input step --on delta_e --magnitude 1 --duration 1 --csv)"
 expect 2 "--format: expected text, csv or json (got 'm')" sim "$a7d" --input step --on delta_e --magnitude 1 --format m
+# two output formats that disagree: a usage error, not "the last wins"
+expect 2 "--csv and --json choose different outputs (csv, json): give one" modes "$a7d" --csv --json
+expect 2 "--format and --json choose different outputs (text, json): give one" sim "$a7d" --format text --json --input step --on delta_e --magnitude 1
+check "the same format twice is one choice" "\"$bin\" modes \"$a7d\" --json --format json | python3 -c 'import json,sys; json.load(sys.stdin)'"
 # finite in the model (rad/s), beyond double precision in the text's deg/s: one line naming it
 expect 1 "sim --format text: q at t = 0.2 s" sim "$a7d" --n 2 --input step --on delta_e --magnitude 1e308 --duration 1 --format text
 
