@@ -6,23 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        fail_msg("cannot open %s", path);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *b = malloc((size_t)n + 1);
-    if (!b || fread(b, 1, (size_t)n, f) != (size_t)n)
-        fail_msg("cannot read %s", path);
-    fclose(f);
-    b[n] = '\0';
-    *len = (size_t)n;
-    return b;
-}
-
 /* Replace the first occurrence of `from` (must exist) by `to`. */
 static char *replace(const char *text, const char *from, const char *to)
 {
@@ -92,7 +75,7 @@ static void test_stability_axis_inertia(void **state)
     /* the same aircraft with the Table 2-1 stability-axis inertias: the
      * loader applies the exact rotation */
     size_t len;
-    char *txt = slurp(LHQ_A7D, &len);
+    char *txt = ref_slurp(LHQ_A7D, &len);
     char *t2 = replace(txt, "  axes: body\n  ixx: 15480.53              # slug ft^2\n"
                             "  iyy: 69528\n  izz: 78890.13\n  ixz: 3161.87\n",
                        "  axes: stability\n  reference_alpha_deg: 4.36\n  ixx: 15365\n"

@@ -39,24 +39,6 @@ typedef struct {
 static pub_row rows[MAX_ROWS];
 static int nrows;
 
-static char *slurp(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        fail_msg("%s: cannot open", path);
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *buf = malloc((size_t)n + 1);
-    if (!buf || fread(buf, 1, (size_t)n, f) != (size_t)n)
-        fail_msg("%s: cannot read", path);
-    buf[n] = 0;
-    fclose(f);
-    if (len)
-        *len = (size_t)n;
-    return buf;
-}
-
 /* decimals of a number as written ("0.0948" -> 4, "2.20" -> 2, "12700" -> 0) */
 static int decimals_of(const char *s, size_t n)
 {
@@ -71,7 +53,7 @@ static int decimals_of(const char *s, size_t n)
 
 static void read_published(const char *path)
 {
-    char *text = slurp(path, NULL);
+    char *text = ref_slurp(path, NULL);
     int header = 0;
     for (char *line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
         if (line[0] == '#' || line[0] == 0)
@@ -328,7 +310,7 @@ static void test_published_modes(void **state)
         if (pl < 0 || (size_t)pl >= sizeof path)
             fail_msg("%s: path too long", rows[i].package);
         size_t len;
-        char *text = slurp(path, &len);
+        char *text = ref_slurp(path, &len);
         const char *cond = rows[i].condition;
         if (!modes_of(text, len, path, cond, p0, ac, &e))
             fail_msg("%s", e.msg);
@@ -390,7 +372,7 @@ static void test_published_modes(void **state)
                                    r->held ? "held" : r->status);
     }
     assert_true(tl < sizeof table);
-    char *doc = slurp(LHQ_TEST_DOCS "/validation.md", NULL);
+    char *doc = ref_slurp(LHQ_TEST_DOCS "/validation.md", NULL);
     const char *b = strstr(doc, DOC_BEGIN), *en = b ? strstr(b, DOC_END) : NULL;
     size_t bl = strlen(DOC_BEGIN);
     int same = b && en && (size_t)(en - b) == bl + 2 + tl + 1 && b[bl] == '\n' &&
