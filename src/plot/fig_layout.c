@@ -234,3 +234,23 @@ int lhq_fig_point_labels(int n, const double *wx, const double *wy, const char *
     free(ring);
     return placed;
 }
+
+int lhq_fig_gain_phase_range(int ns, int npts, const double *const *mag,
+                             const double *const *phase, int jointly, double r[4])
+{
+    r[0] = r[2] = 1e300;
+    r[1] = r[3] = -1e300;
+    for (int s = 0; s < ns; s++)
+        for (int i = 0; i < npts; i++) {
+            const int fm = isfinite(mag[s][i]), fp = isfinite(phase[s][i]);
+            if (fm && (fp || !jointly)) {
+                r[0] = fmin(r[0], mag[s][i]);
+                r[1] = fmax(r[1], mag[s][i]);
+            }
+            if (fp && (fm || !jointly)) {
+                r[2] = fmin(r[2], phase[s][i]);
+                r[3] = fmax(r[3], phase[s][i]);
+            }
+        }
+    return r[1] >= r[0] && r[3] >= r[2];
+}

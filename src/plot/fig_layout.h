@@ -43,6 +43,12 @@ double lhq_fig_phase_axis(double *lo, double *hi);
 /* The decibel axis: steps 5, 10, 20, 40, 50, 100, 200, at most 8 intervals,
  * the limits widened as lhq_fig_phase_axis's. */
 double lhq_fig_db_axis(double *lo, double *hi);
+/* The range of the finite gains (r[0], r[1]) and phases (r[2], r[3]) of ns
+ * curves of npts points (Bode, Nichols); `jointly`: only points whose gain
+ * and phase are both finite (a Nichols point needs both).  0 when a range is
+ * empty (nothing finite to draw). */
+int lhq_fig_gain_phase_range(int ns, int npts, const double *const *mag,
+                             const double *const *phase, int jointly, double r[4]);
 
 /* Characters of a UTF-8 string as drawn (a PLplot escape "##" one glyph). */
 int lhq_fig_text_chars(const char *s);

@@ -422,20 +422,10 @@ lhq_status lhq_plot_bode(const char *path, const char *title, int ns, const char
         return lhq_error_set(err, LHQ_EINVAL, "plot: 1 to %d series of 2 or more points",
                              LHQ_PLOT_MAX_SERIES);
     double lo = log10(omega[0]), hi = log10(omega[npts - 1]);
-    double mmin = 1e300, mmax = -1e300, pmin = 1e300, pmax = -1e300;
-    for (int s = 0; s < ns; s++)
-        for (int i = 0; i < npts; i++) {
-            if (isfinite(mag[s][i])) {
-                mmin = fmin(mmin, mag[s][i]);
-                mmax = fmax(mmax, mag[s][i]);
-            }
-            if (isfinite(phase[s][i])) {
-                pmin = fmin(pmin, phase[s][i]);
-                pmax = fmax(pmax, phase[s][i]);
-            }
-        }
-    if (!(mmax >= mmin) || !(pmax >= pmin))
+    double r[4];
+    if (!lhq_fig_gain_phase_range(ns, npts, mag, phase, 0, r))
         return lhq_error_set(err, LHQ_EVALUE, "plot: no finite points to draw");
+    double mmin = r[0], mmax = r[1], pmin = r[2], pmax = r[3];
     /* the limits multiples of the tick step, so grid lines sit on the ticks */
     const double mstep = lhq_fig_db_axis(&mmin, &mmax);
     const double pstep = lhq_fig_phase_axis(&pmin, &pmax);

@@ -124,17 +124,10 @@ lhq_status lhq_plot_nichols(const char *path, const char *title, int ns,
         if (!(omega[i] > 0) || !isfinite(omega[i]) || (i > 0 && !(omega[i] > omega[i - 1])))
             return lhq_error_set(err, LHQ_EINVAL, "plot: Nichols: the frequencies must be "
                                  "positive and increasing (omega[%d] = %g)", i, omega[i]);
-    double mmin = 1e300, mmax = -1e300, pmin = 1e300, pmax = -1e300;
-    for (int s = 0; s < ns; s++)
-        for (int i = 0; i < npts; i++)
-            if (isfinite(mag[s][i]) && isfinite(phase[s][i])) {
-                mmin = fmin(mmin, mag[s][i]);
-                mmax = fmax(mmax, mag[s][i]);
-                pmin = fmin(pmin, phase[s][i]);
-                pmax = fmax(pmax, phase[s][i]);
-            }
-    if (!(mmax >= mmin) || !(pmax >= pmin))
+    double r[4];
+    if (!lhq_fig_gain_phase_range(ns, npts, mag, phase, 1, r))
         return lhq_error_set(err, LHQ_EVALUE, "plot: no finite points to draw");
+    double mmin = r[0], mmax = r[1], pmin = r[2], pmax = r[3];
     /* limits on multiples of the steps: the grid lines are the ticks */
     const double mstep = lhq_fig_db_axis(&mmin, &mmax);
     const double pstep = lhq_fig_phase_axis(&pmin, &pmax);
